@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(FinLab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FINLAB_BUILD_TESTS "Build the Qt Test suites" ON)
+option(FINLAB_BUILD_BENCH "Build finlab-bench" ON)
+option(FINLAB_BUILD_FIRMWARE "Build the servo firmware and its simulator test host (needs gcc-avr, simavr)" ON)
+option(FINLAB_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+set(FINLAB_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
+
+if(FINLAB_SANITIZE)
+  add_compile_options(-fsanitize=${FINLAB_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FINLAB_SANITIZE})
+endif()
+
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Network SerialPort Widgets Charts Svg Test LinguistTools)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+if(FINLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

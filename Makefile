@@ -1,0 +1,46 @@
+# FinLab: `make run` starts the app on the simulated rig, `make test` runs the whole suite.
+# Both install the Debian packages the project needs first (as root, or through sudo).
+
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+DEB_PACKAGES := build-essential cmake ninja-build pkg-config \
+  qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools \
+  qt6-l10n-tools qt6-translations-l10n libgl-dev libeigen3-dev libmodbus-dev \
+  gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev \
+  clang libclang-rt-14-dev xvfb xauth
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: deps configure build run test clean
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@if [ -z "$$DISPLAY" ] && [ -z "$$WAYLAND_DISPLAY" ] && [ "$$QT_QPA_PLATFORM" != offscreen ]; then \
+	  echo "No display here (DISPLAY and WAYLAND_DISPLAY are unset): the GUI cannot open."; \
+	  echo "The headless equivalent, on the simulated rig:"; \
+	  echo "  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out record.csv"; \
+	  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out record.csv; \
+	  echo "See $(BUILD)/bin/finlab --help for every command."; \
+	else \
+	  $(BUILD)/bin/finlab; \
+	fi
+
+test: build
+	cd $(BUILD) && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) $(BUILD)-release

@@ -1,0 +1,9 @@
+add_library(finlab_cli STATIC
+  command_line.cpp rig_options.cpp commands.cpp
+  cmd_record.cpp)
+target_include_directories(finlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(finlab_cli PUBLIC finlab_core)
+
+add_executable(finlab main.cpp)
+target_link_libraries(finlab PRIVATE finlab_cli finlab_ui)
+set_target_properties(finlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,189 @@
+// finlab record: hold the tail still for the tare, flap it, write every sample to a CSV.
+#include <QElapsedTimer>
+#include <QJsonObject>
+#include <cmath>
+
+#include "command_line.h"
+#include "commands.h"
+#include "io/sample_csv.h"
+#include "rig/acquisition.h"
+#include "rig/pipeline.h"
+#include "rig_options.h"
+#include "signal/running_stats.h"
+
+namespace finlab::cli {
+
+namespace {
+
+// Mean of the mapped forces over the whole cycles of the recording (the incomplete cycles at
+// both ends are left out, as the cycle averager would).
+class WholeCycleMean final : public SampleConsumer {
+public:
+    void consume(const ProcessedSample& s) override { samples_.push_back({s.raw.phase_cycles, s.forward_N, s.lateral_N}); }
+    bool compute(double* forward, double* lateral, long* cycles) const
+    {
+        if (samples_.empty())
+            return false;
+        const double first = std::ceil(samples_.front().phase);
+        const double last = std::floor(samples_.back().phase);
+        *cycles = static_cast<long>(last - first);
+        if (*cycles < 1)
+            return false;
+        RunningStats f, l;
+        for (const auto& s : samples_)
+            if (s.phase >= first && s.phase < last) {
+                f.add(s.forward);
+                l.add(s.lateral);
+            }
+        *forward = f.mean();
+        *lateral = l.mean();
+        return true;
+    }
+
+private:
+    struct Point {
+        double phase, forward, lateral;
+    };
+    std::vector<Point> samples_;
+};
+
+class CsvRecorder final : public SampleConsumer {
+public:
+    CsvRecorder(SampleCsvWriter& writer, double rate) : writer_(writer), flush_every_(static_cast<quint64>(rate)) {}
+    void consume(const ProcessedSample& s) override
+    {
+        if (writer_.rows() == 0)
+            t0_ = s.raw.t_s;
+        ProcessedSample row = s;
+        row.raw.t_s = std::round((s.raw.t_s - t0_) * 1e6) / 1e6;  // to the microsecond: no float dust in the CSV
+        writer_.write(row);
+        if (writer_.rows() % flush_every_ == 0 && !writer_.flush(&error_))
+            failed_ = true;
+    }
+    bool failed() const { return failed_; }
+    const QString& error() const { return error_; }
+
+private:
+    SampleCsvWriter& writer_;
+    quint64 flush_every_;
+    double t0_ = 0.0;
+    bool failed_ = false;
+    QString error_;
+};
+
+}  // namespace
+
+int runRecord(const QStringList& args)
+{
+    const QString cmd = "record";
+    QCommandLineParser p;
+    RigOptions::addTo(p);
+    p.addOption({"a", "Amplitude a in deg.", "DEG"});
+    p.addOption({"b", "Offset b in deg (default 0).", "DEG"});
+    p.addOption({"f", "Frequency f in Hz.", "HZ"});
+    p.addOption({"duration", "Recording length in s (after the tare).", "S"});
+    p.addOption({"tare", "Seconds of still tail averaged for the tare before flapping (default 2; 0: no tare).", "S"});
+    p.addOption({"out", "Output samples CSV.", "FILE.csv"});
+    int code = 0;
+    if (!parseOrExit(p, args, cmd,
+                     "Flap the tail with theta = b + a sin(2 pi f t) and record every sensor sample.\n"
+                     "With a hardware sensor and no servo (--rig ft300:PORT), --a/--b/--f may be left out.",
+                     &code))
+        return code;
+
+    RigOptions rig_options;
+    QString message = rig_options.readFrom(p);
+    if (!message.isEmpty())
+        return fail(cmd, message, kBadInput);
+
+    const bool drives_tail = rig_options.spec.simulated || !rig_options.spec.servo_port.isEmpty();
+    TailWaveform w;
+    double duration = 0.0, tare_s = 2.0;
+    if (!numberOption(p, "a", &w.a_deg, &message) || !numberOption(p, "b", &w.b_deg, &message)
+        || !numberOption(p, "f", &w.f_hz, &message) || !numberOption(p, "duration", &duration, &message)
+        || !numberOption(p, "tare", &tare_s, &message))
+        return fail(cmd, message, kBadInput);
+    if (drives_tail && (!p.isSet("a") || !p.isSet("f")))
+        return fail(cmd, "--a and --f are required to drive the tail", kBadInput);
+    if (!p.isSet("duration") || duration <= 0.0)
+        return fail(cmd, "--duration: give a recording length greater than 0 s", kBadInput);
+    if (tare_s < 0.0)
+        return fail(cmd, "--tare: must not be negative", kBadInput);
+    if (!p.isSet("out"))
+        return fail(cmd, "--out: give the output CSV file", kBadInput);
+    if (drives_tail) {
+        const QString why = rig_options.limits().check(w);
+        if (!why.isEmpty())
+            return fail(cmd, why, kBadInput);
+    }
+
+    std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
+    if (!rig)
+        return fail(cmd, message, kRuntimeFailure);
+    installStopSignals();
+    if (!rig->open(&message))
+        return fail(cmd, message, kRuntimeFailure);
+
+    AcquisitionPipeline pipeline(rig_options.mapping);
+    AcquisitionLoop loop(*rig, pipeline);
+    auto abort = [&](const QString& why) {
+        rig->close();  // centres the tail
+        return fail(cmd, why, kRuntimeFailure);
+    };
+    if (tare_s > 0.0 && !loop.tare(tare_s, &message))
+        return abort(message);
+
+    SampleCsvHeader header;
+    header.rig = rig->metadata();
+    header.mapping = pipeline.mapping();
+    header.tare = pipeline.tare();
+    header.parameters = {{"a_deg", w.a_deg}, {"b_deg", w.b_deg}, {"f_Hz", w.f_hz}, {"duration_s", duration},
+                         {"tare_s", tare_s}, {"rig_spec", rig_options.spec.toString()}};
+    SampleCsvWriter writer;
+    if (!writer.open(p.value("out"), header, &message))
+        return abort(message);
+
+    if (drives_tail && !rig->setWaveform(w, &message))
+        return abort(message);
+
+    QElapsedTimer wall;
+    wall.start();
+    CsvRecorder recorder(writer, rig->sampleRateHz());
+    WholeCycleMean means;
+    loop.addConsumer(&recorder);
+    loop.addConsumer(&means);
+    const quint64 rows_wanted = static_cast<quint64>(std::llround(duration * rig->sampleRateHz()));
+    bool interrupted = false;
+    const bool ok = loop.runUntil(
+        [&](const ProcessedSample& s) {
+            interrupted = stopRequested().load();
+            return interrupted || recorder.failed() || writer.rows() >= rows_wanted;
+        },
+        &message);
+    rig->close();
+    if (!writer.close(&message) || recorder.failed())
+        return fail(cmd, recorder.failed() ? recorder.error() : message, kRuntimeFailure);
+    if (!ok)
+        return fail(cmd, message + QStringLiteral(" (%1 samples kept in %2)").arg(writer.rows()).arg(p.value("out")),
+                    kRuntimeFailure);
+
+    out() << "recorded " << writer.rows() << " samples (" << QString::number(duration, 'g', 6) << " s) to "
+          << p.value("out") << " in " << wall.elapsed() << " ms" << Qt::endl;
+    double forward = 0, lateral = 0;
+    long cycles = 0;
+    if (means.compute(&forward, &lateral, &cycles))
+        out() << "mean over " << cycles << " whole cycles: forward " << QString::number(forward, 'f', 4) << " N, lateral "
+              << QString::number(lateral, 'f', 4) << " N" << Qt::endl;
+    else
+        out() << "no whole flapping cycle recorded: no cycle mean" << Qt::endl;
+    const StreamHealth h = rig->health();
+    out() << "stream: " << h.frames << " frames, " << h.crc_errors << " CRC errors, " << h.resyncs << " resyncs, "
+          << h.gaps << " gaps" << Qt::endl;
+    if (interrupted) {
+        err() << "finlab record: interrupted; the samples so far are in " << p.value("out") << Qt::endl;
+        return kRuntimeFailure;
+    }
+    return kOk;
+}
+
+}  // namespace finlab::cli

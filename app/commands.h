@@ -1,0 +1,20 @@
+#pragma once
+// The headless commands of `finlab`. Each takes its full argument list (args[0] = program name)
+// and returns the process exit code.
+#include <QStringList>
+#include <vector>
+
+namespace finlab::cli {
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(const QStringList& args);
+};
+
+const std::vector<Command>& commands();
+const Command* findCommand(const QString& name);
+
+int runRecord(const QStringList& args);
+
+}  // namespace finlab::cli

@@ -1,0 +1,62 @@
+// finlab: the GUI when started without a command, headless commands otherwise.
+#include <QApplication>
+#include <QCoreApplication>
+#include <cstring>
+
+#include "command_line.h"
+#include "commands.h"
+#include "finlab_version.h"
+#include "main_window.h"
+
+namespace {
+
+void printUsage()
+{
+    auto& out = finlab::cli::out();
+    out << "Usage: finlab                 start the GUI on the simulated rig\n"
+           "       finlab COMMAND [OPTIONS]   run a headless command (no display needed)\n\n"
+           "Commands:\n";
+    for (const auto& c : finlab::cli::commands())
+        out << "  " << QString(c.name).leftJustified(12) << c.summary << "\n";
+    out << "\nfinlab COMMAND --help lists a command's options. Exit codes: 0 success, 1 runtime failure "
+           "(device, I/O), 2 bad usage or input.\n";
+    out.flush();
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    const bool gui = argc < 2 || (argv[1][0] == '-' && std::strcmp(argv[1], "--help") != 0 && std::strcmp(argv[1], "-h") != 0
+                                  && std::strcmp(argv[1], "--version") != 0);
+    if (gui) {
+        QApplication app(argc, argv);
+        QApplication::setOrganizationName("FinLab");
+        QApplication::setApplicationName("FinLab");
+        QApplication::setApplicationVersion(FINLAB_VERSION);
+        return finlab::ui::runMainWindow(app);
+    }
+
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setOrganizationName("FinLab");
+    QCoreApplication::setApplicationName("FinLab");
+    QCoreApplication::setApplicationVersion(FINLAB_VERSION);
+    const QStringList args = QCoreApplication::arguments();
+    const QString name = args.at(1);
+    if (name == QLatin1String("--help") || name == QLatin1String("-h") || name == QLatin1String("help")) {
+        printUsage();
+        return finlab::cli::kOk;
+    }
+    if (name == QLatin1String("--version")) {
+        finlab::cli::out() << "FinLab " << FINLAB_VERSION << Qt::endl;
+        return finlab::cli::kOk;
+    }
+    const finlab::cli::Command* command = finlab::cli::findCommand(name);
+    if (!command) {
+        finlab::cli::err() << "finlab: unknown command '" << name << "' (see finlab --help)" << Qt::endl;
+        return finlab::cli::kBadInput;
+    }
+    QStringList command_args = args;
+    command_args.removeAt(1);
+    return command->run(command_args);
+}

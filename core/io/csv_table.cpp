@@ -1,0 +1,89 @@
+#include "io/csv_table.h"
+
+#include <QFile>
+#include <algorithm>
+#include <charconv>
+#include <limits>
+
+namespace finlab {
+
+namespace {
+bool parseCell(const char* begin, const char* end, double* v)
+{
+    while (begin < end && (*begin == ' ' || *begin == '\t')) ++begin;
+    while (end > begin && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r')) --end;
+    if (begin == end) {
+        *v = std::numeric_limits<double>::quiet_NaN();
+        return true;
+    }
+    if (*begin == '+') ++begin;
+    const auto r = std::from_chars(begin, end, *v);
+    return r.ec == std::errc() && r.ptr == end;
+}
+}  // namespace
+
+bool CsvTable::read(const QString& path, CsvTable* out, QString* error)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) *error = QStringLiteral("%1: cannot open: %2").arg(path, file.errorString());
+        return false;
+    }
+    CsvTable t;
+    t.path = path;
+    int line_no = 0;
+    bool have_header = false;
+    while (!file.atEnd()) {
+        const QByteArray line = file.readLine();
+        ++line_no;
+        QByteArray trimmed = line.trimmed();
+        if (trimmed.isEmpty())
+            continue;
+        if (trimmed.startsWith('#')) {
+            const QString text = QString::fromUtf8(trimmed.mid(1)).trimmed();
+            const int colon = text.indexOf(QLatin1Char(':'));
+            if (colon > 0)
+                t.meta.insert(text.left(colon).trimmed(), text.mid(colon + 1).trimmed());
+            continue;
+        }
+        if (!have_header) {
+            for (const QByteArray& name : trimmed.split(','))
+                t.columns << QString::fromUtf8(name.trimmed());
+            t.data.assign(t.columns.size(), {});
+            have_header = true;
+            continue;
+        }
+        const char* p = trimmed.constData();
+        const char* end = p + trimmed.size();
+        int col = 0;
+        for (;;) {
+            const char* comma = std::find(p, end, ',');
+            if (col >= t.columns.size()) {
+                if (error) *error = QStringLiteral("%1:%2: more cells than the %3 columns of the header").arg(path).arg(line_no).arg(t.columns.size());
+                return false;
+            }
+            double v;
+            if (!parseCell(p, comma, &v)) {
+                if (error) *error = QStringLiteral("%1:%2: column '%3': '%4' is not a number")
+                                       .arg(path).arg(line_no).arg(t.columns[col], QString::fromUtf8(p, comma - p).trimmed());
+                return false;
+            }
+            t.data[col].push_back(v);
+            ++col;
+            if (comma == end) break;
+            p = comma + 1;
+        }
+        if (col != t.columns.size()) {
+            if (error) *error = QStringLiteral("%1:%2: %3 cells where the header has %4 columns").arg(path).arg(line_no).arg(col).arg(t.columns.size());
+            return false;
+        }
+    }
+    if (!have_header) {
+        if (error) *error = QStringLiteral("%1: no header row").arg(path);
+        return false;
+    }
+    *out = std::move(t);
+    return true;
+}
+
+}  // namespace finlab

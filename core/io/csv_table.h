@@ -1,0 +1,25 @@
+#pragma once
+// Reading the CSVs FinLab writes, and any CSV with named columns: `#` metadata lines
+// ("# key: value"), one header row, numeric cells. Empty cells read as NaN; text where a number
+// belongs is refused with the file and line.
+#include <QMap>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+namespace finlab {
+
+struct CsvTable {
+    QString path;
+    QMap<QString, QString> meta;
+    QStringList columns;
+    std::vector<std::vector<double>> data;  // data[column][row]
+
+    int column(const QString& name) const { return columns.indexOf(name); }
+    std::size_t rows() const { return data.empty() ? 0 : data.front().size(); }
+    const std::vector<double>& values(const QString& name) const { return data.at(column(name)); }
+
+    static bool read(const QString& path, CsvTable* out, QString* error);
+};
+
+}  // namespace finlab

@@ -1,0 +1,60 @@
+#include "rig/acquisition.h"
+
+#include <algorithm>
+
+namespace finlab {
+
+void AcquisitionLoop::removeConsumer(SampleConsumer* c)
+{
+    consumers_.erase(std::remove(consumers_.begin(), consumers_.end(), c), consumers_.end());
+}
+
+bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>& done, QString* error,
+                               int read_timeout_ms)
+{
+    for (;;) {
+        if (next_ >= batch_.size()) {
+            batch_.clear();
+            next_ = 0;
+            if (!rig_.read(batch_, read_timeout_ms, error))
+                return false;
+        }
+        // Samples left in a batch when `done` fires stay queued for the next run: none is lost.
+        while (next_ < batch_.size()) {
+            last_ = pipeline_.process(batch_[next_++]);
+            for (SampleConsumer* c : consumers_)
+                c->consume(last_);
+            if (done(last_))
+                return true;
+        }
+    }
+}
+
+bool AcquisitionLoop::tare(double seconds, QString* error)
+{
+    rig_.centre();
+    TareEstimator estimator;
+    double t_end = -1.0;
+    batch_.clear();  // samples read before the tail was centred are not still-tail samples
+    next_ = 0;
+    for (;;) {
+        batch_.clear();
+        if (!rig_.read(batch_, 1000, error))
+            return false;
+        for (std::size_t i = 0; i < batch_.size(); ++i) {
+            const Sample& s = batch_[i];
+            if (t_end < 0.0)
+                t_end = s.t_s + seconds;
+            estimator.add(s.wrench);
+            last_ = pipeline_.process(s);
+            if (s.t_s >= t_end - 1e-9) {
+                pipeline_.setTare(estimator.result());
+                pipeline_.resetAverages();
+                next_ = i + 1;  // the rest of the batch goes to the next runUntil
+                return true;
+            }
+        }
+    }
+}
+
+}  // namespace finlab

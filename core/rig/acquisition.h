@@ -1,0 +1,47 @@
+#pragma once
+// The acquisition loop: read the rig, run each sample through the pipeline, hand it to the
+// consumers. Consumers are event-driven (recorder, runner, controller): they act on the samples
+// they receive and may command the rig, so the same code runs in real time on hardware and in
+// virtual time on the simulator.
+#include <QString>
+#include <functional>
+#include <vector>
+
+#include "rig/pipeline.h"
+#include "rig/rig.h"
+
+namespace finlab {
+
+class SampleConsumer {
+public:
+    virtual ~SampleConsumer() = default;
+    virtual void consume(const ProcessedSample& s) = 0;
+};
+
+class AcquisitionLoop {
+public:
+    AcquisitionLoop(Rig& rig, AcquisitionPipeline& pipeline) : rig_(rig), pipeline_(pipeline) {}
+
+    void addConsumer(SampleConsumer* c) { consumers_.push_back(c); }
+    void removeConsumer(SampleConsumer* c);
+
+    // Runs until `done` says so after a sample, or until the rig fails. Returns false with *error
+    // set on a device failure; the caller decides what to do with the rig (normally centre()).
+    bool runUntil(const std::function<bool(const ProcessedSample&)>& done, QString* error,
+                  int read_timeout_ms = 1000);
+
+    // Averages `seconds` of raw wrenches with the tail centred and installs them as the tare.
+    bool tare(double seconds, QString* error);
+
+    const ProcessedSample& last() const { return last_; }
+
+private:
+    Rig& rig_;
+    AcquisitionPipeline& pipeline_;
+    std::vector<SampleConsumer*> consumers_;
+    std::vector<Sample> batch_;
+    std::size_t next_ = 0;
+    ProcessedSample last_;
+};
+
+}  // namespace finlab

@@ -1,0 +1,25 @@
+# Qt Test suites, run by CTest under the offscreen platform. Tests link the libraries, not the app;
+# command-line tests run the real `finlab` binary.
+function(finlab_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_SOURCES)
+    set(T_SOURCES ${name}.cpp)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE finlab_core Qt6::Test ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE FINLAB_BIN="$<TARGET_FILE:finlab>"
+                                             FINLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8")
+endfunction()
+
+finlab_add_test(tst_signal)
+finlab_add_test(tst_rig_core)
+finlab_add_test(tst_sim_targets)
+finlab_add_test(tst_csv)
+finlab_add_test(tst_record_cli)
+add_dependencies(tst_record_cli finlab)

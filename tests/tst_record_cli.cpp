@@ -1,0 +1,131 @@
+// `finlab record` end to end, as an operator runs it: the real binary, its CSV, its messages.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "io/csv_table.h"
+
+using namespace finlab;
+
+namespace {
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run runFinlab(const QStringList& args)
+{
+    QProcess p;
+    p.start(FINLAB_BIN, args);
+    if (!p.waitForFinished(60000))
+        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+double printedForward(const QString& out)
+{
+    const QRegularExpression re("forward (-?[0-9.]+) N, lateral (-?[0-9.]+) N");
+    const auto m = re.match(out);
+    return m.hasMatch() ? m.captured(1).toDouble() : NAN;
+}
+double printedLateral(const QString& out)
+{
+    const auto m = QRegularExpression("lateral (-?[0-9.]+) N").match(out);
+    return m.hasMatch() ? m.captured(1).toDouble() : NAN;
+}
+}  // namespace
+
+class TestRecordCli : public QObject {
+    Q_OBJECT
+private slots:
+    void recordsThePaperBestRegime()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("best.csv");
+        const Run r = runFinlab({"record", "--rig", "sim", "--a", "60", "--b", "0", "--f", "1.4", "--duration", "20", "--out", path});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const double forward = printedForward(r.out);
+        QVERIFY2(std::abs(forward - 0.55) < 0.06, qPrintable(r.out));
+        QVERIFY2(std::abs(printedLateral(r.out)) < 0.05, qPrintable(r.out));
+
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(path, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(2000));  // 20 s at 100 Hz
+        const QStringList wanted{"t_s", "fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm", "theta_deg", "a_deg",
+                                 "b_deg", "f_Hz", "forward_N", "lateral_N", "forward_cycle_N", "lateral_cycle_N"};
+        for (const QString& c : wanted)
+            QVERIFY2(t.column(c) >= 0, qPrintable(c));
+        for (const char* key : {"rig", "fin", "seed", "bar_length_m", "tare_offsets", "software", "parameters"})
+            QVERIFY2(t.meta.contains(key), key);
+        QCOMPARE(t.values("t_s")[1] - t.values("t_s")[0], 0.01);
+        QCOMPARE(t.values("a_deg").back(), 60.0);
+        // Cycle means are empty until one whole cycle (1/1.4 s = 72 samples) is in.
+        QVERIFY(std::isnan(t.values("forward_cycle_N")[50]));
+        QVERIFY(!std::isnan(t.values("forward_cycle_N")[100]));
+        // The file's own forward column agrees with what was printed.
+        double sum = 0;
+        int n = 0;
+        const auto& fwd = t.values("forward_N");
+        for (std::size_t i = 0; i < t.rows(); ++i) { sum += fwd[i]; ++n; }
+        QVERIFY(std::abs(sum / n - forward) < 0.03);
+        // fx..mz are as read, before tare: the sensor offset is still in them.
+        QVERIFY(std::abs(t.values("fz_N")[0]) > 0.5);
+    }
+
+    void lowFrequencyPushesBackwards()
+    {
+        QTemporaryDir dir;
+        const Run r = runFinlab({"record", "--a", "60", "--f", "0.4", "--duration", "20", "--out", dir.filePath("x.csv")});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(printedForward(r.out) < 0, qPrintable(r.out));
+    }
+
+    void badInputExitsTwoWithAClearLine()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("x.csv");
+        struct Case { QStringList args; QString says; };
+        const QList<Case> cases = {
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--bogus"}, "bogus"},
+            {{"record", "--a", "90", "--f", "1", "--duration", "1", "--out", out}, "a = 90"},
+            {{"record", "--a", "30", "--f", "0", "--duration", "1", "--out", out}, "f = 0"},
+            {{"record", "--a", "30", "--f", "-2", "--duration", "1", "--out", out}, "f = -2"},
+            {{"record", "--a", "x", "--f", "1", "--duration", "1", "--out", out}, "--a: 'x' is not a number"},
+            {{"record", "--a", "30", "--f", "1", "--out", out}, "--duration"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1"}, "--out"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--fin", "carbon"}, "carbon"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--rig", "laser:1"}, "laser"},
+            {{"nonsense"}, "unknown command"},
+        };
+        for (const Case& c : cases) {
+            const Run r = runFinlab(c.args);
+            QVERIFY2(r.code == 2, qPrintable(c.args.join(' ') + " -> " + QString::number(r.code)));
+            QVERIFY2(r.err.contains(c.says), qPrintable(r.err));
+            QCOMPARE(r.err.trimmed().count('\n'), 0);  // one line
+        }
+        QVERIFY(!QFile::exists(out));
+    }
+
+    void unwritableOutputFailsCleanly()
+    {
+        const Run r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", "/nonexistent-dir/x.csv"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("/nonexistent-dir/x.csv") && r.err.contains("cannot open"), qPrintable(r.err));
+    }
+
+    void helpListsCommandsAndOptions()
+    {
+        Run r = runFinlab({"--help"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("record"));
+        r = runFinlab({"record", "--help"});
+        QCOMPARE(r.code, 0);
+        for (const char* opt : {"--rig", "--fin", "--seed", "--a", "--b", "--f", "--duration", "--out"})
+            QVERIFY2(r.out.contains(opt), opt);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRecordCli)
+#include "tst_record_cli.moc"

@@ -1,0 +1,132 @@
+// Limits, the FT300 encoding, tare, force mapping and the pipeline.
+#include <QtTest>
+#include <cmath>
+
+#include "rig/force_mapping.h"
+#include "rig/pipeline.h"
+#include "rig/rig_limits.h"
+#include "rig/rig_spec.h"
+#include "rig/wrench_encoding.h"
+
+using namespace finlab;
+
+class TestRigCore : public QObject {
+    Q_OBJECT
+private slots:
+    void limitsKeepThePaperBestRegimeInside()
+    {
+        RigLimits l;
+        const double f = 0.2 * 7;  // a sweep's 1.4 Hz, built in 0.2 Hz steps
+        QVERIFY(60.0 * f > 84.0);  // the double-rounding trap the tolerance is for
+        QVERIFY(l.allows({60.0, 0.0, f}));
+        QVERIFY(l.allows({60.0, 0.0, 1.4}));
+        QVERIFY(l.allows({40.0, 20.0, 2.1}));
+        QVERIFY(l.allows({0.0, 0.0, 0.0}));  // centred
+        QVERIFY(!l.allows({60.0, 0.0, 1.41}));
+        QVERIFY(l.check({60.0, 0.0, 1.41}).contains("a * f"));
+        QVERIFY(l.check({90.0, 0.0, 0.5}).contains("a = 90"));
+        QVERIFY(l.check({45.0, 20.0, 1.0}).contains("a <= 60 - |b| = 40"));
+        QVERIFY(l.check({20.0, 21.0, 1.0}).contains("|b| <= 20"));
+        QVERIFY(l.check({20.0, 0.0, 0.0}).contains("f = 0"));
+        QVERIFY(l.check({20.0, 0.0, -1.0}).contains("f = -1"));
+        QVERIFY(!l.check({NAN, 0.0, 1.0}).isEmpty());
+        QCOMPARE(l.maxAmplitude(10.0, 2.0), 42.0);
+        QCOMPARE(l.maxAmplitude(10.0, 1.0), 50.0);
+        l.speed_limit_deg_hz = 82.0;  // the paper's own figure is a setting
+        QVERIFY(!l.allows({60.0, 0.0, 1.4}));
+    }
+
+    void encodingRoundsToTheSensorCountsAndSaturates()
+    {
+        const RawWrench raw = encodeWrench({1.234, -0.005, 400.0, 0.0126, -0.0004, -40.0});
+        QCOMPARE(raw[0], std::int16_t(123));
+        QCOMPARE(raw[1], std::int16_t(-1));  // -0.5 count rounds away from zero
+        QCOMPARE(raw[2], std::int16_t(32767));
+        QCOMPARE(raw[3], std::int16_t(13));
+        QCOMPARE(raw[4], std::int16_t(0));
+        QCOMPARE(raw[5], std::int16_t(-32768));
+        const Wrench back = decodeWrench(raw);
+        QCOMPARE(back[0], 1.23);
+        QCOMPARE(back[3], 0.013);
+        QCOMPARE(back[2], 327.67);
+        // Fx = 200.00 N is 0x4E20: the value that looks like a stream header.
+        QCOMPARE(encodeWrench({200.0, 0, 0, 0, 0, 0})[0], std::int16_t(0x4E20));
+    }
+
+    void tareSubtractsTheStillTailMean()
+    {
+        TareEstimator t;
+        t.add({1.0, 2.0, -10.0, 0.1, 0.2, 0.3});
+        t.add({3.0, 2.0, -12.0, 0.3, 0.2, 0.1});
+        const TareOffsets o = t.result();
+        QVERIFY(o.valid);
+        const Wrench w = o.apply({2.0, 2.0, -11.0, 0.2, 0.2, 0.2});
+        for (double v : w)
+            QVERIFY(std::abs(v) < 1e-12);
+        QVERIFY(!TareEstimator().result().valid);
+        QCOMPARE(TareOffsets{}.apply({1, 2, 3, 4, 5, 6})[5], 6.0);  // no tare: unchanged
+    }
+
+    void torqueMappingDividesByTheBarLength()
+    {
+        // Forward 0.5 N and lateral -0.2 N at the end of a 0.15 m bar hanging below the sensor.
+        const double L = 0.15;
+        const Wrench w{0.5, -0.2, 0.0, L * -0.2, -L * 0.5, 0.0};
+        ForceMapping m;
+        m.bar_length_m = L;
+        QVERIFY(std::abs(m.forward(w) - 0.5) < 1e-12);
+        QVERIFY(std::abs(m.lateral(w) + 0.2) < 1e-12);
+        m.bar_length_m = 0.30;  // a wrong bar length halves the force: the setting matters
+        QVERIFY(std::abs(m.forward(w) - 0.25) < 1e-12);
+        m.source = ForceMapping::Source::Force;
+        const Wrench coarse{0.7, 0.1, 0, 9, 9, 9};
+        QCOMPARE(m.forward(coarse), 0.7);
+        QCOMPARE(m.lateral(coarse), 0.1);
+        ForceMapping::Source s;
+        QVERIFY(ForceMapping::parseSource("force", &s) && s == ForceMapping::Source::Force);
+        QVERIFY(!ForceMapping::parseSource("torques", &s));
+    }
+
+    void pipelineTaresMapsAndAverages()
+    {
+        TareOffsets tare;
+        tare.offset = {0, 0, 0, 0.01, -0.02, 0};
+        tare.valid = true;
+        ForceMapping m;
+        m.bar_length_m = 0.1;
+        AcquisitionPipeline p(m, tare);
+        ProcessedSample last;
+        for (int k = 0; k < 200; ++k) {
+            Sample s;
+            s.t_s = k * 0.01;
+            s.phase_cycles = 2.0 * s.t_s;  // 2 Hz
+            const double forward = 0.3 + 0.1 * std::sin(4 * M_PI * s.t_s);
+            s.wrench = {0, 0, 0, 0.01, -0.02 - 0.1 * forward, 0};
+            last = p.process(s);
+            if (k < 50)
+                QVERIFY(std::isnan(last.forward_cycle_N));
+            QVERIFY(std::abs(last.forward_N - forward) < 1e-12);
+            QVERIFY(std::abs(last.lateral_N) < 1e-12);
+        }
+        QVERIFY(std::abs(last.forward_cycle_N - 0.3) < 1e-3);
+        QVERIFY(std::abs(last.lateral_cycle_N) < 1e-12);
+    }
+
+    void rigSpecParsesSimAndHardware()
+    {
+        RigSpec s;
+        QVERIFY(RigSpec::parse("sim", &s).isEmpty() && s.simulated);
+        QVERIFY(RigSpec::parse("ft300:/dev/ttyUSB0,servo:/dev/ttyACM0,ur5:10.0.0.2:30002", &s).isEmpty());
+        QVERIFY(!s.simulated);
+        QCOMPARE(s.ft300_port, QString("/dev/ttyUSB0"));
+        QCOMPARE(s.servo_port, QString("/dev/ttyACM0"));
+        QCOMPARE(s.ur5_host, QString("10.0.0.2"));
+        QCOMPARE(s.ur5_port, quint16(30002));
+        QVERIFY(RigSpec::parse("servo:/dev/ttyACM0", &s).contains("ft300"));
+        QVERIFY(RigSpec::parse("ft300:/dev/x,laser:1", &s).contains("laser"));
+        QVERIFY(RigSpec::parse("ft300", &s).contains("DEVICE:ADDRESS"));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestRigCore)
+#include "tst_rig_core.moc"

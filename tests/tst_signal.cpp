@@ -1,0 +1,141 @@
+// Waveform, Welford statistics and the cycle averager on signals with known answers.
+#include <QtTest>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "signal/cycle_averager.h"
+#include "signal/running_stats.h"
+#include "signal/waveform.h"
+
+using namespace finlab;
+
+class TestSignal : public QObject {
+    Q_OBJECT
+private slots:
+    void waveformFollowsThePaperFormula()
+    {
+        TailOscillator osc;
+        osc.setWaveform({60.0, 10.0, 1.4});
+        QCOMPARE(osc.thetaDeg(), 10.0);
+        osc.advance(0.25 / 1.4);  // a quarter cycle: the peak
+        QVERIFY(std::abs(osc.thetaDeg() - 70.0) < 1e-12);
+        osc.advance(0.5 / 1.4);  // the trough
+        QVERIFY(std::abs(osc.thetaDeg() - (-50.0)) < 1e-12);
+        QVERIFY(std::abs(osc.phaseCycles() - 0.75) < 1e-12);
+    }
+
+    void frequencyChangeKeepsPhaseContinuous()
+    {
+        TailOscillator osc;
+        osc.setWaveform({30.0, 0.0, 1.0});
+        osc.advance(0.1);
+        const double before = osc.thetaDeg();
+        osc.setWaveform({30.0, 0.0, 2.0});
+        QCOMPARE(osc.thetaDeg(), before);  // no jump at the switch
+        osc.advance(0.1);
+        QVERIFY(std::abs(osc.phaseCycles() - 0.3) < 1e-12);  // 0.1 s at 1 Hz + 0.1 s at 2 Hz
+    }
+
+    void welfordMatchesTwoPassAndSurvivesALargeOffset()
+    {
+        std::mt19937_64 rng(7);
+        std::normal_distribution<double> n(0.0, 1.0);
+        std::vector<double> xs;
+        RunningStats s;
+        for (int i = 0; i < 10000; ++i) {
+            xs.push_back(1e9 + n(rng));  // E[x^2] - mean^2 would lose every digit here
+            s.add(xs.back());
+        }
+        double mean = 0;
+        for (double x : xs) mean += (x - 1e9);
+        mean = mean / xs.size() + 1e9;
+        double ss = 0;
+        for (double x : xs) ss += (x - mean) * (x - mean);
+        const double sd = std::sqrt(ss / (xs.size() - 1));
+        QVERIFY(std::abs(s.mean() - mean) < 1e-6);
+        QVERIFY(std::abs(s.sd() - sd) < 1e-6);
+        QVERIFY(std::abs(s.sd() - 1.0) < 0.05);
+    }
+
+    void averagerIsInvalidUntilAWholeCycle()
+    {
+        CycleAverager avg;
+        const double f = 2.0, dt = 0.01;
+        int k = 0;
+        for (; k * dt * f < 1.0 - 1e-9; ++k) {
+            avg.add(k * dt, k * dt * f, 3.0);
+            QVERIFY(!avg.valid());
+        }
+        avg.add(k * dt, k * dt * f, 3.0);
+        QVERIFY(avg.valid());
+        QCOMPARE(avg.mean(), 3.0);
+    }
+
+    void averagerIsExactOnPiecewiseLinearSignals()
+    {
+        // A ramp x = 2 t: the mean over the last cycle [t - T, t] is 2 t - T, whatever T is and
+        // wherever the samples fall (T = 1/1.4 s is not a multiple of 10 ms).
+        CycleAverager avg;
+        const double f = 1.4, dt = 0.01;
+        for (int k = 0; k < 1000; ++k) {
+            const double t = k * dt;
+            avg.add(t, f * t, 2.0 * t);
+            if (avg.valid())
+                QVERIFY2(std::abs(avg.mean() - (2.0 * t - 1.0 / f)) < 1e-9, qPrintable(QString::number(t)));
+        }
+        QVERIFY(avg.valid());
+    }
+
+    void averagerRemovesTheFlappingRippleExactlyAtAnyFrequency()
+    {
+        // Mean + ripple at f and 2f, sampled at 100 Hz: the one-cycle mean is the mean.
+        for (double f : {0.2, 1.4, 3.3, 7.7}) {
+            CycleAverager avg;
+            double worst = 0.0;
+            for (int k = 0; k < 3000; ++k) {
+                const double t = k * 0.01, ph = f * t;
+                avg.add(t, ph, 0.5 + 2.0 * std::sin(2 * std::numbers::pi * ph) + std::cos(4 * std::numbers::pi * ph));
+                if (avg.valid()) worst = std::max(worst, std::abs(avg.mean() - 0.5));
+            }
+            // Trapezoids on a sinusoid sampled n times a cycle: error ~ (pi/n)^2 of the ripple, bounded below.
+            const double n = 100.0 / f;
+            QVERIFY2(worst < 3.0 * 4.0 * std::pow(std::numbers::pi / n, 2) + 1e-12, qPrintable(QString("f=%1 worst=%2").arg(f).arg(worst)));
+        }
+    }
+
+    void averagerStaysOneCycleLongWhenFrequencyChanges()
+    {
+        // 1 Hz for 3 s, then 2 Hz: after the switch the window shrinks to the new cycle, so a
+        // ripple at the new frequency still averages out and the window holds 50 samples, not 100.
+        CycleAverager avg;
+        double phase = 0.0, t = 0.0;
+        std::size_t widest = 0;
+        for (int k = 0; k < 600; ++k) {
+            const double f = t < 3.0 ? 1.0 : 2.0;
+            avg.add(t, phase, 1.0 + std::sin(2 * std::numbers::pi * phase));
+            widest = std::max(widest, avg.windowSize());
+            if (t > 3.6) {
+                QVERIFY(std::abs(avg.mean() - 1.0) < 0.01);
+                QVERIFY(avg.windowSize() <= 52);
+            }
+            phase += f * 0.01;
+            t += 0.01;
+        }
+        QVERIFY(widest <= 102);  // constant cost: each sample enters and leaves the window once
+    }
+
+    void averagerFallsBackToATimeWindowWhenTheTailIsStill()
+    {
+        CycleAverager avg(1.0, 0.5);
+        for (int k = 0; k <= 100; ++k)
+            avg.add(k * 0.01, 0.0, k < 80 ? 0.0 : 1.0);
+        QVERIFY(avg.valid());
+        // The last 0.5 s is [0.5, 1.0]: 0 until 0.79, then a ramp to 1 at 0.80, then 1.
+        QVERIFY(std::abs(avg.mean() - (0.2 + 0.005) / 0.5) < 1e-9);
+        QVERIFY(avg.windowSize() <= 52);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestSignal)
+#include "tst_signal.moc"
