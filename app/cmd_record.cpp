@@ -155,7 +155,7 @@ int runRecord(const QStringList& args)
     const quint64 rows_wanted = static_cast<quint64>(std::llround(duration * rig->sampleRateHz()));
     bool interrupted = false;
     const bool ok = loop.runUntil(
-        [&](const ProcessedSample& s) {
+        [&](const ProcessedSample&) {
             interrupted = stopRequested().load();
             return interrupted || recorder.failed() || writer.rows() >= rows_wanted;
         },

@@ -9,8 +9,7 @@ AcquisitionPipeline::AcquisitionPipeline(ForceMapping mapping, TareOffsets tare)
 
 void AcquisitionPipeline::resetAverages()
 {
-    forward_avg_.reset();
-    lateral_avg_.reset();
+    cycle_means_.reset();
 }
 
 ProcessedSample AcquisitionPipeline::process(const Sample& s)
@@ -20,11 +19,10 @@ ProcessedSample AcquisitionPipeline::process(const Sample& s)
     const Wrench tared = tare_.apply(s.wrench);
     p.forward_N = mapping_.forward(tared);
     p.lateral_N = mapping_.lateral(tared);
-    forward_avg_.add(s.t_s, s.phase_cycles, p.forward_N);
-    lateral_avg_.add(s.t_s, s.phase_cycles, p.lateral_N);
-    if (forward_avg_.valid()) {
-        p.forward_cycle_N = forward_avg_.mean();
-        p.lateral_cycle_N = lateral_avg_.mean();
+    cycle_means_.add(s.t_s, s.phase_cycles, {p.forward_N, p.lateral_N});
+    if (cycle_means_.valid()) {
+        p.forward_cycle_N = cycle_means_.mean(0);
+        p.lateral_cycle_N = cycle_means_.mean(1);
     }
     return p;
 }

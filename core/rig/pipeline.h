@@ -20,8 +20,7 @@ public:
 private:
     ForceMapping mapping_;
     TareOffsets tare_;
-    CycleAverager forward_avg_;
-    CycleAverager lateral_avg_;
+    CycleMeans<2> cycle_means_;  // forward, lateral
 };
 
 }  // namespace finlab

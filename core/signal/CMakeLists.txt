@@ -1,1 +1,1 @@
-target_sources(finlab_core PRIVATE waveform.cpp cycle_averager.cpp)
+target_sources(finlab_core PRIVATE waveform.cpp)
