@@ -29,3 +29,5 @@ if(FINLAB_BUILD_BENCH)
   target_compile_definitions(tst_bench_smoke PRIVATE FINLAB_BENCH_BIN="$<TARGET_FILE:finlab-bench>")
   add_dependencies(tst_bench_smoke finlab-bench)
 endif()
+
+add_subdirectory(fuzz)

@@ -29,12 +29,21 @@ bool CsvTable::read(const QString& path, CsvTable* out, QString* error)
         if (error) *error = QStringLiteral("%1: cannot open: %2").arg(path, file.errorString());
         return false;
     }
+    return parse(file.readAll(), path, out, error);
+}
+
+bool CsvTable::parse(const QByteArray& bytes, const QString& path, CsvTable* out, QString* error)
+{
     CsvTable t;
     t.path = path;
     int line_no = 0;
     bool have_header = false;
-    while (!file.atEnd()) {
-        const QByteArray line = file.readLine();
+    qsizetype pos = 0;
+    while (pos < bytes.size()) {
+        qsizetype nl = bytes.indexOf('\n', pos);
+        if (nl < 0) nl = bytes.size();
+        const QByteArray line = bytes.mid(pos, nl - pos);
+        pos = nl + 1;
         ++line_no;
         QByteArray trimmed = line.trimmed();
         if (trimmed.isEmpty())
@@ -47,8 +56,14 @@ bool CsvTable::read(const QString& path, CsvTable* out, QString* error)
             continue;
         }
         if (!have_header) {
-            for (const QByteArray& name : trimmed.split(','))
-                t.columns << QString::fromUtf8(name.trimmed());
+            for (const QByteArray& name : trimmed.split(',')) {
+                const QString column = QString::fromUtf8(name.trimmed());
+                if (column.isEmpty() || t.columns.contains(column)) {
+                    if (error) *error = QStringLiteral("%1:%2: the header has an empty or repeated column name '%3'").arg(path).arg(line_no).arg(column);
+                    return false;
+                }
+                t.columns << column;
+            }
             t.data.assign(t.columns.size(), {});
             have_header = true;
             continue;

@@ -20,6 +20,8 @@ struct CsvTable {
     const std::vector<double>& values(const QString& name) const { return data.at(column(name)); }
 
     static bool read(const QString& path, CsvTable* out, QString* error);
+    // The same from bytes in memory; `name` stands for the file in messages.
+    static bool parse(const QByteArray& bytes, const QString& name, CsvTable* out, QString* error);
 };
 
 }  // namespace finlab
