@@ -6,6 +6,7 @@ const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
         {"record", "Flap the tail and record the sensor to a samples CSV.", runRecord},
+        {"probe", "Identify the hardware: FT300 firmware, serial number, year; servo firmware.", runProbe},
     };
     return table;
 }

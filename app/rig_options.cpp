@@ -1,6 +1,7 @@
 #include "rig_options.h"
 
 #include "command_line.h"
+#include "devices/hardware_rig.h"
 #include "rig/sim/fin_preset.h"
 #include "rig/sim/sim_rig.h"
 
@@ -63,8 +64,12 @@ std::unique_ptr<Rig> RigOptions::makeRig(QString* error) const
         config.sensor.bar_length_m = mapping.bar_length_m;
         return std::make_unique<SimRig>(config);
     }
-    *error = QStringLiteral("the hardware rig (%1) is not available in this build").arg(spec.toString());
-    return nullptr;
+    (void)error;
+    HardwareRigConfig config;
+    config.spec = spec;
+    config.limits = limits();
+    config.bar_length_m = mapping.bar_length_m;
+    return std::make_unique<HardwareRig>(config);
 }
 
 }  // namespace finlab::cli

@@ -23,3 +23,12 @@ finlab_add_test(tst_sim_targets)
 finlab_add_test(tst_csv)
 finlab_add_test(tst_record_cli)
 add_dependencies(tst_record_cli finlab)
+
+# Device drivers against simulated devices on pseudo-terminals (tests/support: finlab_fakes).
+add_subdirectory(support)
+finlab_add_test(tst_ft300_parser TIMEOUT 60)
+finlab_add_test(tst_ft300_driver TIMEOUT 120 LIBS finlab_fakes)
+finlab_add_test(tst_servo_link TIMEOUT 60 LIBS finlab_fakes)
+finlab_add_test(tst_ur5_tow TIMEOUT 60)
+finlab_add_test(tst_hardware_cli TIMEOUT 120 LIBS finlab_fakes)
+add_dependencies(tst_hardware_cli finlab)

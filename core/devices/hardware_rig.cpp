@@ -1,0 +1,189 @@
+#include "devices/hardware_rig.h"
+
+namespace finlab {
+
+namespace {
+HardwareRigConfig withSpec(HardwareRigConfig c)
+{
+    c.ft300.port = c.spec.ft300_port;
+    c.servo.port = c.spec.servo_port;
+    c.ur5.host = c.spec.ur5_host;
+    c.ur5.port = c.spec.ur5_port;
+    return c;
+}
+}  // namespace
+
+HardwareRig::HardwareRig(HardwareRigConfig config)
+    : config_(withSpec(std::move(config))), sensor_(config_.ft300)
+{
+    if (!config_.servo.port.isEmpty())
+        servo_ = std::make_unique<ServoLink>(config_.servo, config_.limits);
+    if (!config_.ur5.host.isEmpty())
+        tow_ = std::make_unique<Ur5Tow>(config_.ur5);
+}
+
+HardwareRig::~HardwareRig() { close(); }
+
+QString HardwareRig::description() const
+{
+    QString d = QStringLiteral("FT300 on %1").arg(config_.ft300.port);
+    if (servo_)
+        d += QStringLiteral(", servo on %1").arg(config_.servo.port);
+    if (tow_)
+        d += QStringLiteral(", UR5 at %1:%2").arg(config_.ur5.host).arg(config_.ur5.port);
+    return d;
+}
+
+QJsonObject HardwareRig::metadata() const
+{
+    const Ft300Info info = sensor_.info();
+    QJsonObject m{{"rig", "hardware"},
+                  {"rig_spec", config_.spec.toString()},
+                  {"ft300_firmware", info.firmware},
+                  {"ft300_serial", info.serial},
+                  {"ft300_year", info.production_year},
+                  {"bar_length_m", config_.bar_length_m},
+                  {"sample_rate_Hz", sampleRateHz()},
+                  {"speed_limit_deg_Hz", config_.limits.speed_limit_deg_hz}};
+    if (servo_)
+        m.insert("servo_firmware", servo_->version());
+    return m;
+}
+
+bool HardwareRig::open(QString* error)
+{
+    if (open_)
+        return true;
+    // The servo first: a tail that cannot be centred must not be flapped while we record.
+    if (servo_ && !servo_->open(error))
+        return false;
+    if (!sensor_.start(error)) {
+        if (servo_)
+            servo_->close();
+        return false;
+    }
+    if (tow_ && !tow_->connect(error)) {
+        sensor_.stop();
+        if (servo_)
+            servo_->close();
+        return false;
+    }
+    first_frame_ = true;
+    open_ = true;
+    return true;
+}
+
+void HardwareRig::close()
+{
+    if (!open_)
+        return;
+    open_ = false;
+    if (tow_)
+        tow_->close();  // stops a tow in progress
+    if (servo_)
+        servo_->close();  // centres
+    sensor_.stop();
+    std::lock_guard lock(command_mutex_);
+    pending_ = TailWaveform{};
+    has_pending_ = true;
+}
+
+bool HardwareRig::setWaveform(const TailWaveform& w, QString* error)
+{
+    const QString why = config_.limits.check(w);
+    if (!why.isEmpty()) {
+        if (error) *error = why;
+        return false;
+    }
+    if (!servo_) {
+        if (error) *error = QStringLiteral("no servo on this rig (--rig ...,servo:PORT): the tail cannot be driven");
+        return false;
+    }
+    if (!servo_->setWaveform(w, error))
+        return false;
+    std::lock_guard lock(command_mutex_);
+    pending_ = w;
+    has_pending_ = true;
+    return true;
+}
+
+void HardwareRig::centre()
+{
+    if (servo_ && servo_->alive())
+        servo_->centre(nullptr);  // on a dead link the firmware's watchdog centres the tail
+    std::lock_guard lock(command_mutex_);
+    pending_ = TailWaveform{};
+    has_pending_ = true;
+}
+
+bool HardwareRig::read(std::vector<Sample>& out, int timeout_ms, QString* error)
+{
+    if (!open_) {
+        if (error) *error = QStringLiteral("the hardware rig is not open");
+        return false;
+    }
+    if (servo_ && !servo_->alive()) {
+        if (error) *error = QStringLiteral("the servo link on %1 is dead: no answer for %2 ms")
+                               .arg(config_.servo.port).arg(config_.servo.dead_after_ms);
+        return false;
+    }
+    frames_.clear();
+    if (!sensor_.take(frames_, timeout_ms, error)) {
+        centre();  // lost sensor or silence: nothing may flap unobserved
+        return false;
+    }
+    const double period = 0.01;
+    for (const Ft300Frame& f : frames_) {
+        // The time since the last frame ran on the old command; a new one starts at this frame,
+        // as the firmware starts it when the line arrives (within one frame of the send).
+        if (!first_frame_)
+            mirror_.advance(static_cast<double>(f.slot - last_slot_) * period);
+        first_frame_ = false;
+        {
+            std::lock_guard lock(command_mutex_);
+            if (has_pending_) {
+                has_pending_ = false;
+                mirror_.setWaveform(pending_);
+            }
+        }
+        last_slot_ = f.slot;
+        Sample s;
+        s.t_s = static_cast<double>(f.slot) * period;
+        s.wrench = decodeWrench(f.raw);
+        s.waveform = mirror_.waveform();
+        s.phase_cycles = mirror_.phaseCycles();
+        s.theta_deg = mirror_.thetaDeg();
+        out.push_back(s);
+    }
+    return true;
+}
+
+StreamHealth HardwareRig::health() const
+{
+    StreamHealth h = sensor_.health();
+    if (servo_ && open_ && !servo_->alive())
+        h.warning = QStringLiteral("servo link on %1 is dead").arg(config_.servo.port);
+    else if (servo_ && servo_->watchdogTrips() > 0 && h.warning.isEmpty())
+        h.warning = QStringLiteral("the servo firmware's watchdog centred the tail %1 time(s)").arg(servo_->watchdogTrips());
+    return h;
+}
+
+bool HardwareRig::tow(const std::array<double, 3>& v, double duration_s, QString* error)
+{
+    if (!tow_) {
+        if (error) *error = QStringLiteral("no UR5 on this rig (--rig ...,ur5:HOST)");
+        return false;
+    }
+    return tow_->tow(v, duration_s, error);
+}
+
+bool HardwareRig::stopTow(QString* error)
+{
+    if (!tow_) {
+        if (error) *error = QStringLiteral("no UR5 on this rig (--rig ...,ur5:HOST)");
+        return false;
+    }
+    return tow_->stop(error);
+}
+
+}  // namespace finlab

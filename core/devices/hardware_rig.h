@@ -1,0 +1,70 @@
+#pragma once
+// The real rig: the FT300 (always), the tail servo's link (optional: sensor-only recordings)
+// and the UR5 tow (optional). It hands out the same Sample stream as SimRig: t from the
+// sensor's 10 ms frame clock (a missing slot shows as a 20 ms step), the wrench as read, and
+// the commanded theta, a, b, f and phase from a host-side mirror of the oscillator the
+// firmware runs, advanced frame by frame. The tail is centred on close, on a device error and
+// when the sensor is lost.
+#include <memory>
+#include <mutex>
+
+#include "devices/ft300_sensor.h"
+#include "devices/servo_link.h"
+#include "devices/ur5_tow.h"
+#include "rig/rig.h"
+#include "rig/rig_spec.h"
+
+namespace finlab {
+
+struct HardwareRigConfig {
+    RigSpec spec;
+    RigLimits limits;
+    double bar_length_m = 0.15;
+    Ft300Config ft300;      // port filled from spec
+    ServoLinkConfig servo;  // port filled from spec
+    Ur5TowConfig ur5;       // host/port filled from spec
+};
+
+class HardwareRig final : public Rig {
+public:
+    explicit HardwareRig(HardwareRigConfig config);
+    ~HardwareRig() override;
+
+    QString kind() const override { return QStringLiteral("hardware"); }
+    QString description() const override;
+    QJsonObject metadata() const override;
+    RigLimits limits() const override { return config_.limits; }
+    double sampleRateHz() const override { return 100.0; }
+
+    bool open(QString* error) override;
+    void close() override;
+    bool setWaveform(const TailWaveform& w, QString* error) override;
+    void centre() override;
+    bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override;
+    StreamHealth health() const override;
+
+    bool hasServo() const { return servo_ != nullptr; }
+    bool hasTow() const { return tow_ != nullptr; }
+    // UR5 tow at a constant speed for a time; refused without a configured UR5.
+    bool tow(const std::array<double, 3>& velocity_m_s, double duration_s, QString* error);
+    bool stopTow(QString* error);
+    Ft300Info sensorInfo() const { return sensor_.info(); }
+
+private:
+    HardwareRigConfig config_;
+    Ft300Sensor sensor_;
+    std::unique_ptr<ServoLink> servo_;
+    std::unique_ptr<Ur5Tow> tow_;
+    bool open_ = false;
+
+    std::mutex command_mutex_;
+    TailWaveform pending_;  // sent to the firmware; the mirror takes it at the next frame
+    bool has_pending_ = false;
+
+    TailOscillator mirror_;  // acquisition thread only
+    bool first_frame_ = true;
+    std::uint64_t last_slot_ = 0;
+    std::vector<Ft300Frame> frames_;
+};
+
+}  // namespace finlab

@@ -1,0 +1,46 @@
+#pragma once
+// Slot timing of a 100 Hz sensor stream from frame arrival times: the 10 ms slot each frame
+// belongs to, the slots that stayed empty (gaps) and the frame rate over the last second.
+//
+// The schedule is anchored on the earliest arrivals seen (a frame can be delayed by the USB
+// adapter's buffering, never sent early) and relaxes slowly towards late ones, so the sensor's
+// clock drift does not pile up as gaps. A frame later than `tolerance` past its slot means
+// the slots in between were lost. The tolerance must cover the adapter's buffering jitter.
+#include <cstdint>
+
+namespace finlab {
+
+class StreamClock {
+public:
+    explicit StreamClock(double period_s = 0.01, double tolerance_s = 0.007)
+        : period_(period_s), tolerance_(tolerance_s) {}
+
+    void setTolerance(double tolerance_s) { tolerance_ = tolerance_s; }
+    // Returns the slot of a frame that arrived at `arrival_s` (monotonic seconds).
+    std::uint64_t onFrame(double arrival_s);
+    // Forget the schedule (after a reconnect); the next frame continues at the next slot,
+    // without counting the outage as gaps. Counters stay.
+    void restart() { anchored_ = false; }
+
+    std::uint64_t gaps() const { return gaps_; }
+    std::uint64_t frames() const { return frames_; }
+    double period() const { return period_; }
+    // Frames per second over the last completed window of about one second; 0 before.
+    double framesPerSecond() const { return rate_; }
+
+private:
+    double period_;
+    double tolerance_;
+    bool anchored_ = false;
+    bool started_ = false;
+    double anchor_s_ = 0.0;      // time of slot `anchor_slot_` on the schedule
+    std::uint64_t anchor_slot_ = 0;
+    std::uint64_t slot_ = 0;     // slot of the last frame
+    std::uint64_t gaps_ = 0;
+    std::uint64_t frames_ = 0;
+    double window_start_s_ = 0.0;
+    std::uint64_t window_frames_ = 0;
+    double rate_ = 0.0;
+};
+
+}  // namespace finlab

@@ -1,0 +1,179 @@
+// The FT300 driver against a simulated sensor on a pseudo-terminal, byte for byte: what the
+// driver hands out must be exactly the good frames the sensor sent, in order, and its counters
+// must be what the bytes on the wire imply.
+#include <QtTest>
+#include <chrono>
+#include <thread>
+
+#include "devices/ft300_sensor.h"
+#include "fake_ft300.h"
+
+using namespace finlab;
+using namespace finlab::testing;
+
+namespace {
+Ft300Config configFor(const FakeFt300& fake)
+{
+    Ft300Config c;
+    c.port = fake.portPath();
+    c.retry_every_ms = 200;
+    return c;
+}
+
+// Takes frames until `count` arrived (or the stream stops for 5 s).
+std::vector<Ft300Frame> takeFrames(Ft300Sensor& s, std::size_t count, QString* error)
+{
+    std::vector<Ft300Frame> got;
+    while (got.size() < count && s.take(got, 5000, error)) {
+    }
+    return got;
+}
+
+bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
+{
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (!condition()) {
+        if (std::chrono::steady_clock::now() > end)
+            return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+}
+}  // namespace
+
+class TestFt300Driver : public QObject {
+    Q_OBJECT
+private slots:
+    void probeReadsTheIdentity()
+    {
+        FakeFt300 fake;
+        QString e;
+        QVERIFY2(fake.open(&e), qPrintable(e));
+        Ft300Sensor sensor(configFor(fake));
+        Ft300Info info;
+        QVERIFY2(sensor.probe(&info, &e), qPrintable(e));
+        QCOMPARE(info.firmware, QStringLiteral("FTS-3.0.2"));
+        QCOMPARE(info.serial, QStringLiteral("FTS-1234"));
+        QCOMPARE(info.production_year, 2019);
+        QCOMPARE(fake.streamStarts(), 0);
+        QCOMPARE(fake.jams(), 0);
+    }
+
+    void nothingAnsweringIsAClearError()
+    {
+        FakeFt300 fake;
+        QString e;
+        QVERIFY(fake.open(&e));
+        fake.vanish();
+        Ft300Sensor sensor(configFor(fake));
+        Ft300Info info;
+        QVERIFY(!sensor.probe(&info, &e));
+        QVERIFY2(e.contains("no FT300 answers on " + fake.portPath()), qPrintable(e));
+        Ft300Config missing;
+        missing.port = "/dev/finlab-no-such-port";
+        Ft300Sensor none(missing);
+        QVERIFY(!none.probe(&info, &e));
+        QVERIFY2(e.contains("cannot open /dev/finlab-no-such-port"), qPrintable(e));
+    }
+
+    void faultyStreamYieldsExactlyTheGoodFrames()
+    {
+        FakeFt300Options o;
+        o.fault_every = 5;  // corrupted CRC, garbage, split frame, 20 4E in payload, in turn
+        o.frame_limit = 120;
+        FakeFt300 fake(o);
+        QString e;
+        QVERIFY2(fake.open(&e), qPrintable(e));
+        Ft300Sensor sensor(configFor(fake));
+        QVERIFY2(sensor.start(&e), qPrintable(e));
+        const std::vector<Ft300Frame> got = takeFrames(sensor, 120, &e);
+        const StreamHealth h = sensor.health();  // every byte sent so far has been parsed
+        sensor.stop();
+
+        const std::vector<RawWrench> sent = fake.goodFrames();
+        QCOMPARE(sent.size(), std::size_t(120));
+        QCOMPARE(got.size(), sent.size());
+        for (std::size_t i = 0; i < sent.size(); ++i)
+            QVERIFY2(got[i].raw == sent[i], qPrintable(QString("frame %1 differs").arg(i)));
+        QCOMPARE(fake.faultsSent(), quint64(23));
+        int with_header_in_payload = 0;
+        for (const Ft300Frame& f : got)
+            with_header_in_payload += f.raw[0] == 0x4E20;
+        QCOMPARE(with_header_in_payload, 5);  // faults 4, 8, ..., 20 of 23 (every fourth)
+
+        // The driver's counters are those of the bytes on the wire, parsed in one piece.
+        Ft300FrameParser reference;
+        std::vector<RawWrench> frames;
+        const QByteArray wire = fake.streamBytes();
+        reference.feed(reinterpret_cast<const std::uint8_t*>(wire.constData()), wire.size(), frames);
+        QVERIFY(frames == sent);
+        QCOMPARE(h.frames, reference.counters().frames);
+        QCOMPARE(h.crc_errors, reference.counters().crc_errors);
+        QCOMPARE(h.resyncs, reference.counters().resyncs);
+        QVERIFY(h.crc_errors >= 6 + 12);  // 6 corrupted frames, 6 garbage runs with 2 false headers each
+        QVERIFY(h.connected);
+        QVERIFY(h.warning.isEmpty());  // a pty has no latency timer
+        // Slots increase with the frames; t = slot * 10 ms.
+        for (std::size_t i = 1; i < got.size(); ++i)
+            QVERIFY(got[i].slot > got[i - 1].slot);
+        QCOMPARE(fake.jams(), 1);  // stop() ended the stream with the 0xFF jam
+        QVERIFY(!fake.streaming());
+    }
+
+    void sensorLeftStreamingIsStoppedFirst()
+    {
+        FakeFt300Options o;
+        o.start_streaming = true;
+        FakeFt300 fake(o);
+        QString e;
+        QVERIFY2(fake.open(&e), qPrintable(e));
+        QVERIFY(eventually([&] { return fake.goodFrameCount() > 3; }));
+        Ft300Sensor sensor(configFor(fake));
+        QVERIFY2(sensor.start(&e), qPrintable(e));
+        QCOMPARE(fake.jams(), 1);          // stopped before anything else
+        QCOMPARE(fake.streamStarts(), 1);  // then identified and started again
+        QCOMPARE(sensor.info().firmware, QStringLiteral("FTS-3.0.2"));
+        const std::uint64_t first_after_start = fake.goodFrameCount();
+        (void)first_after_start;
+        const std::vector<Ft300Frame> got = takeFrames(sensor, 30, &e);
+        QCOMPARE(got.size(), std::size_t(30));
+        // What arrives is a contiguous run of the sensor's frames (none from the old stream).
+        const std::vector<RawWrench> sent = fake.goodFrames();
+        auto it = std::find(sent.begin(), sent.end(), got[0].raw);
+        QVERIFY(it != sent.end());
+        const std::size_t k0 = static_cast<std::size_t>(it - sent.begin());
+        for (std::size_t i = 0; i < got.size(); ++i)
+            QVERIFY(got[i].raw == sent[k0 + i]);
+        sensor.stop();
+    }
+
+    void vanishingSensorIsReportedAndReconnects()
+    {
+        FakeFt300 fake;
+        QString e;
+        QVERIFY2(fake.open(&e), qPrintable(e));
+        Ft300Sensor sensor(configFor(fake));
+        QVERIFY2(sensor.start(&e), qPrintable(e));
+        QCOMPARE(takeFrames(sensor, 10, &e).size(), std::size_t(10));
+        fake.vanish();
+        std::vector<Ft300Frame> rest;
+        while (sensor.take(rest, 5000, &e)) {
+        }
+        QVERIFY2(e.contains("lost") && e.contains("no frame for 200 ms"), qPrintable(e));
+        QVERIFY(!sensor.health().connected);
+        QVERIFY(!sensor.health().warning.isEmpty());
+        // Re-plugged: the driver finds it again without a restart and the stream resumes.
+        fake.reappear();
+        const std::vector<Ft300Frame> after = takeFrames(sensor, 10, &e);
+        QVERIFY2(after.size() == 10, qPrintable(e));
+        QVERIFY(sensor.health().connected);
+        QCOMPARE(sensor.reconnects(), quint64(1));
+        QCOMPARE(fake.streamStarts(), 2);
+        const std::vector<RawWrench> sent = fake.goodFrames();
+        QVERIFY(std::find(sent.begin(), sent.end(), after.back().raw) != sent.end());
+        sensor.stop();
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFt300Driver)
+#include "tst_ft300_driver.moc"

@@ -1,0 +1,186 @@
+// The FT300 stream parser, the stream clock and the small protocol helpers, without any I/O.
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "devices/crc16_modbus.h"
+#include "devices/ft300_frame_parser.h"
+#include "devices/ft300_sensor.h"
+#include "devices/serial_port.h"
+#include "devices/stream_clock.h"
+
+using namespace finlab;
+
+namespace {
+std::vector<std::uint8_t> bytes(const char* hex)
+{
+    const QByteArray b = QByteArray::fromHex(hex);
+    return {b.begin(), b.end()};
+}
+void append(std::vector<std::uint8_t>& to, const std::vector<std::uint8_t>& what) { to.insert(to.end(), what.begin(), what.end()); }
+}  // namespace
+
+class TestFt300Parser : public QObject {
+    Q_OBJECT
+private slots:
+    void crcMatchesTheManualsExample()
+    {
+        // RIG.md: reading Fx is `09 03 00 B4 00 01 C5 64`; the start request ends in CD CA.
+        auto read = bytes("090300B40001");
+        QCOMPARE(crc16Modbus(read.data(), read.size()), std::uint16_t(0x64C5));
+        auto start = bytes("0910019A0001020200");
+        QCOMPARE(crc16Modbus(start.data(), start.size()), std::uint16_t(0xCACD));
+    }
+
+    void encodesHeaderLittleEndianAndCrc()
+    {
+        const auto f = encodeFt300Frame({20000, -1, 0, 1, 2, 3});
+        QCOMPARE(f.size(), std::size_t(16));
+        QCOMPARE(f[0], std::uint8_t(0x20));
+        QCOMPARE(f[1], std::uint8_t(0x4E));
+        QCOMPARE(f[2], std::uint8_t(0x20));  // 20000 = 0x4E20, low byte first
+        QCOMPARE(f[3], std::uint8_t(0x4E));
+        QCOMPARE(f[4], std::uint8_t(0xFF));
+        QCOMPARE(f[5], std::uint8_t(0xFF));
+        const std::uint16_t crc = crc16Modbus(f.data(), 14);
+        QCOMPARE(f[14], std::uint8_t(crc & 0xFF));
+        QCOMPARE(f[15], std::uint8_t(crc >> 8));
+    }
+
+    void decodesWithTheRegisterScaling()
+    {
+        Ft300FrameParser p;
+        std::vector<RawWrench> out;
+        const auto f = encodeFt300Frame({12345, -200, 5, -30000, 1, 29999});
+        p.feed(f.data(), f.size(), out);
+        QCOMPARE(out.size(), std::size_t(1));
+        const Wrench w = decodeWrench(out[0]);
+        QCOMPARE(w[Fx], 123.45);
+        QCOMPARE(w[Fy], -2.0);
+        QCOMPARE(w[Mx], -30.0);
+        QCOMPARE(w[Mz], 29.999);
+    }
+
+    void byteByByteEqualsOneChunk()
+    {
+        std::vector<std::uint8_t> stream;
+        for (int k = 0; k < 20; ++k)
+            append(stream, encodeFt300Frame({std::int16_t(k), std::int16_t(-k), 0, 0, 0, std::int16_t(k * 3)}));
+        Ft300FrameParser whole, split;
+        std::vector<RawWrench> a, b;
+        whole.feed(stream.data(), stream.size(), a);
+        for (std::uint8_t byte : stream)
+            split.feed(&byte, 1, b);
+        QCOMPARE(a.size(), std::size_t(20));
+        QVERIFY(a == b);
+        QCOMPARE(split.counters().frames, quint64(20));
+        QCOMPARE(split.counters().resyncs, quint64(0));
+        QCOMPARE(split.buffered(), std::size_t(0));
+    }
+
+    void corruptedCrcIsRejectedAndTheNextFrameFound()
+    {
+        auto bad = encodeFt300Frame({1, 2, 3, 4, 5, 6});
+        bad[15] ^= 0x01;
+        std::vector<std::uint8_t> stream = bad;
+        append(stream, encodeFt300Frame({7, 8, 9, 10, 11, 12}));
+        Ft300FrameParser p;
+        std::vector<RawWrench> out;
+        p.feed(stream.data(), stream.size(), out);
+        QCOMPARE(out.size(), std::size_t(1));
+        QCOMPARE(out[0], (RawWrench{7, 8, 9, 10, 11, 12}));
+        QCOMPARE(p.counters().crc_errors, quint64(1));
+        QCOMPARE(p.counters().resyncs, quint64(16));  // the whole bad frame skipped byte by byte
+    }
+
+    void headerInsidePayloadDoesNotMisalign()
+    {
+        // Fx = 200.00 N puts 20 4E at bytes 2..3; Mx = 20.000 N*m at 8..9. Starting the parse one
+        // byte into a frame must resync onto the real frames, never accept a shifted one.
+        std::vector<std::uint8_t> stream;
+        for (int k = 0; k < 5; ++k)
+            append(stream, encodeFt300Frame({0x4E20, std::int16_t(k), 0, 0x4E20, 0, 0}));
+        Ft300FrameParser p;
+        std::vector<RawWrench> out;
+        p.feed(stream.data() + 2, stream.size() - 2, out);  // starts at the payload's 20 4E
+        QCOMPARE(out.size(), std::size_t(4));
+        for (int k = 0; k < 4; ++k)
+            QCOMPARE(out[k], (RawWrench{0x4E20, std::int16_t(k + 1), 0, 0x4E20, 0, 0}));
+        QVERIFY(p.counters().crc_errors >= 1);
+        QCOMPARE(p.counters().resyncs, quint64(14));
+    }
+
+    void garbageBetweenFramesIsSkipped()
+    {
+        std::vector<std::uint8_t> stream = encodeFt300Frame({1, 1, 1, 1, 1, 1});
+        append(stream, bytes("0013204E07204E2099"));
+        append(stream, encodeFt300Frame({2, 2, 2, 2, 2, 2}));
+        append(stream, bytes("20"));  // a lone header byte at the end waits for more
+        Ft300FrameParser p;
+        std::vector<RawWrench> out;
+        p.feed(stream.data(), stream.size(), out);
+        QCOMPARE(out.size(), std::size_t(2));
+        QCOMPARE(out[1], (RawWrench{2, 2, 2, 2, 2, 2}));
+        QCOMPARE(p.counters().resyncs, quint64(9));
+        QCOMPARE(p.counters().crc_errors, quint64(2));  // the two false headers in the garbage
+        QCOMPARE(p.buffered(), std::size_t(1));
+    }
+
+    void streamClockCountsMissingSlots()
+    {
+        StreamClock c(0.01, 0.007);
+        double t = 100.0;
+        for (int k = 0; k < 10; ++k)
+            QCOMPARE(c.onFrame(t + k * 0.01 + (k % 2) * 0.003), quint64(k));  // 3 ms jitter: no gap
+        QCOMPARE(c.gaps(), quint64(0));
+        QCOMPARE(c.onFrame(t + 12 * 0.01), quint64(12));  // slots 10 and 11 missing
+        QCOMPARE(c.gaps(), quint64(2));
+        QCOMPARE(c.onFrame(t + 13 * 0.01), quint64(13));
+        // Bursts (frames held back by the adapter, then delivered together) are not gaps when the
+        // tolerance covers the adapter's latency.
+        StreamClock burst(0.01, 0.021);
+        for (int k = 0; k < 200; ++k)
+            burst.onFrame(t + (k / 2 * 2 + 1) * 0.01 + 0.001);
+        QCOMPARE(burst.gaps(), quint64(0));
+        QVERIFY(std::abs(burst.framesPerSecond() - 100.0) < 2.0);
+        // After a restart the outage is not counted; slots keep increasing.
+        c.restart();
+        QCOMPARE(c.onFrame(t + 50.0), quint64(14));
+        QCOMPARE(c.gaps(), quint64(2));
+    }
+
+    void identityStrings()
+    {
+        const std::uint16_t fw[3] = {('F' << 8) | 'T', ('S' << 8) | 3, (0 << 8) | 2};
+        QCOMPARE(ft300FirmwareString(fw), QStringLiteral("FTS-3.0.2"));
+        const std::uint16_t serial[4] = {('F' << 8) | 'T', ('S' << 8), 42, 0};
+        QCOMPARE(ft300SerialString(serial), QStringLiteral("FTS-0042"));
+        const std::uint16_t big[4] = {('A' << 8) | 'B', ('C' << 8), 0x0001, 0x0002};
+        QCOMPARE(ft300SerialString(big), QStringLiteral("ABC-131073"));
+        const std::uint16_t none[4] = {('F' << 8) | 'T', ('S' << 8), 0, 0};
+        QVERIFY(ft300SerialString(none).isEmpty());
+    }
+
+    void latencyTimerWarning()
+    {
+        QTemporaryDir sys;
+        QDir(sys.path()).mkpath("ttyUSB3");
+        QFile f(sys.filePath("ttyUSB3/latency_timer"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("16\n");
+        f.close();
+        int ms = 0;
+        const QString w = usbLatencyWarning("/dev/ttyUSB3", &ms, sys.path());
+        QCOMPARE(ms, 16);
+        QVERIFY2(w.contains("16 ms") && w.contains("62 frames/s") && w.contains("ttyUSB3"), qPrintable(w));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("1\n");
+        f.close();
+        QVERIFY(usbLatencyWarning("/dev/ttyUSB3", &ms, sys.path()).isEmpty());
+        QCOMPARE(ms, 1);
+        QVERIFY(usbLatencyWarning("/dev/pts/3", &ms, sys.path()).isEmpty());
+        QCOMPARE(ms, -1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFt300Parser)
+#include "tst_ft300_parser.moc"

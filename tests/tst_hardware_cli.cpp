@@ -1,0 +1,178 @@
+// `finlab record` and `finlab probe` on the hardware rig, end to end: the real binary talks to a
+// simulated FT300 (and servo firmware) running on pseudo-terminals in this test process.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <numbers>
+
+#include "fake_ft300.h"
+#include "fake_servo_firmware.h"
+#include "io/csv_table.h"
+
+using namespace finlab;
+using namespace finlab::testing;
+
+namespace {
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run runFinlab(const QStringList& args)
+{
+    QProcess p;
+    p.start(FINLAB_BIN, args);
+    if (!p.waitForFinished(60000))
+        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+quint64 printed(const QString& out, const char* what)
+{
+    const auto m = QRegularExpression(QString("([0-9]+) %1").arg(what)).match(out);
+    return m.hasMatch() ? m.captured(1).toULongLong() : ~0ull;
+}
+
+const char* const kWrenchColumns[6] = {"fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm"};
+}  // namespace
+
+class TestHardwareCli : public QObject {
+    Q_OBJECT
+private slots:
+    void recordRowsAreTheGoodFramesSent()
+    {
+        FakeFt300Options o;
+        o.fault_every = 7;  // corrupted CRCs, garbage, split frames, 20 4E in payloads
+        FakeFt300 fake(o);
+        QString e;
+        QVERIFY2(fake.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("x.csv");
+        const Run r = runFinlab({"record", "--rig", "ft300:" + fake.portPath(), "--duration", "2", "--tare", "0", "--out", csv});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains("recorded 200 samples"), qPrintable(r.out));
+
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(200));
+        const std::vector<RawWrench> sent = fake.goodFrames();
+        QVERIFY(sent.size() >= 200);
+        for (int c = 0; c < 6; ++c) {
+            const auto& col = t.values(kWrenchColumns[c]);
+            for (std::size_t i = 0; i < 200; ++i) {
+                const long raw = std::lround(col[i] * channelScale(c));
+                if (raw != sent[i][c])
+                    QFAIL(qPrintable(QString("row %1 %2: %3 in the CSV, %4 sent").arg(i).arg(kWrenchColumns[c]).arg(raw).arg(sent[i][c])));
+            }
+        }
+        // Time runs on the 10 ms frame clock.
+        QCOMPARE(t.values("t_s")[0], 0.0);
+        QVERIFY(t.values("t_s")[199] >= 1.99 - 1e-9);
+        QCOMPARE(t.meta.value("rig").contains("hardware"), true);
+        QVERIFY(t.meta.value("rig").contains("FTS-3.0.2"));
+
+        // The health line counts what the parser threw away; the faults up to frame 200 were sent.
+        QVERIFY(fake.faultsSent() >= 28);
+        QVERIFY2(printed(r.out, "frames,") >= 200, qPrintable(r.out));
+        QVERIFY2(printed(r.out, "CRC errors") >= 14, qPrintable(r.out));  // >= 7 corrupted + 7 garbage runs
+        QVERIFY2(printed(r.out, "resyncs") >= 7 * 16, qPrintable(r.out));
+        QCOMPARE(fake.jams(), 1);  // the stream was stopped on the way out
+    }
+
+    void recordDrivesTheTailWithAServo()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("servo.csv");
+        const Run r = runFinlab({"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "30",
+                                 "--b", "5", "--f", "1", "--duration", "1", "--tare", "0.5", "--out", csv});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        const QStringList commands = fw.received().filter(QRegularExpression("^[^?]"));
+        QCOMPARE(commands, (QStringList{"V", "T 1000", "S", "S", "W 30 5 1", "S"}));  // centred for the tare and at the end
+        QCOMPARE(fw.a(), 0.0);
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(100));
+        QCOMPARE(t.values("a_deg").back(), 30.0);
+        QCOMPARE(t.values("b_deg").back(), 5.0);
+        // theta is the host's mirror of the firmware's oscillator: b + a sin(2 pi f t) from the
+        // first frame after the command (rows read during the tare may still show it centred).
+        const auto& time = t.values("t_s");
+        const auto& theta = t.values("theta_deg");
+        const auto& a = t.values("a_deg");
+        std::size_t first = 0;
+        while (first < t.rows() && a[first] != 30.0) {
+            QCOMPARE(theta[first], 0.0);
+            ++first;
+        }
+        QVERIFY(first < 5);
+        for (std::size_t i = first; i < t.rows(); i += 7) {
+            const double expected = 5.0 + 30.0 * std::sin(2 * std::numbers::pi * (time[i] - time[first]));
+            QVERIFY2(std::abs(theta[i] - expected) < 1e-6, qPrintable(QString("row %1: %2 vs %3").arg(i).arg(theta[i]).arg(expected)));
+        }
+    }
+
+    void recordFailsWhenNothingAnswers()
+    {
+        FakeFt300 fake;
+        QString e;
+        QVERIFY(fake.open(&e));
+        fake.vanish();
+        QTemporaryDir dir;
+        const Run r = runFinlab({"record", "--rig", "ft300:" + fake.portPath(), "--duration", "1", "--out", dir.filePath("x.csv")});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("no FT300 answers on " + fake.portPath()), qPrintable(r.err));
+        QCOMPARE(r.err.trimmed().count('\n'), 0);
+    }
+
+    void probePrintsTheIdentity()
+    {
+        FakeFt300 fake;
+        QString e;
+        QVERIFY(fake.open(&e));
+        const Run r = runFinlab({"probe", "--rig", "ft300:" + fake.portPath()});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("firmware: FTS-3.0.2"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("serial number: FTS-1234"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("production year: 2019"), qPrintable(r.out));
+        QCOMPARE(fake.streamStarts(), 0);  // probing does not stream
+    }
+
+    void probeOfAStreamingSensorStopsItFirst()
+    {
+        FakeFt300Options o;
+        o.start_streaming = true;
+        FakeFt300 fake(o);
+        QString e;
+        QVERIFY(fake.open(&e));
+        const Run r = runFinlab({"probe", "--rig", "ft300:" + fake.portPath()});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("firmware: FTS-3.0.2"));
+        QCOMPARE(fake.jams(), 1);
+    }
+
+    void probeOfNothingExitsOne()
+    {
+        FakeFt300 fake;
+        QString e;
+        QVERIFY(fake.open(&e));
+        fake.vanish();
+        Run r = runFinlab({"probe", "--rig", "ft300:" + fake.portPath()});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.startsWith("finlab probe: no FT300 answers on " + fake.portPath()), qPrintable(r.err));
+        QCOMPARE(r.err.trimmed().count('\n'), 0);
+        r = runFinlab({"probe", "--rig", "ft300:/dev/finlab-no-such-port"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("cannot open /dev/finlab-no-such-port"), qPrintable(r.err));
+        r = runFinlab({"probe"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--rig"), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHardwareCli)
+#include "tst_hardware_cli.moc"

@@ -1,0 +1,128 @@
+// The UR5 tow client against a loopback server that records the URScript it receives and
+// streams state bytes back, as the controller's port 30002 does.
+#include <QTcpServer>
+#include <QTcpSocket>
+#include <QtTest>
+#include <atomic>
+#include <future>
+#include <mutex>
+#include <thread>
+
+#include "devices/ur5_tow.h"
+
+using namespace finlab;
+
+namespace {
+// Runs a QTcpServer in its own thread with blocking calls; records everything received.
+class RecordingServer {
+public:
+    RecordingServer()
+    {
+        std::promise<quint16> port;
+        auto got = port.get_future();
+        thread_ = std::thread([this, &port] {
+            QTcpServer server;
+            server.listen(QHostAddress::LocalHost, 0);
+            port.set_value(server.serverPort());
+            if (!server.waitForNewConnection(5000))
+                return;
+            QTcpSocket* s = server.nextPendingConnection();
+            const QByteArray state(1220, '\x10');  // a state packet's worth of bytes
+            while (!quit_ && s->state() == QAbstractSocket::ConnectedState) {
+                s->write(state);
+                s->waitForBytesWritten(100);
+                if (s->waitForReadyRead(20)) {
+                    std::lock_guard lock(mutex_);
+                    received_ += s->readAll();
+                }
+            }
+            std::lock_guard lock(mutex_);
+            received_ += s->readAll();
+            closed_ = true;
+        });
+        port_ = got.get();
+    }
+    ~RecordingServer()
+    {
+        quit_ = true;
+        thread_.join();
+    }
+    quint16 port() const { return port_; }
+    QByteArray received() const { std::lock_guard lock(mutex_); return received_; }
+    bool closed() const { std::lock_guard lock(mutex_); return closed_; }
+
+private:
+    std::thread thread_;
+    std::atomic<bool> quit_{false};
+    quint16 port_ = 0;
+    mutable std::mutex mutex_;
+    QByteArray received_;
+    bool closed_ = false;
+};
+
+bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!condition()) {
+        if (t.elapsed() > timeout_ms)
+            return false;
+        QThread::msleep(5);
+    }
+    return true;
+}
+}  // namespace
+
+class TestUr5Tow : public QObject {
+    Q_OBJECT
+private slots:
+    void programsAreUrScript()
+    {
+        QCOMPARE(Ur5Tow::towProgram({0.05, 0, -0.01}, 0.5, 10),
+                 QStringLiteral("def finlab_tow():\n  speedl([0.050000,0.000000,-0.010000,0,0,0], 0.500000, 10.000000)\n"
+                                "  stopl(0.500000)\nend\n"));
+        QCOMPARE(Ur5Tow::stopProgram(0.5), QStringLiteral("def finlab_stop():\n  stopl(0.500000)\nend\n"));
+    }
+
+    void towsAndStopsOverTheSocket()
+    {
+        RecordingServer server;
+        Ur5TowConfig c;
+        c.host = "127.0.0.1";
+        c.port = server.port();
+        Ur5Tow ur5(c);
+        QString e;
+        QVERIFY2(ur5.connect(&e), qPrintable(e));
+        QVERIFY2(ur5.tow({0.1, 0, 0}, 5, &e), qPrintable(e));
+        const QString tow = Ur5Tow::towProgram({0.1, 0, 0}, 0.5, 5);
+        QVERIFY(eventually([&] { return server.received() == tow.toUtf8(); }));
+        QVERIFY(eventually([&] { return ur5.bytesDiscarded() >= 1220; }));  // state read and dropped
+        QVERIFY(!ur5.tow({0.3, 0, 0}, 5, &e));  // above 0.25 m/s
+        QVERIFY2(e.contains("0.3 m/s") && e.contains("refused"), qPrintable(e));
+        QVERIFY(!ur5.tow({0.1, 0, 0}, 0, &e));
+        QVERIFY2(e.contains("duration"), qPrintable(e));
+        ur5.close();  // a tow was running: the stop program goes out first
+        QVERIFY(eventually([&] { return server.closed(); }));
+        QCOMPARE(server.received(), (tow + Ur5Tow::stopProgram(0.5)).toUtf8());
+    }
+
+    void unreachableControllerIsAClearError()
+    {
+        QTcpServer probe;
+        probe.listen(QHostAddress::LocalHost, 0);
+        const quint16 port = probe.serverPort();
+        probe.close();  // nothing listens there now
+        Ur5TowConfig c;
+        c.host = "127.0.0.1";
+        c.port = port;
+        Ur5Tow ur5(c);
+        QString e;
+        QVERIFY(!ur5.connect(&e));
+        QVERIFY2(e.contains(QString("127.0.0.1:%1").arg(port)), qPrintable(e));
+        QVERIFY(!ur5.tow({0.1, 0, 0}, 1, &e));
+        QVERIFY2(e.contains("not connected"), qPrintable(e));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestUr5Tow)
+#include "tst_ur5_tow.moc"
