@@ -179,6 +179,8 @@ int runRecord(const QStringList& args)
     const StreamHealth h = rig->health();
     out() << "stream: " << h.frames << " frames, " << h.crc_errors << " CRC errors, " << h.resyncs << " resyncs, "
           << h.gaps << " gaps" << Qt::endl;
+    if (!h.warning.isEmpty())
+        err() << "finlab record: warning: " << h.warning << Qt::endl;
     if (interrupted) {
         err() << "finlab record: interrupted; the samples so far are in " << p.value("out") << Qt::endl;
         return kRuntimeFailure;
