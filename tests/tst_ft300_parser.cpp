@@ -142,6 +142,16 @@ private slots:
             burst.onFrame(t + (k / 2 * 2 + 1) * 0.01 + 0.001);
         QCOMPARE(burst.gaps(), quint64(0));
         QVERIFY(std::abs(burst.framesPerSecond() - 100.0) < 2.0);
+        // A reader held up for 100 ms reads ten frames at once: not a gap. A chunk short of the
+        // frames its arrival time implies is.
+        StreamClock held(0.01, 0.007);
+        QCOMPARE(held.onFrames(t, 1), quint64(0));
+        QCOMPARE(held.onFrames(t + 0.01, 1), quint64(1));
+        QCOMPARE(held.onFrames(t + 0.11, 10), quint64(2));
+        QCOMPARE(held.gaps(), quint64(0));
+        QCOMPARE(held.onFrames(t + 0.12, 1), quint64(12));
+        QCOMPARE(held.onFrames(t + 0.22, 7), quint64(16));  // 3 of 10 missing
+        QCOMPARE(held.gaps(), quint64(3));
         // After a restart the outage is not counted; slots keep increasing.
         c.restart();
         QCOMPARE(c.onFrame(t + 50.0), quint64(14));

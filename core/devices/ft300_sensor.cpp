@@ -298,8 +298,9 @@ void Ft300Sensor::readerLoop()
                 frames.clear();
                 parser_.feed(buf.data(), static_cast<std::size_t>(n), frames);
                 std::lock_guard lock(mutex_);
+                std::uint64_t slot = clock_.onFrames(arrival, frames.size());
                 for (const RawWrench& raw : frames)
-                    queue_.push_back({raw, arrival, clock_.onFrame(arrival)});
+                    queue_.push_back({raw, arrival, slot++});
                 counters_ = parser_.counters();
                 gaps_ = clock_.gaps();
                 rate_ = clock_.framesPerSecond();

@@ -2,10 +2,13 @@
 // Slot timing of a 100 Hz sensor stream from frame arrival times: the 10 ms slot each frame
 // belongs to, the slots that stayed empty (gaps) and the frame rate over the last second.
 //
-// The schedule is anchored on the earliest arrivals seen (a frame can be delayed by the USB
-// adapter's buffering, never sent early) and relaxes slowly towards late ones, so the sensor's
-// clock drift does not pile up as gaps. A frame later than `tolerance` past its slot means
-// the slots in between were lost. The tolerance must cover the adapter's buffering jitter.
+// Frames come in chunks (one read of the port). The chunk's last frame is the freshest, so it
+// alone is held against the schedule: a reader that was held up for 100 ms gets ten frames at
+// once and no gap. The schedule is anchored on the earliest arrivals seen (a frame can be
+// delayed by the USB adapter's buffering, never sent early) and relaxes slowly towards late
+// ones, so the sensor's clock drift does not pile up as gaps. A last frame later than
+// `tolerance` past its slot means slots were lost before the chunk. The tolerance must cover
+// the adapter's buffering jitter.
 #include <cstdint>
 
 namespace finlab {
@@ -16,8 +19,10 @@ public:
         : period_(period_s), tolerance_(tolerance_s) {}
 
     void setTolerance(double tolerance_s) { tolerance_ = tolerance_s; }
-    // Returns the slot of a frame that arrived at `arrival_s` (monotonic seconds).
-    std::uint64_t onFrame(double arrival_s);
+    // `count` frames read together at `arrival_s` (monotonic seconds): returns the slot of the
+    // first; the others follow it slot by slot.
+    std::uint64_t onFrames(double arrival_s, std::uint64_t count);
+    std::uint64_t onFrame(double arrival_s) { return onFrames(arrival_s, 1); }
     // Forget the schedule (after a reconnect); the next frame continues at the next slot,
     // without counting the outage as gaps. Counters stay.
     void restart() { anchored_ = false; }
