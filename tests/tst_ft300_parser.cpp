@@ -132,9 +132,16 @@ private slots:
         for (int k = 0; k < 10; ++k)
             QCOMPARE(c.onFrame(t + k * 0.01 + (k % 2) * 0.003), quint64(k));  // 3 ms jitter: no gap
         QCOMPARE(c.gaps(), quint64(0));
-        QCOMPARE(c.onFrame(t + 12 * 0.01), quint64(12));  // slots 10 and 11 missing
+        QCOMPARE(c.onFrame(t + 12 * 0.01), quint64(10));  // slots 10 and 11 missing: suspect
+        QCOMPARE(c.gaps(), quint64(0));
+        QCOMPARE(c.onFrame(t + 13 * 0.01), quint64(13));  // still behind: counted
         QCOMPARE(c.gaps(), quint64(2));
-        QCOMPARE(c.onFrame(t + 13 * 0.01), quint64(13));
+        QCOMPARE(c.onFrame(t + 14 * 0.01), quint64(14));
+        // A sender held up for 15 ms that then catches up has lost nothing.
+        QCOMPARE(c.onFrame(t + 15 * 0.01 + 0.015), quint64(15));
+        QCOMPARE(c.onFrame(t + 15 * 0.01 + 0.016), quint64(16));
+        QCOMPARE(c.onFrame(t + 17 * 0.01), quint64(17));
+        QCOMPARE(c.gaps(), quint64(2));
         // Bursts (frames held back by the adapter, then delivered together) are not gaps when the
         // tolerance covers the adapter's latency.
         StreamClock burst(0.01, 0.021);
@@ -150,11 +157,13 @@ private slots:
         QCOMPARE(held.onFrames(t + 0.11, 10), quint64(2));
         QCOMPARE(held.gaps(), quint64(0));
         QCOMPARE(held.onFrames(t + 0.12, 1), quint64(12));
-        QCOMPARE(held.onFrames(t + 0.22, 7), quint64(16));  // 3 of 10 missing
+        QCOMPARE(held.onFrames(t + 0.22, 7), quint64(13));  // 3 of 10 missing...
+        QCOMPARE(held.gaps(), quint64(0));
+        QCOMPARE(held.onFrames(t + 0.23, 1), quint64(23));  // ...and they do not come
         QCOMPARE(held.gaps(), quint64(3));
         // After a restart the outage is not counted; slots keep increasing.
         c.restart();
-        QCOMPARE(c.onFrame(t + 50.0), quint64(14));
+        QCOMPARE(c.onFrame(t + 50.0), quint64(18));
         QCOMPARE(c.gaps(), quint64(2));
     }
 

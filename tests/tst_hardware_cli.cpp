@@ -116,6 +116,41 @@ private slots:
         }
     }
 
+    void lostSensorEndsTheRecordingKeepingTheRows()
+    {
+        FakeFt300Options o;
+        o.vanish_after = 150;
+        FakeFt300 fake(o);
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("lost.csv");
+        const Run r = runFinlab({"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
+                                 "--f", "1", "--duration", "5", "--tare", "0.2", "--out", csv});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("FT300 on " + fake.portPath() + " lost: no frame for 200 ms"), qPrintable(r.err));
+        QCOMPARE(r.err.trimmed().count('\n'), 0);
+        // Every frame after the tare is in the file; the tail was centred.
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(150 - 21));  // the tare took t0 .. t0 + 0.2 s: 21 frames
+        QVERIFY2(r.err.contains("129 samples kept in " + csv), qPrintable(r.err));
+        QCOMPARE(fw.received().filter(QRegularExpression("^[^?]")).back(), QStringLiteral("S"));
+        QCOMPARE(fw.a(), 0.0);
+    }
+
+    void probeAlsoAsksTheServoFirmware()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY(fake.open(&e) && fw.open(&e));
+        const Run r = runFinlab({"probe", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath())});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains(QString("servo firmware on %1: %2").arg(fw.portPath(), FakeServoFirmware::kVersion)), qPrintable(r.out));
+    }
+
     void recordFailsWhenNothingAnswers()
     {
         FakeFt300 fake;

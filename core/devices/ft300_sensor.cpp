@@ -220,6 +220,7 @@ bool Ft300Sensor::start(QString* error)
         std::lock_guard lock(mutex_);
         info_ = info;
         connected_ = true;
+        lost_ = false;
         queue_.clear();
         lost_message_.clear();
     }
@@ -251,6 +252,7 @@ void Ft300Sensor::markLost(const QString& why)
     parser_.reset();
     std::lock_guard lock(mutex_);
     connected_ = false;
+    lost_ = true;
     lost_message_ = QStringLiteral("FT300 on %1 lost: %2; reconnecting").arg(config_.port, why);
     ready_.notify_all();
 }
@@ -278,6 +280,7 @@ void Ft300Sensor::readerLoop()
                 std::lock_guard lock(mutex_);
                 info_ = info;
                 connected_ = true;
+                lost_ = false;
                 clock_.restart();
             }
             continue;
@@ -348,7 +351,7 @@ StreamHealth Ft300Sensor::health() const
     h.gaps = gaps_;
     h.frames_per_s = rate_;
     h.connected = connected_;
-    h.warning = connected_ ? latency_warning_ : QStringLiteral("FT300 on %1 lost; reconnecting").arg(config_.port);
+    h.warning = lost_ ? QStringLiteral("FT300 on %1 lost; reconnecting").arg(config_.port) : latency_warning_;
     return h;
 }
 

@@ -93,6 +93,7 @@ private:
     std::deque<Ft300Frame> queue_;
     QString lost_message_;          // pending report for take()
     bool connected_ = false;
+    bool lost_ = false;  // fell silent or failed while streaming; cleared on reconnection
     Ft300Info info_;
     Ft300FrameParser parser_;       // reader thread; counters copied under the mutex
     Ft300ParserCounters counters_;

@@ -1,5 +1,6 @@
 #include "devices/stream_clock.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace finlab {
@@ -24,12 +25,20 @@ std::uint64_t StreamClock::onFrames(double arrival_s, std::uint64_t count)
     const double lateness = arrival_s - expected;
     if (lateness < 0.0) {
         anchor_s_ += lateness;  // earlier than the schedule: the schedule was late
+        suspect_ = 0;
     } else if (lateness > tolerance_) {
         const auto missed = static_cast<std::uint64_t>(std::floor((lateness - tolerance_) / period_)) + 1;
-        gaps_ += missed;
-        last += missed;
+        if (suspect_ == 0) {
+            suspect_ = missed;  // late once: a hold-up if the next read catches up
+        } else {
+            const std::uint64_t lost = std::min(suspect_, missed);  // still behind: the slots are gone
+            gaps_ += lost;
+            last += lost;
+            suspect_ = missed - lost;
+        }
     } else {
         anchor_s_ += 0.01 * lateness;  // drift of the sensor's clock against ours
+        suspect_ = 0;
     }
     slot_ = last;
 

@@ -7,8 +7,9 @@
 // once and no gap. The schedule is anchored on the earliest arrivals seen (a frame can be
 // delayed by the USB adapter's buffering, never sent early) and relaxes slowly towards late
 // ones, so the sensor's clock drift does not pile up as gaps. A last frame later than
-// `tolerance` past its slot means slots were lost before the chunk. The tolerance must cover
-// the adapter's buffering jitter.
+// `tolerance` past its slot is suspect: if the next read is still behind, the slots were lost
+// (and the slot numbers skip them from there); if it catches up, the sender or the reader was
+// only held up. The tolerance must cover the adapter's buffering jitter.
 #include <cstdint>
 
 namespace finlab {
@@ -25,7 +26,7 @@ public:
     std::uint64_t onFrame(double arrival_s) { return onFrames(arrival_s, 1); }
     // Forget the schedule (after a reconnect); the next frame continues at the next slot,
     // without counting the outage as gaps. Counters stay.
-    void restart() { anchored_ = false; }
+    void restart() { anchored_ = false; suspect_ = 0; }
 
     std::uint64_t gaps() const { return gaps_; }
     std::uint64_t frames() const { return frames_; }
@@ -42,6 +43,7 @@ private:
     std::uint64_t anchor_slot_ = 0;
     std::uint64_t slot_ = 0;     // slot of the last frame
     std::uint64_t gaps_ = 0;
+    std::uint64_t suspect_ = 0;  // slots the last read seemed to miss, not yet counted
     std::uint64_t frames_ = 0;
     double window_start_s_ = 0.0;
     std::uint64_t window_frames_ = 0;

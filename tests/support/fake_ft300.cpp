@@ -203,6 +203,10 @@ void FakeFt300::streamStep()
     next_due_s_ += 0.01;
 
     const std::uint64_t k = goodFrameCount();
+    if (k >= options_.vanish_after) {
+        vanished_ = true;
+        return;
+    }
     if (k >= options_.frame_limit)
         return;
     if (options_.fault_every > 0 && k > 0 && k % options_.fault_every == 0 && !options_.faults.empty()) {

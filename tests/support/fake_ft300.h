@@ -32,6 +32,7 @@ struct FakeFt300Options {
     std::vector<StreamFault> faults{StreamFault::CorruptCrc, StreamFault::Garbage, StreamFault::Split,
                                     StreamFault::HeaderInPayload};
     std::uint64_t frame_limit = ~0ull;  // stop sending (stay in stream mode) after this many good frames
+    std::uint64_t vanish_after = ~0ull; // vanish (as vanish()) after this many good frames
     std::uint16_t firmware[3] = {('F' << 8) | 'T', ('S' << 8) | 3, (0 << 8) | 2};  // FTS-3.0.2
     std::uint16_t serial[4] = {('F' << 8) | 'T', ('S' << 8), 1234, 0};              // FTS-1234
     std::uint16_t year = 2019;
