@@ -5,6 +5,7 @@
 // the commanded theta, a, b, f and phase from a host-side mirror of the oscillator the
 // firmware runs, advanced frame by frame. The tail is centred on close, on a device error and
 // when the sensor is lost.
+#include <atomic>
 #include <memory>
 #include <mutex>
 
@@ -55,7 +56,7 @@ private:
     Ft300Sensor sensor_;
     std::unique_ptr<ServoLink> servo_;
     std::unique_ptr<Ur5Tow> tow_;
-    bool open_ = false;
+    std::atomic<bool> open_{false};
 
     std::mutex command_mutex_;
     TailWaveform pending_;  // sent to the firmware; the mirror takes it at the next frame

@@ -53,13 +53,14 @@ bool ServoLink::open(QString* error)
 {
     if (fd_ >= 0)
         return true;
-    fd_ = openRawSerial(config_.port, kBaud, error);
-    if (fd_ < 0) {
+    const int fd = openRawSerial(config_.port, kBaud, error);
+    if (fd < 0) {
         if (error) *error = QStringLiteral("servo link: ") + *error;
         return false;
     }
     {
         std::lock_guard lock(mutex_);
+        fd_ = fd;
         last_line_ = last_sent_ = Clock::now();
         busy_ = false;
     }
@@ -96,9 +97,9 @@ void ServoLink::close()
         quit_ = true;
         reader_.join();
     }
+    std::lock_guard lock(mutex_);
     ::close(fd_);
     fd_ = -1;
-    std::lock_guard lock(mutex_);
     busy_ = false;
     cv_.notify_all();
 }

@@ -51,7 +51,7 @@ private:
     std::thread worker_;
     std::atomic<bool> quit_{false}, connected_{false};
     std::atomic<quint64> discarded_{0};
-    bool towing_ = false;
+    std::atomic<bool> towing_{false};
 
     std::mutex mutex_;
     std::condition_variable cv_;
