@@ -1,6 +1,7 @@
 // The FT300 stream parser, the stream clock and the small protocol helpers, without any I/O.
 #include <QTemporaryDir>
 #include <QtTest>
+#include <random>
 
 #include "devices/crc16_modbus.h"
 #include "devices/ft300_frame_parser.h"
@@ -123,6 +124,39 @@ private slots:
         QCOMPARE(p.counters().resyncs, quint64(9));
         QCOMPARE(p.counters().crc_errors, quint64(2));  // the two false headers in the garbage
         QCOMPARE(p.buffered(), std::size_t(1));
+    }
+
+    void randomGarbageAndChunkingLoseNoFrame()
+    {
+        // 2000 frames (every tenth with Fx = 200.00 N), 0..24 random bytes before each, fed in
+        // random chunks of 1..40 bytes: every frame comes out, in order.
+        std::mt19937 rng(12345);
+        std::uniform_int_distribution<int> byte(0, 255), gap(0, 24), chunk(1, 40), value(-30000, 30000);
+        std::vector<std::uint8_t> stream;
+        std::vector<RawWrench> sent;
+        for (int k = 0; k < 2000; ++k) {
+            for (int g = gap(rng); g > 0; --g)
+                stream.push_back(static_cast<std::uint8_t>(g % 5 == 1 ? 0x20 : g % 5 == 0 ? 0x4E : byte(rng)));
+            RawWrench r;
+            for (auto& v : r)
+                v = static_cast<std::int16_t>(value(rng));
+            if (k % 10 == 0)
+                r[0] = 0x4E20;
+            sent.push_back(r);
+            append(stream, encodeFt300Frame(r));
+        }
+        Ft300FrameParser p;
+        std::vector<RawWrench> got;
+        for (std::size_t at = 0; at < stream.size();) {
+            const std::size_t n = std::min<std::size_t>(chunk(rng), stream.size() - at);
+            p.feed(stream.data() + at, n, got);
+            at += n;
+        }
+        QCOMPARE(got.size(), sent.size());
+        QVERIFY(got == sent);
+        QCOMPARE(p.counters().frames, quint64(2000));
+        QCOMPARE(p.counters().resyncs + 16 * 2000, quint64(stream.size()));  // every garbage byte skipped
+        QVERIFY(p.counters().crc_errors > 500);  // the garbage is full of false headers
     }
 
     void streamClockCountsMissingSlots()
