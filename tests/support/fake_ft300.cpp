@@ -170,8 +170,9 @@ bool FakeFt300::jamSeen()
 
 void FakeFt300::send(const QByteArray& bytes, bool good, const RawWrench& raw)
 {
-    const ssize_t n = ::write(master_, bytes.constData(), static_cast<std::size_t>(bytes.size()));
+    // Written under the lock: whoever has read these bytes finds them in the record.
     std::lock_guard lock(mutex_);
+    const ssize_t n = ::write(master_, bytes.constData(), static_cast<std::size_t>(bytes.size()));
     if (n > 0)
         bytes_.append(bytes.constData(), n);
     if (good && n == bytes.size())
@@ -248,8 +249,8 @@ void FakeFt300::streamStep()
     send(frame.mid(1, 6), false);
     ::usleep(2000);
     {
-        const ssize_t n = ::write(master_, frame.constData() + 7, 9);
         std::lock_guard lock(mutex_);
+        const ssize_t n = ::write(master_, frame.constData() + 7, 9);
         if (n > 0)
             bytes_.append(frame.constData() + 7, n);
         if (n == 9)
