@@ -22,7 +22,7 @@ if(FINLAB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FINLAB_SANITIZE)
-  add_compile_options(-fsanitize=${FINLAB_SANITIZE} -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=${FINLAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${FINLAB_SANITIZE})
 endif()
 

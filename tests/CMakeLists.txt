@@ -31,3 +31,12 @@ if(FINLAB_BUILD_BENCH)
 endif()
 
 add_subdirectory(fuzz)
+# Device drivers against simulated devices on pseudo-terminals (tests/support: finlab_fakes).
+add_subdirectory(support)
+finlab_add_test(tst_ft300_parser TIMEOUT 60)
+finlab_add_test(tst_ft300_driver TIMEOUT 120 LIBS finlab_fakes)
+finlab_add_test(tst_servo_link TIMEOUT 60 LIBS finlab_fakes)
+finlab_add_test(tst_ur5_tow TIMEOUT 60)
+finlab_add_test(tst_hardware_rig TIMEOUT 120 LIBS finlab_fakes)
+finlab_add_test(tst_hardware_cli TIMEOUT 120 LIBS finlab_fakes)
+add_dependencies(tst_hardware_cli finlab)
