@@ -6,6 +6,9 @@ const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
         {"record", "Flap the tail and record the sensor to a samples CSV.", runRecord},
+        {"sweep", "Run a resumable sweep of (a, b, f) tests (paper grid, adaptive, or a plan file).", runSweep},
+        {"modulate", "Record the paper's amplitude (and offset) modulated sweeps.", runModulate},
+        {"step", "Record amplitude or offset step responses at an operating point.", runStep},
     };
     return table;
 }

@@ -16,5 +16,8 @@ const std::vector<Command>& commands();
 const Command* findCommand(const QString& name);
 
 int runRecord(const QStringList& args);
+int runSweep(const QStringList& args);
+int runModulate(const QStringList& args);
+int runStep(const QStringList& args);
 
 }  // namespace finlab::cli

@@ -16,6 +16,12 @@ QStringList sampleCsvColumns()
 
 bool SampleCsvWriter::open(const QString& path, const SampleCsvHeader& header, QString* error)
 {
+    return open(path, header, {}, error);
+}
+
+bool SampleCsvWriter::open(const QString& path, const SampleCsvHeader& header, const QStringList& extra_columns,
+                           QString* error)
+{
     if (!csv_.open(path, error))
         return false;
     auto compact = [](const QJsonObject& o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); };
@@ -32,7 +38,7 @@ bool SampleCsvWriter::open(const QString& path, const SampleCsvHeader& header, Q
         tare << QString::number(v, 'g', 8);
     csv_.writeMeta("tare_offsets", header.tare.valid ? tare.join(QLatin1Char(' ')) + " (Fx Fy Fz N, Mx My Mz N*m)" : "none");
     csv_.writeMeta("parameters", compact(header.parameters));
-    csv_.writeHeader(sampleCsvColumns());
+    csv_.writeHeader(sampleCsvColumns() + extra_columns);
     row_.resize(sampleCsvColumns().size());
     return csv_.flush(error);
 }
@@ -42,12 +48,16 @@ namespace {
 double micro(double v) { return std::round(v * 1e6) / 1e6; }
 }  // namespace
 
-void SampleCsvWriter::write(const ProcessedSample& s)
+void SampleCsvWriter::write(const ProcessedSample& s) { write(s, {}); }
+
+void SampleCsvWriter::write(const ProcessedSample& s, const std::vector<double>& extra)
 {
     const Sample& r = s.raw;
     row_ = {r.t_s, r.wrench[0], r.wrench[1], r.wrench[2], r.wrench[3], r.wrench[4], r.wrench[5],
             r.theta_deg, r.waveform.a_deg, r.waveform.b_deg, r.waveform.f_hz,
             micro(s.forward_N), micro(s.lateral_N), micro(s.forward_cycle_N), micro(s.lateral_cycle_N)};
+    for (double v : extra)
+        row_.push_back(micro(v));
     csv_.writeRow(row_);
     ++rows_;
 }

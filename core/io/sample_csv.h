@@ -22,7 +22,11 @@ struct SampleCsvHeader {
 class SampleCsvWriter {
 public:
     bool open(const QString& path, const SampleCsvHeader& header, QString* error);
+    // The same file with more columns after the standard ones (e.g. an experiment's force
+    // magnitude and angle); write them with write(s, extra).
+    bool open(const QString& path, const SampleCsvHeader& header, const QStringList& extra_columns, QString* error);
     void write(const ProcessedSample& s);
+    void write(const ProcessedSample& s, const std::vector<double>& extra);
     bool flush(QString* error = nullptr) { return csv_.flush(error); }
     bool close(QString* error = nullptr) { return csv_.close(error); }
     quint64 rows() const { return rows_; }

@@ -1,0 +1,57 @@
+#pragma once
+// Pieces the experiment commands (sweep, modulate, step) share: the session's samples recorder,
+// the rig options stored in a session, and how durations are printed.
+#include <QJsonObject>
+#include <QString>
+#include <functional>
+#include <vector>
+
+#include "io/sample_csv.h"
+#include "rig/acquisition.h"
+#include "rig_options.h"
+
+namespace finlab::cli {
+
+// Writes every sample it receives; flushes once a second of samples so a crash loses little.
+class SampleRecorder final : public SampleConsumer {
+public:
+    SampleRecorder(SampleCsvWriter& writer, double rate_hz, QStringList extra_columns = {});
+    void consume(const ProcessedSample& s) override;
+    bool flush(QString* error);
+    bool failed() const { return failed_; }
+    const QString& error() const { return error_; }
+
+private:
+    SampleCsvWriter& writer_;
+    quint64 flush_every_;
+    bool extras_;
+    bool failed_ = false;
+    QString error_;
+};
+
+// The rig options a session was started with, to resume it on the same rig.
+QJsonObject rigOptionsJson(const RigOptions& o);
+// Fills *o from a session's stored options. Options the user set on the command line must agree
+// with the stored ones: returns the message naming the first that does not.
+QString rigOptionsFromJson(const QJsonObject& stored, const QCommandLineParser& p, RigOptions* o);
+
+// The part of `modulate` and `step` after their options: opens the rig, tares, writes
+// DIR/metadata.json and DIR/samples.csv (standard columns, then magnitude_cycle_N and
+// angle_cycle_deg) while `profile` drives the tail for `duration_s`. `meters` see every sample.
+// Returns the exit code; the tail is centred on every path.
+struct ProfileSession {
+    QString command;
+    RigOptions rig_options;
+    QString dir;
+    double tare_s = 2.0;
+    QJsonObject parameters;
+    std::function<TailWaveform(double)> profile;
+    double duration_s = 0.0;
+    std::vector<SampleConsumer*> meters;
+};
+int runProfileSession(const ProfileSession& s);
+
+// "1:02:03" or "4.2 s".
+QString formatDuration(double seconds);
+
+}  // namespace finlab::cli

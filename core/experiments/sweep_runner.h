@@ -1,0 +1,108 @@
+#pragma once
+// Runs a sweep test by test, driven by the samples it receives (a SampleConsumer of the
+// AcquisitionLoop), so it runs in real time on hardware and in virtual time on the simulator.
+//
+// One test: command (a, b, f) and tell the rig a new test begins (the simulator reseeds its
+// noise from the test's index); let it settle for whole cycles (at least min_settling_s: the
+// force lag); average forward and lateral force over cycles_per_test whole cycles, in phase;
+// then finish the last cycle at a slightly lower frequency ("trim") so that the next test
+// starts at phase 0, with theta = b: no mid-stroke jump, and every test sees the same phase.
+//
+// Reproducibility: a test's outcome then depends only on its own command and on the test just
+// before it (the tank's lag forgets anything earlier within a test). So whenever a run starts
+// with tests already done (a resumed session, or after a pause), it first replays the last
+// completed test, unrecorded, as a warm-up: the resumed tests equal an uninterrupted run's.
+//
+// No printing: results and progress go out through callbacks (the CLI prints, the GUI plots).
+#include <QString>
+#include <atomic>
+#include <functional>
+#include <vector>
+
+#include "experiments/sweep_plan.h"
+#include "experiments/sweep_result.h"
+#include "experiments/test_design.h"
+#include "rig/acquisition.h"
+#include "signal/running_stats.h"
+
+namespace finlab {
+
+struct SweepProgress {
+    std::size_t completed = 0;  // tests in the session so far
+    std::size_t planned = 0;    // completed + known to come + at most this many chosen later
+    double elapsed_s = 0.0;     // tank time of the completed tests
+    double remaining_s = 0.0;   // estimated tank time left
+    TestResult last;
+};
+
+class SweepRunner final : public SampleConsumer {
+public:
+    enum class State { Starting, WarmUp, Testing, Paused, Finished, Aborted, Failed };
+
+    struct Callbacks {
+        // Called on the acquisition thread after each completed test, before the next starts.
+        // Returning false (with *error set) stops the run, e.g. when the journal cannot be written.
+        std::function<bool(const TestResult&, QString* error)> test_completed;
+        std::function<void(const SweepProgress&)> progress;
+    };
+
+    // `done`: the tests a resumed session already completed, in order.
+    SweepRunner(Rig& rig, SweepPlan plan, const TestDesign& design, std::vector<TestResult> done = {});
+
+    void setCallbacks(Callbacks callbacks) { callbacks_ = std::move(callbacks); }
+    void consume(const ProcessedSample& s) override;
+
+    // Thread-safe. Pause centres the tail and drops the test in progress; resume re-runs it
+    // (after the warm-up). Abort centres the tail and ends the run.
+    void pause() { pause_requested_.store(true); }
+    void resume() { pause_requested_.store(false); }
+    void abort() { abort_requested_.store(true); }
+
+    State state() const { return state_.load(); }
+    bool finished() const;
+    const std::vector<TestResult>& results() const { return results_; }
+    const QString& error() const { return error_; }
+    SweepProgress progress() const;
+    // Estimated tank time of the whole design from here (before start: the total).
+    double estimatedTimeLeftS() const;
+
+    // Drives `loop` until the design is complete, abort() (or *stop) or a failure. The tail is
+    // centred at the end in every case. False with *error set on a device failure, a refused
+    // command or a failing callback.
+    bool run(AcquisitionLoop& loop, QString* error, const std::atomic<bool>* stop = nullptr);
+
+private:
+    struct Active {
+        TailWaveform w;
+        quint64 index = 0;
+        bool warm_up = false;
+        bool started = false;  // the rig has applied w
+        double p0 = 0.0;       // phase at the test's first sample
+        double t_begin = 0.0;  // start of the transition into this test
+        int settle_cycles = 0;
+        bool trimming = false;
+        TailWaveform trim;
+        double trim_target = 0.0;  // absolute phase the next test starts at
+        RunningStats forward, lateral;
+    };
+
+    void startNext(const ProcessedSample& s, bool warm_up, double t_begin);
+    bool command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin);
+    void endMeasurement(const ProcessedSample& s);
+    void fail(const QString& why);
+
+    Rig& rig_;
+    SweepPlan plan_;
+    const TestDesign& design_;
+    std::vector<TestResult> results_;
+    Callbacks callbacks_;
+    Active active_;
+    bool has_active_ = false;
+    std::atomic<State> state_{State::Starting};
+    std::atomic<bool> pause_requested_{false};
+    std::atomic<bool> abort_requested_{false};
+    QString error_;
+    double dt_;
+};
+
+}  // namespace finlab

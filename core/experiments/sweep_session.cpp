@@ -1,0 +1,145 @@
+#include "experiments/sweep_session.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <unistd.h>
+
+namespace finlab {
+
+QString SweepSession::filePath(const QString& name) const { return QDir(dir_).filePath(name); }
+
+QString SweepSession::samplesPath() const
+{
+    return part_ == 1 ? filePath("samples.csv") : filePath(QStringLiteral("samples.%1.csv").arg(part_));
+}
+
+bool SweepSession::writeJson(const QString& path, const QJsonObject& o, QString* error)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) {
+        *error = QStringLiteral("%1: cannot open (%2)").arg(path, file.errorString());
+        return false;
+    }
+    file.write(QJsonDocument(o).toJson());
+    if (!file.commit()) {
+        *error = QStringLiteral("%1: cannot write (%2)").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+bool SweepSession::create(const QString& dir, const QJsonObject& metadata, QString* error)
+{
+    dir_ = dir;
+    if (!QDir().mkpath(dir)) {
+        *error = QStringLiteral("%1: cannot create the session folder").arg(dir);
+        return false;
+    }
+    if (QFile::exists(filePath("journal.jsonl"))) {
+        *error = QStringLiteral("%1: already holds a session (use --resume to continue it)").arg(dir);
+        return false;
+    }
+    metadata_ = metadata;
+    metadata_["started_utc"] = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    completed_.clear();
+    part_ = 1;
+    return writeJson(filePath("metadata.json"), metadata_, error) && openFiles(error);
+}
+
+bool SweepSession::resume(const QString& dir, QString* error)
+{
+    dir_ = dir;
+    QFile meta(filePath("metadata.json"));
+    if (!meta.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: no session to resume (%2)").arg(meta.fileName(), meta.errorString());
+        return false;
+    }
+    const QJsonDocument doc = QJsonDocument::fromJson(meta.readAll());
+    if (!doc.isObject()) {
+        *error = QStringLiteral("%1: not a JSON object").arg(meta.fileName());
+        return false;
+    }
+    metadata_ = doc.object();
+
+    completed_.clear();
+    QFile journal(filePath("journal.jsonl"));
+    if (journal.exists()) {
+        if (!journal.open(QIODevice::ReadOnly)) {
+            *error = QStringLiteral("%1: cannot open (%2)").arg(journal.fileName(), journal.errorString());
+            return false;
+        }
+        const QByteArray text = journal.readAll();
+        const QList<QByteArray> lines = text.split('\n');
+        // Only lines that end in a newline were completely written; a torn last line is the
+        // test that was running when the process died, and it runs again.
+        for (qsizetype i = 0; i + 1 < lines.size(); ++i) {
+            if (lines[i].trimmed().isEmpty())
+                continue;
+            TestResult r;
+            const QJsonDocument line = QJsonDocument::fromJson(lines[i]);
+            if (!line.isObject() || !TestResult::fromJson(line.object(), &r) || r.index != completed_.size()) {
+                *error = QStringLiteral("%1: line %2: not a test record of this session").arg(journal.fileName()).arg(i + 1);
+                return false;
+            }
+            completed_.push_back(r);
+        }
+        journal.close();
+        // Cut the torn line so that the next record starts on a line of its own.
+        qsizetype keep = text.lastIndexOf('\n') + 1;
+        if (keep < text.size() && !journal.resize(keep)) {
+            *error = QStringLiteral("%1: cannot truncate (%2)").arg(journal.fileName(), journal.errorString());
+            return false;
+        }
+    }
+    part_ = 1;
+    while (QFile::exists(samplesPath()))
+        ++part_;
+    QJsonArray resumes = metadata_.value("resumed_utc").toArray();
+    resumes.append(QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
+    metadata_["resumed_utc"] = resumes;
+    return writeJson(filePath("metadata.json"), metadata_, error) && openFiles(error);
+}
+
+bool SweepSession::openFiles(QString* error)
+{
+    journal_.setFileName(filePath("journal.jsonl"));
+    if (!journal_.open(QIODevice::WriteOnly | QIODevice::Append)) {
+        *error = QStringLiteral("%1: cannot open (%2)").arg(journal_.fileName(), journal_.errorString());
+        return false;
+    }
+    if (!results_.open(filePath("results.csv"), error))
+        return false;
+    results_.writeHeader(resultCsvColumns());
+    for (const TestResult& r : completed_)
+        results_.writeRow(resultCsvRow(r));
+    return results_.flush(error);
+}
+
+bool SweepSession::append(const TestResult& r, QString* error)
+{
+    QByteArray line = QJsonDocument(r.toJson()).toJson(QJsonDocument::Compact);
+    line.append('\n');
+    if (journal_.write(line) != line.size() || !journal_.flush() || ::fsync(journal_.handle()) != 0) {
+        *error = QStringLiteral("%1: cannot write (%2)").arg(journal_.fileName(), journal_.errorString());
+        return false;
+    }
+    completed_.push_back(r);
+    results_.writeRow(resultCsvRow(r));
+    return results_.flush(error);
+}
+
+bool SweepSession::writeSummary(const SweepSummary& summary, QString* error)
+{
+    return writeJson(filePath("summary.json"), summary.toJson(), error);
+}
+
+bool SweepSession::close(QString* error)
+{
+    journal_.close();
+    return results_.close(error);
+}
+
+}  // namespace finlab
