@@ -1,6 +1,7 @@
 // finlab sweep: run a plan of (a, b, f) tests as a resumable session and summarise the map.
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <cmath>
@@ -110,6 +111,8 @@ int runSweep(const QStringList& args)
             return fail(cmd, "--plan: give paper, adaptive or a plan JSON file", kBadInput);
         if (!loadPlan(p.value("plan"), rig_options.limits(), &plan, &message))
             return fail(cmd, message, kBadInput);
+        if (!p.isSet("save-plan") && QFile::exists(QDir(dir).filePath("journal.jsonl")))
+            return fail(cmd, "--out: " + dir + " already holds a session (continue it with --resume)", kBadInput);
         if (p.isSet("save-plan")) {
             if (!plan.save(p.value("save-plan"), &message))
                 return fail(cmd, message, kRuntimeFailure);

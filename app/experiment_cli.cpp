@@ -136,7 +136,7 @@ int runProfileSession(const ProfileSession& s)
                     kRuntimeFailure);
     if (!closed)
         return fail(cmd, recorder.failed() ? recorder.error() : io_error, kRuntimeFailure);
-    out() << "recorded " << samples.rows() << " samples (" << formatDuration(runner.elapsedS()) << " of tank time) to "
+    out() << "recorded " << samples.rows() << " samples (" << formatDuration(samples.rows() / rig->sampleRateHz()) << ") to "
           << samples_path << " in " << wall.elapsed() << " ms" << Qt::endl;
     if (runner.aborted()) {
         err() << "finlab " << cmd << ": interrupted; the tail is centred and the samples so far are in " << samples_path

@@ -146,18 +146,18 @@ void ProfileRunner::consume(const ProcessedSample& s)
     if (!started_) {
         started_ = true;
         t0_ = s.raw.t_s;
-    } else {
-        ++samples_;  // the first sample still carries the command from before the run
     }
+    ++samples_;
     elapsed_s_ = s.raw.t_s - t0_;
-    if (elapsed_s_ >= duration_s_ - 1e-9) {
+    // This sample is the run's last when the next one would be at or past the duration.
+    if (elapsed_s_ + dt_ >= duration_s_ - 1e-9) {
         rig_.centre();
         finished_ = true;
         return;
     }
     // A command takes effect at the next sample: give it the profile's value for that time.
     const TailWaveform w = profile_(elapsed_s_ + dt_);
-    if (w == commanded_ && samples_ > 0)
+    if (w == commanded_)
         return;
     QString why;
     if (!rig_.setWaveform(w, &why)) {
@@ -171,6 +171,13 @@ void ProfileRunner::consume(const ProcessedSample& s)
 
 bool ProfileRunner::run(AcquisitionLoop& loop, QString* error, const std::atomic<bool>* stop)
 {
+    // The first sample of the run already carries the profile's start.
+    commanded_ = profile_(0.0);
+    if (!rig_.setWaveform(commanded_, error)) {
+        *error = QStringLiteral("t = 0 s: %1").arg(*error);
+        rig_.centre();
+        return false;
+    }
     loop.addConsumer(this);
     const bool ok = loop.runUntil(
         [&](const ProcessedSample&) {

@@ -295,10 +295,9 @@ bool SweepPlan::fromJson(const QJsonObject& json, const RigLimits& rig_limits, S
         || !ad.number("coarse_f_step_Hz", &p.adaptive.coarse_f_step_hz, error)
         || !ad.number("refine_half_width_Hz", &p.adaptive.refine_half_width_hz, error))
         return false;
-    if (p.adaptive.coarse_f_step_hz < p.f.step - kEps || p.adaptive.refine_half_width_hz < 0.0) {
-        *error = p.adaptive.refine_half_width_hz < 0.0
-                     ? QStringLiteral("adaptive.refine_half_width_Hz: must not be negative")
-                     : QStringLiteral("adaptive.coarse_f_step_Hz: must be at least f_Hz.step (%1 Hz)").arg(p.f.step);
+    if (p.adaptive.coarse_f_step_hz <= 0.0 || p.adaptive.refine_half_width_hz < 0.0) {
+        *error = p.adaptive.coarse_f_step_hz <= 0.0 ? QStringLiteral("adaptive.coarse_f_step_Hz: must be greater than 0")
+                                                    : QStringLiteral("adaptive.refine_half_width_Hz: must not be negative");
         return false;
     }
     if (!readLimits(top, rig_limits, &p.limits, error) || !checkRanges(p, error))
