@@ -37,6 +37,9 @@ int runStep(const QStringList& args)
         return fail(cmd, "--kind: give amplitude or offset", kBadInput);
     if (!p.isSet("from") || !p.isSet("to"))
         return fail(cmd, "--from and --to: give the values before and after the step", kBadInput);
+    const char* stepped = step.kind == StepProfile::Kind::Amplitude ? "a" : "b";
+    if (p.isSet(stepped))
+        return fail(cmd, QStringLiteral("--%1: %2 steps set %1 with --from and --to").arg(stepped, p.value("kind")), kBadInput);
     step.operating_point = {step.kind == StepProfile::Kind::Amplitude ? 0.0 : 40.0, 0.0, 1.4};
     qint64 repeats = 1;
     if (!numberOption(p, "from", &step.from, &message) || !numberOption(p, "to", &step.to, &message)

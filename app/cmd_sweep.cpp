@@ -159,10 +159,10 @@ int runSweep(const QStringList& args)
         SampleCsvHeader header{rig->metadata(), pipeline.mapping(), pipeline.tare(),
                                QJsonObject{{"plan", plan.name}, {"session", QDir(dir).absolutePath()},
                                            {"resumed", resume}}};
-        if (!samples.open(session.samplesPath(), header, &message))
+        const QStringList extra{"test", "measured"};
+        if (!samples.open(session.samplesPath(), header, extra, &message))
             return runtimeFailure(message);
-        recorder = std::make_unique<SampleRecorder>(samples, rig->sampleRateHz());
-        loop.addConsumer(recorder.get());
+        recorder = std::make_unique<SampleRecorder>(samples, rig->sampleRateHz(), extra);
     }
 
     SweepRunner runner(*rig, plan, *design, session.completed());
@@ -187,6 +187,11 @@ int runSweep(const QStringList& args)
                                    << QString::number(r.lateral_N, 'f', 4) << " N; tank time "
                                    << formatDuration(pr.elapsed_s) << ", about " << formatDuration(pr.remaining_s)
                                    << " left" << Qt::endl;
+                         },
+                         [&](const ProcessedSample& s, const SampleRole& role) {
+                             if (recorder)
+                                 recorder->record(s, {role.test < 0 ? NAN : static_cast<double>(role.test),
+                                                      role.measured ? 1.0 : 0.0});
                          }});
     QElapsedTimer wall;
     wall.start();

@@ -18,14 +18,15 @@ SampleRecorder::SampleRecorder(SampleCsvWriter& writer, double rate_hz, QStringL
 {
 }
 
-void SampleRecorder::consume(const ProcessedSample& s)
+void SampleRecorder::consume(const ProcessedSample& s) { record(s, extras_ ? forceVectorColumns(s) : std::vector<double>{}); }
+
+void SampleRecorder::record(const ProcessedSample& s, const std::vector<double>& extra)
 {
     if (failed_)
         return;
-    if (extras_)
-        writer_.write(s, forceVectorColumns(s));
-    else
-        writer_.write(s);
+    ProcessedSample row = s;
+    row.raw.t_s = std::round(s.raw.t_s * 1e6) / 1e6;  // to the microsecond: no float dust in the CSV
+    writer_.write(row, extra);
     if (writer_.rows() % flush_every_ == 0 && !writer_.flush(&error_))
         failed_ = true;
 }

@@ -16,7 +16,10 @@ namespace finlab::cli {
 class SampleRecorder final : public SampleConsumer {
 public:
     SampleRecorder(SampleCsvWriter& writer, double rate_hz, QStringList extra_columns = {});
+    // Standard columns, then the cycle means' magnitude and angle when extra columns were given.
     void consume(const ProcessedSample& s) override;
+    // Standard columns, then `extra`.
+    void record(const ProcessedSample& s, const std::vector<double>& extra);
     bool flush(QString* error);
     bool failed() const { return failed_; }
     const QString& error() const { return error_; }

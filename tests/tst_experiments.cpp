@@ -61,6 +61,7 @@ std::vector<TestResult> runPlan(const SweepPlan& plan, quint64 seed, std::vector
                                  runner.abort();
                              return true;
                          },
+                         {},
                          {}});
     QString error;
     if (!runner.run(bench.loop, &error))
@@ -257,6 +258,7 @@ private slots:
                                      runner.pause();
                                  return true;
                              },
+                             {},
                              {}});
         bench.loop.addConsumer(&runner);
         QString error;

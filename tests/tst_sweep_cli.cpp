@@ -127,6 +127,20 @@ private slots:
         CsvTable samples;
         QVERIFY2(CsvTable::read(out + "/samples.csv", &samples, &e), qPrintable(e));
         QVERIFY(samples.rows() > 10000);
+        // Each sample names its test; the measured ones are exactly those behind each mean.
+        const auto& test = samples.values("test");
+        const auto& measured = samples.values("measured");
+        const auto& forward = samples.values("forward_N");
+        std::vector<double> count(t.rows()), sum(t.rows());
+        for (std::size_t i = 0; i < samples.rows(); ++i)
+            if (measured[i] == 1.0) {
+                count[std::size_t(test[i])] += 1;
+                sum[std::size_t(test[i])] += forward[i];
+            }
+        for (std::size_t k = 0; k < t.rows(); ++k) {
+            QCOMPARE(count[k], t.values("samples")[k]);
+            QVERIFY(std::abs(sum[k] / count[k] - t.values("forward_N")[k]) < 1e-5);  // the CSV keeps micronewtons
+        }
         // A second start in the same folder would overwrite the session: refused.
         const Run again = runFinlab({"sweep", "--plan", plan, "--out", out});
         QCOMPARE(again.code, 2);

@@ -90,6 +90,14 @@ void SweepRunner::consume(const ProcessedSample& s)
 {
     if (finished())
         return;
+    SampleRole role;
+    handle(s, &role);
+    if (callbacks_.sample)
+        callbacks_.sample(s, role);
+}
+
+void SweepRunner::handle(const ProcessedSample& s, SampleRole* role)
+{
     if (abort_requested_.load()) {
         rig_.centre();
         has_active_ = false;
@@ -113,6 +121,8 @@ void SweepRunner::consume(const ProcessedSample& s)
 
     Active& t = active_;
     const double phase = s.raw.phase_cycles;
+    if (!t.warm_up)
+        role->test = static_cast<qint64>(t.index);
     if (t.trimming) {
         if (s.raw.waveform == t.trim && phase + t.trim.f_hz * dt_ >= t.trim_target - kPhaseEps)
             startNext(s, false, s.raw.t_s);
@@ -132,6 +142,7 @@ void SweepRunner::consume(const ProcessedSample& s)
     if (rel >= t.settle_cycles - kPhaseEps) {
         t.forward.add(s.forward_N);
         t.lateral.add(s.lateral_N);
+        role->measured = !t.warm_up;
     }
 }
 

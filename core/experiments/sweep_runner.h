@@ -27,6 +27,13 @@
 
 namespace finlab {
 
+// What one sample was to the runner, for the samples CSV: the test it belongs to (-1 during a
+// warm-up, a pause or before the first test) and whether it entered that test's means.
+struct SampleRole {
+    qint64 test = -1;
+    bool measured = false;
+};
+
 struct SweepProgress {
     std::size_t completed = 0;  // tests in the session so far
     std::size_t planned = 0;    // completed + known to come + at most this many chosen later
@@ -44,6 +51,8 @@ public:
         // Returning false (with *error set) stops the run, e.g. when the journal cannot be written.
         std::function<bool(const TestResult&, QString* error)> test_completed;
         std::function<void(const SweepProgress&)> progress;
+        // Every sample, after the runner has acted on it.
+        std::function<void(const ProcessedSample&, const SampleRole&)> sample;
     };
 
     // `done`: the tests a resumed session already completed, in order.
@@ -86,6 +95,7 @@ private:
         RunningStats forward, lateral;
     };
 
+    void handle(const ProcessedSample& s, SampleRole* role);
     void startNext(const ProcessedSample& s, bool warm_up, double t_begin);
     bool command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin);
     void endMeasurement(const ProcessedSample& s);
