@@ -69,20 +69,19 @@ bool SweepRunner::command(const TailWaveform& w, quint64 index, bool warm_up, do
     return true;
 }
 
-void SweepRunner::startNext(const ProcessedSample& s, bool warm_up, double t_begin)
+void SweepRunner::startNext(bool warm_up, double t_begin)
 {
-    if (warm_up && !results_.empty()) {
+    const std::optional<TailWaveform> next = design_.next(results_);
+    if (warm_up && next && !results_.empty()) {
         command(results_.back().waveform, results_.back().index, true, t_begin);
         return;
     }
-    const std::optional<TailWaveform> next = design_.next(results_);
     if (!next) {
         rig_.centre();
         has_active_ = false;
         state_.store(State::Finished);
         return;
     }
-    (void)s;
     command(*next, results_.size(), false, t_begin);
 }
 
@@ -113,7 +112,7 @@ void SweepRunner::handle(const ProcessedSample& s, SampleRole* role)
         return;
     }
     if (state_.load() == State::Starting || state_.load() == State::Paused) {
-        startNext(s, !results_.empty(), s.raw.t_s);
+        startNext(!results_.empty(), s.raw.t_s);
         return;
     }
     if (!has_active_)
@@ -125,7 +124,7 @@ void SweepRunner::handle(const ProcessedSample& s, SampleRole* role)
         role->test = static_cast<qint64>(t.index);
     if (t.trimming) {
         if (s.raw.waveform == t.trim && phase + t.trim.f_hz * dt_ >= t.trim_target - kPhaseEps)
-            startNext(s, false, s.raw.t_s);
+            startNext(false, s.raw.t_s);
         return;
     }
     if (!t.started) {
@@ -177,7 +176,7 @@ void SweepRunner::endMeasurement(const ProcessedSample& s)
     const double target = std::ceil(next_phase - kPhaseEps);
     const double gap = target - next_phase;
     if (gap < kPhaseEps || (!t.warm_up && !design_.next(results_))) {
-        startNext(s, false, s.raw.t_s);
+        startNext(false, s.raw.t_s);
         return;
     }
     const double n = std::floor(gap / (t.w.f_hz * dt_) + kTrimRounding) + 1.0;

@@ -69,6 +69,8 @@ public:
 
     State state() const { return state_.load(); }
     bool finished() const;
+    // results(), progress() and error() belong to the thread that runs the loop: another thread
+    // reads them through the callbacks while a run is going, directly once run() has returned.
     const std::vector<TestResult>& results() const { return results_; }
     const QString& error() const { return error_; }
     SweepProgress progress() const;
@@ -96,7 +98,7 @@ private:
     };
 
     void handle(const ProcessedSample& s, SampleRole* role);
-    void startNext(const ProcessedSample& s, bool warm_up, double t_begin);
+    void startNext(bool warm_up, double t_begin);
     bool command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin);
     void endMeasurement(const ProcessedSample& s);
     void fail(const QString& why);
