@@ -162,6 +162,58 @@ private slots:
         }
     }
 
+    void controllableRuleOnKnownData()
+    {
+        // At 1.4 Hz: an onset to 15 deg, then linear; side force -0.01 N per deg of b. At 1.0 Hz
+        // the force is negative everywhere. No noise: sd 0.
+        std::vector<TestResult> results;
+        auto add = [&](double a, double b, double f, double forward, double lateral) {
+            TestResult r;
+            r.index = results.size();
+            r.waveform = {a, b, f};
+            r.forward_N = forward;
+            r.lateral_N = lateral;
+            r.samples = 357;
+            results.push_back(r);
+        };
+        for (double a = 5; a <= 60; a += 5) {
+            add(a, 0, 1.4, a < 15 ? -0.01 : a == 15 ? 0.05 : 0.01 * a - 0.05, 0.0);
+            add(a, 0, 1.0, -0.002 * a, 0.0);
+        }
+        for (double b : {-20.0, -10.0, 10.0, 20.0})
+            for (double a : {20.0, 30.0, 40.0})
+                add(a, b, 1.4, 0.01 * a - 0.05, -0.01 * b);
+        SweepSummary s = analyseSweep(results);
+        QVERIFY(s.controllable);
+        QCOMPARE(s.controllable->f_hz, 1.4);
+        QCOMPARE(s.controllable->a_min_deg, 20.0);  // 0.05 N at 15 deg is below 15 % of 0.55 N
+        QCOMPARE(s.controllable->a_max_deg, 60.0);
+        QVERIFY(std::abs(s.controllable->slope_N_per_deg - 0.01) < 1e-12);
+        QVERIFY(s.controllable->side_follows_b.value_or(false));
+        QCOMPARE(s.band_f_min_hz, 1.4);
+        QCOMPARE(s.band_f_max_hz, 1.4);
+        QCOMPARE(s.best.waveform.a_deg, 60.0);
+        QVERIFY(std::abs(s.negative_share - 14.0 / results.size()) < 1e-12);  // 2 at 1.4 Hz, 12 at 1.0 Hz
+
+        // A dip at 40 deg: from 35 to 40 the force falls, so the range starts at the dip.
+        std::vector<TestResult> dip = results;
+        for (TestResult& r : dip)
+            if (r.waveform.f_hz == 1.4 && r.waveform.a_deg == 40 && r.waveform.b_deg == 0)
+                r.forward_N = 0.2;
+        s = analyseSweep(dip);
+        QCOMPARE(s.controllable->a_min_deg, 40.0);
+        // Side force that does not follow b disqualifies the frequency.
+        std::vector<TestResult> scrambled = results;
+        double sign = 1;
+        for (TestResult& r : scrambled)
+            if (r.waveform.b_deg != 0) {
+                r.lateral_N = sign * 0.05;
+                sign = -sign;
+            }
+        s = analyseSweep(scrambled);
+        QVERIFY(!s.controllable);
+    }
+
     void paperPresetFindsTheRegime()
     {
         const SweepPlan plan = preset("paper");
