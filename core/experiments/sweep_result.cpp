@@ -11,7 +11,13 @@ namespace {
 
 bool same(double x, double y) { return std::abs(x - y) < 1e-6; }
 
-double pearson(const std::vector<double>& x, const std::vector<double>& y)
+struct LineFit {
+    double slope = 0.0;
+    double r = 0.0;  // Pearson correlation
+};
+
+// Least-squares line through (x, y): a handful of points, so the two-pass textbook form.
+LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y)
 {
     const double n = static_cast<double>(x.size());
     double mx = 0, my = 0;
@@ -22,7 +28,10 @@ double pearson(const std::vector<double>& x, const std::vector<double>& y)
         sxx += (x[i] - mx) * (x[i] - mx);
         syy += (y[i] - my) * (y[i] - my);
     }
-    return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+    LineFit fit;
+    fit.slope = sxx > 0 ? sxy / sxx : 0.0;
+    fit.r = sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+    return fit;
 }
 
 // Standard error of a test's forward mean. The sample sd includes the periodic ripple, which
@@ -129,13 +138,9 @@ std::optional<ControllableRange> controllableAt(const std::vector<TestResult>& r
         xs.push_back(line[i]->waveform.a_deg);
         ys.push_back(line[i]->forward_N);
     }
-    const double r_ay = pearson(xs, ys);
-    double sx = 0, sy = 0, n = static_cast<double>(xs.size());
-    for (std::size_t i = 0; i < xs.size(); ++i) { sx += xs[i] / n; sy += ys[i] / n; }
-    double sxy = 0, sxx = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) { sxy += (xs[i] - sx) * (ys[i] - sy); sxx += (xs[i] - sx) * (xs[i] - sx); }
-    c.slope_N_per_deg = sxx > 0 ? sxy / sxx : 0.0;
-    if (c.slope_N_per_deg <= 0.0 || r_ay <= 0.0)
+    const LineFit fit = fitLine(xs, ys);
+    c.slope_N_per_deg = fit.slope;
+    if (fit.slope <= 0.0)
         return std::nullopt;
 
     // Side force follows b: at each amplitude of the range with three or more offsets, the
@@ -151,7 +156,7 @@ std::optional<ControllableRange> controllableAt(const std::vector<TestResult>& r
     for (const auto& [a, xy] : by_a_b) {
         if (xy.first.size() < 3)
             continue;
-        const double r = pearson(xy.first, xy.second);
+        const double r = fitLine(xy.first, xy.second).r;
         sum += r;
         positive += r > 0 ? 1 : 0;
         ++groups;
