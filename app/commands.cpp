@@ -7,6 +7,9 @@ const std::vector<Command>& commands()
     static const std::vector<Command> table = {
         {"record", "Flap the tail and record the sensor to a samples CSV.", runRecord},
         {"probe", "Identify the hardware: FT300 firmware, serial number, year; servo firmware.", runProbe},
+        {"sweep", "Run a resumable sweep of (a, b, f) tests (paper grid, adaptive, or a plan file).", runSweep},
+        {"modulate", "Record the paper's amplitude (and offset) modulated sweeps.", runModulate},
+        {"step", "Record amplitude or offset step responses at an operating point.", runStep},
     };
     return table;
 }

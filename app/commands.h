@@ -17,5 +17,8 @@ const Command* findCommand(const QString& name);
 
 int runRecord(const QStringList& args);
 int runProbe(const QStringList& args);
+int runSweep(const QStringList& args);
+int runModulate(const QStringList& args);
+int runStep(const QStringList& args);
 
 }  // namespace finlab::cli
