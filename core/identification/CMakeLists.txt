@@ -1,0 +1,3 @@
+target_sources(finlab_core PRIVATE
+  regressor_terms.cpp static_model.cpp static_fit.cpp static_inverse.cpp
+  fopdt_model.cpp fopdt_fit.cpp)
