@@ -6,6 +6,8 @@ const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
         {"record", "Flap the tail and record the sensor to a samples CSV.", runRecord},
+        {"fit", "Least-squares static model of a column on terms of a and b; --compare for the paper's baskets.", runFit},
+        {"fit-step", "FOPDT model K e^(-Ls)/(tau s+1) fitted to step tests.", runFitStep},
     };
     return table;
 }

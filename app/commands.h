@@ -16,5 +16,7 @@ const std::vector<Command>& commands();
 const Command* findCommand(const QString& name);
 
 int runRecord(const QStringList& args);
+int runFit(const QStringList& args);
+int runFitStep(const QStringList& args);
 
 }  // namespace finlab::cli

@@ -1,3 +1,3 @@
 target_sources(finlab_core PRIVATE
   regressor_terms.cpp static_model.cpp static_fit.cpp static_inverse.cpp
-  fopdt_model.cpp fopdt_fit.cpp)
+  fopdt_model.cpp fopdt_fit.cpp table_columns.cpp model_files.cpp)

@@ -1,6 +1,6 @@
 #include "identification/fopdt_model.h"
 
-#include <QFile>
+#include "identification/model_files.h"
 #include <QJsonDocument>
 #include <cmath>
 #include <limits>
@@ -69,18 +69,10 @@ bool FopdtModel::fromJson(const QJsonObject& o, FopdtModel* out, QString* error)
 
 bool FopdtModel::load(const QString& path, FopdtModel* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QJsonObject o;
+    if (!loadJsonFile(path, &o, error))
         return false;
-    }
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, pe.errorString());
-        return false;
-    }
-    if (!fromJson(doc.object(), out, error)) {
+    if (!fromJson(o, out, error)) {
         *error = path + ": " + *error;
         return false;
     }

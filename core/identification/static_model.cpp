@@ -1,6 +1,6 @@
 #include "identification/static_model.h"
 
-#include <QFile>
+#include "identification/model_files.h"
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -95,18 +95,9 @@ bool StaticModel::fromJson(const QJsonObject& o, StaticModel* out, QString* erro
 
 bool loadStaticModel(const QString& path, StaticModel* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QJsonObject o;
+    if (!loadJsonFile(path, &o, error))
         return false;
-    }
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, pe.errorString());
-        return false;
-    }
-    QJsonObject o = doc.object();
     const QString kind = o.value("kind").toString();
     if (kind == QLatin1String("static_comparison"))
         o = o.value("recommended").toObject();

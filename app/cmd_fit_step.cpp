@@ -1,0 +1,121 @@
+// finlab fit-step: FOPDT model K e^(-L s) / (tau s + 1) fitted to one or more step tests.
+#include <QFileInfo>
+#include <QJsonArray>
+
+#include "command_line.h"
+#include "commands.h"
+#include "identification/fopdt_fit.h"
+#include "identification/model_files.h"
+#include "identification/table_columns.h"
+#include "io/csv_table.h"
+#include "io/csv_writer.h"
+
+namespace finlab::cli {
+
+namespace {
+
+QString pm(double v, double se)
+{
+    return QString::number(v, 'g', 4) + " +- " + (std::isfinite(se) ? QString::number(se, 'g', 2) : QString("?"));
+}
+
+bool writeResiduals(const QString& path, const std::vector<StepRecord>& records, const FopdtFitResult& r,
+                    QString* error)
+{
+    CsvWriter csv;
+    if (!csv.open(path, error))
+        return false;
+    csv.writeMeta("model", QStringLiteral("FOPDT K %1, tau %2 s, L %3 s").arg(r.model.K).arg(r.model.tau_s).arg(r.model.L_s));
+    csv.writeHeader({"record", "t_s", "input", "output", "fitted", "residual"});
+    for (std::size_t k = 0; k < records.size(); ++k)
+        for (std::size_t i = 0; i < records[k].t.size(); ++i)
+            csv.writeRow({double(k), records[k].t[i], records[k].u[i], records[k].y[i], r.fitted[k][i], r.residuals[k][i]});
+    return csv.close(error);
+}
+
+}  // namespace
+
+int runFitStep(const QStringList& args)
+{
+    const QString cmd = "fit-step";
+    QCommandLineParser p;
+    p.addOption({"in", "Step-test CSV; repeat --in to fit repeats of the same step jointly.", "FILE.csv"});
+    p.addOption({"input", "The stepped input column, e.g. a_deg.", "COLUMN"});
+    p.addOption({"output", "The response column, e.g. forward_cycle_N.", "COLUMN"});
+    p.addOption({"time", "Time column in s (default t_s).", "COLUMN", "t_s"});
+    p.addOption({"json", "Output JSON file (\"kind\": \"fopdt\").", "OUT.json"});
+    p.addOption({"residuals", "Also write t, input, output, fitted and residual to this CSV.", "FILE.csv"});
+    int code = 0;
+    if (!parseOrExit(p, args, cmd,
+                     "Fit K exp(-L s) / (tau s + 1) to step tests: the steps are found in the input column; a "
+                     "two-point start, then Levenberg-Marquardt with the delay continuous.",
+                     &code))
+        return code;
+    for (const char* o : {"in", "input", "output", "json"})
+        if (!p.isSet(o))
+            return fail(cmd, QStringLiteral("--%1: required (see finlab fit-step --help)").arg(o), kBadInput);
+
+    const QString in_col = p.value("input"), out_col = p.value("output"), t_col = p.value("time");
+    std::vector<StepRecord> records;
+    std::size_t rows = 0, skipped = 0;
+    QString message;
+    for (const QString& path : p.values("in")) {
+        if (!QFileInfo::exists(path))
+            return fail(cmd, path + ": no such file", kBadInput);
+        CsvTable table;
+        UsedColumns cols;
+        if (!CsvTable::read(path, &table, &message) || !selectColumns(table, {t_col, in_col, out_col}, &cols, &message))
+            return fail(cmd, message, kBadInput);
+        StepRecord r{path, cols[t_col], cols[in_col], cols[out_col]};
+        if (!checkIncreasing(path, t_col, r.t, &message))
+            return fail(cmd, message, kBadInput);
+        if (r.t.size() < 10)
+            return fail(cmd, QStringLiteral("%1: %2 usable rows (%3 skipped for empty cells); a step fit needs at least 10")
+                                 .arg(path).arg(r.t.size()).arg(cols.skipped_rows),
+                        kBadInput);
+        rows += r.t.size();
+        skipped += cols.skipped_rows;
+        records.push_back(r);
+    }
+
+    FopdtFitResult r;
+    if (!fitFopdt(records, {}, &r, &message))
+        return fail(cmd, message, kBadInput);
+    r.model.input = in_col;
+    r.model.output = out_col;
+    const FopdtModel& m = r.model;
+    out() << "fit-step: " << r.steps << (r.steps == 1 ? " step" : " steps") << " in " << records.size()
+          << (records.size() == 1 ? " record, " : " records, ") << rows << " rows";
+    if (skipped > 0)
+        out() << " (" << skipped << " skipped: an empty cell in " << t_col << ", " << in_col << " or " << out_col << ")";
+    out() << Qt::endl;
+    out() << "two-point start: K " << QString::number(r.start.K, 'g', 4) << ", tau " << QString::number(r.start.tau_s, 'g', 3)
+          << " s, L " << QString::number(r.start.L_s, 'g', 3) << " s" << Qt::endl;
+    out() << "FOPDT " << out_col << " / " << in_col << ": K " << pm(m.K, m.K_se) << ", tau " << pm(m.tau_s, m.tau_se)
+          << " s, L " << pm(m.L_s, m.L_se) << " s; fit " << QString::number(m.fit_percent, 'f', 1) << " %" << Qt::endl;
+    out() << "residuals: RMSE " << QString::number(r.rmse, 'g', 3) << ", lag-1 autocorrelation "
+          << QString::number(r.residual_lag1, 'f', 2);
+    if (r.residual_lag1 > 0.5)
+        out() << " (correlated: the standard errors assume white residuals and are optimistic)";
+    out() << Qt::endl;
+
+    QJsonObject json = m.toJson();
+    json["start"] = QJsonObject{{"K", r.start.K}, {"tau_s", r.start.tau_s}, {"L_s", r.start.L_s}};
+    json["steps"] = double(r.steps);
+    json["records"] = QJsonArray::fromStringList(p.values("in"));
+    json["rows"] = double(rows);
+    json["skipped_rows"] = double(skipped);
+    QJsonArray offsets;
+    for (double o : r.offsets) offsets.append(o);
+    json["offsets"] = offsets;
+    json["residuals"] = QJsonObject{{"rmse", r.rmse}, {"lag1_autocorrelation", r.residual_lag1}};
+    json["evaluations"] = r.evaluations;
+    if (!saveJsonFile(p.value("json"), json, &message))
+        return fail(cmd, message, kRuntimeFailure);
+    if (p.isSet("residuals") && !writeResiduals(p.value("residuals"), records, r, &message))
+        return fail(cmd, message, kRuntimeFailure);
+    out() << "wrote " << p.value("json") << (p.isSet("residuals") ? " and " + p.value("residuals") : QString()) << Qt::endl;
+    return kOk;
+}
+
+}  // namespace finlab::cli

@@ -1,0 +1,12 @@
+#pragma once
+// Whole-file JSON for the fitted models: written through QSaveFile (a crash leaves the old file,
+// never half a new one), read with the file named in every message.
+#include <QJsonObject>
+#include <QString>
+
+namespace finlab {
+
+bool saveJsonFile(const QString& path, const QJsonObject& o, QString* error);
+bool loadJsonFile(const QString& path, QJsonObject* o, QString* error);
+
+}  // namespace finlab
