@@ -1,6 +1,7 @@
 // finlab fit-step: FOPDT model K e^(-L s) / (tau s + 1) fitted to one or more step tests.
 #include <QFileInfo>
 #include <QJsonArray>
+#include <cmath>
 
 #include "command_line.h"
 #include "commands.h"
@@ -41,7 +42,9 @@ int runFitStep(const QStringList& args)
     QCommandLineParser p;
     p.addOption({"in", "Step-test CSV; repeat --in to fit repeats of the same step jointly.", "FILE.csv"});
     p.addOption({"input", "The stepped input column, e.g. a_deg.", "COLUMN"});
-    p.addOption({"output", "The response column, e.g. forward_cycle_N.", "COLUMN"});
+    p.addOption({"output", "The response column, e.g. forward_cycle_N; or two columns X,Y for the magnitude "
+                           "hypot(X, Y), e.g. forward_cycle_N,lateral_cycle_N (the paper's force magnitude).",
+                 "COLUMN[,COLUMN]"});
     p.addOption({"time", "Time column in s (default t_s).", "COLUMN", "t_s"});
     p.addOption({"json", "Output JSON file (\"kind\": \"fopdt\").", "OUT.json"});
     p.addOption({"residuals", "Also write t, input, output, fitted and residual to this CSV.", "FILE.csv"});
@@ -56,6 +59,9 @@ int runFitStep(const QStringList& args)
             return fail(cmd, QStringLiteral("--%1: required (see finlab fit-step --help)").arg(o), kBadInput);
 
     const QString in_col = p.value("input"), out_col = p.value("output"), t_col = p.value("time");
+    const QStringList out_parts = out_col.split(QLatin1Char(','));
+    if (out_parts.size() > 2 || out_parts.contains(QString()))
+        return fail(cmd, "--output: give one column, or two (X,Y) for their magnitude", kBadInput);
     std::vector<StepRecord> records;
     std::size_t rows = 0, skipped = 0;
     QString message;
@@ -64,9 +70,12 @@ int runFitStep(const QStringList& args)
             return fail(cmd, path + ": no such file", kBadInput);
         CsvTable table;
         UsedColumns cols;
-        if (!CsvTable::read(path, &table, &message) || !selectColumns(table, {t_col, in_col, out_col}, &cols, &message))
+        if (!CsvTable::read(path, &table, &message) || !selectColumns(table, QStringList{t_col, in_col} + out_parts, &cols, &message))
             return fail(cmd, message, kBadInput);
-        StepRecord r{path, cols[t_col], cols[in_col], cols[out_col]};
+        StepRecord r{path, cols[t_col], cols[in_col], cols[out_parts[0]]};
+        if (out_parts.size() == 2)
+            for (std::size_t i = 0; i < r.y.size(); ++i)
+                r.y[i] = std::hypot(r.y[i], cols[out_parts[1]][i]);
         if (!checkIncreasing(path, t_col, r.t, &message))
             return fail(cmd, message, kBadInput);
         if (r.t.size() < 10)
@@ -91,7 +100,7 @@ int runFitStep(const QStringList& args)
     out() << Qt::endl;
     out() << "two-point start: K " << QString::number(r.start.K, 'g', 4) << ", tau " << QString::number(r.start.tau_s, 'g', 3)
           << " s, L " << QString::number(r.start.L_s, 'g', 3) << " s" << Qt::endl;
-    out() << "FOPDT " << out_col << " / " << in_col << ": K " << pm(m.K, m.K_se) << ", tau " << pm(m.tau_s, m.tau_se)
+    out() << "FOPDT " << (out_parts.size() == 2 ? "|" + out_col + "|" : out_col) << " / " << in_col << ": K " << pm(m.K, m.K_se) << ", tau " << pm(m.tau_s, m.tau_se)
           << " s, L " << pm(m.L_s, m.L_se) << " s; fit " << QString::number(m.fit_percent, 'f', 1) << " %" << Qt::endl;
     out() << "residuals: RMSE " << QString::number(r.rmse, 'g', 3) << ", lag-1 autocorrelation "
           << QString::number(r.residual_lag1, 'f', 2);
