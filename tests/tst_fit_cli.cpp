@@ -10,6 +10,7 @@
 #include <functional>
 #include <numbers>
 
+#include "identification/static_inverse.h"
 #include "io/sample_csv.h"
 #include "rig/acquisition.h"
 #include "rig/sim/sim_rig.h"
@@ -202,6 +203,19 @@ private slots:
         QVERIFY(f["coefficients"].toObject()["a"].toDouble() > 0.005);
         const QJsonObject s = readJson(dir.filePath("lateral_cycle_N.json"))["baskets"].toArray()[0].toObject();
         QVERIFY(s["coefficients"].toObject()["b"].toDouble() < 0);
+
+        // Feedforward from the written file: the recommended basket, inverted for 0.3 N.
+        StaticModel model;
+        QString error;
+        QVERIFY2(loadStaticModel(dir.filePath("forward_cycle_N.json"), &model, &error), qPrintable(error));
+        const StaticModelInverse inverse(model, RigLimits{});
+        FeedforwardCommand cmd;
+        QVERIFY2(inverse.amplitudeFor(0.3, 0.0, 1.4, &cmd, &error), qPrintable(error));
+        qInfo("feedforward: 0.3 N at b = 0, f = 1.4 Hz needs a = %.2f deg", cmd.a_deg);
+        QVERIFY(std::abs(model.steadyState(cmd.a_deg, 0.0) - 0.3) < 1e-9);
+        QVERIFY(cmd.a_deg > 25 && cmd.a_deg < 45);  // about 0.3 / 0.0092 = 33 deg on the simulated tank
+        QVERIFY(!inverse.amplitudeFor(0.3, 0.0, 3.0, &cmd, &error));  // a <= 28 deg at 3 Hz
+        QVERIFY(!loadStaticModel(dir.filePath("missing.json"), &model, &error));
     }
 
     // PAPER-TARGETS item 7: with b held at 0 every b term is dependent, and said so.

@@ -179,6 +179,11 @@ bool fitFopdt(const std::vector<StepRecord>& records, const FopdtFitOptions& opt
     m.K = x(0);
     m.tau_s = std::exp(x(1));
     m.L_s = std::exp(x(2));
+    if (!std::isfinite(m.K) || !std::isfinite(m.tau_s) || !std::isfinite(m.L_s)) {
+        *error = QStringLiteral("%1: the fit did not converge (K %2, tau %3 s, L %4 s from the start K %5, tau %6 s, L %7 s)")
+                     .arg(r0.source).arg(m.K).arg(m.tau_s).arg(m.L_s).arg(res.start.K).arg(res.start.tau_s).arg(res.start.L_s);
+        return false;
+    }
     Eigen::VectorXd f(functor.values());
     functor(x, f);
     Eigen::MatrixXd j(functor.values(), functor.inputs());
