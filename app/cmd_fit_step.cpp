@@ -102,6 +102,9 @@ int runFitStep(const QStringList& args)
           << " s, L " << QString::number(r.start.L_s, 'g', 3) << " s" << Qt::endl;
     out() << "FOPDT " << (out_parts.size() == 2 ? "|" + out_col + "|" : out_col) << " / " << in_col << ": K " << pm(m.K, m.K_se) << ", tau " << pm(m.tau_s, m.tau_se)
           << " s, L " << pm(m.L_s, m.L_se) << " s; fit " << QString::number(m.fit_percent, 'f', 1) << " %" << Qt::endl;
+    if (!std::isfinite(m.K_se) || !std::isfinite(m.tau_se) || !std::isfinite(m.L_se))
+        out() << "the data does not determine every parameter (standard error unknown, null in the JSON)"
+              << (m.L_s < 1e-6 ? ": the delay went to zero" : "") << Qt::endl;
     out() << "residuals: RMSE " << QString::number(r.rmse, 'g', 3) << ", lag-1 autocorrelation "
           << QString::number(r.residual_lag1, 'f', 2);
     if (r.residual_lag1 > 0.5)

@@ -196,12 +196,18 @@ bool fitFopdt(const std::vector<StepRecord>& records, const FopdtFitOptions& opt
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
     const Eigen::VectorXd sv = svd.singularValues();
     Eigen::VectorXd inv2 = Eigen::VectorXd::Zero(sv.size());
-    for (Eigen::Index k = 0; k < sv.size(); ++k)
-        inv2(k) = sv(k) > sv(0) * 1e-12 ? 1.0 / (sv(k) * sv(k)) : 0.0;
+    Eigen::VectorXd unidentified = Eigen::VectorXd::Zero(sv.size());
+    for (Eigen::Index k = 0; k < sv.size(); ++k) {
+        if (sv(k) > sv(0) * 1e-10)
+            inv2(k) = 1.0 / (sv(k) * sv(k));
+        else  // a direction the data does not determine (e.g. L pressed to 0): no finite error
+            unidentified += svd.matrixV().col(k).cwiseAbs2();
+    }
     const Eigen::MatrixXd cov = s2 * svd.matrixV() * inv2.asDiagonal() * svd.matrixV().transpose();
-    m.K_se = std::sqrt(cov(0, 0));
-    m.tau_se = std::sqrt(cov(1, 1));
-    m.L_se = std::sqrt(cov(2, 2));
+    auto se = [&](int i) { return unidentified(i) > 1e-6 ? kNaN : std::sqrt(cov(i, i)); };
+    m.K_se = se(0);
+    m.tau_se = se(1);
+    m.L_se = se(2);
 
     double ss_dev = 0.0;
     Eigen::Index i = 0;
