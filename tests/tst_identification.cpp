@@ -432,6 +432,15 @@ private slots:
         QVERIFY(std::abs(f.model.K - K) < 1e-6 && std::abs(f.model.tau_s - tau) < 1e-6 && std::abs(f.model.L_s - L) < 1e-6);
     }
 
+    void anOutputThatNeverRespondsHasNoStandardErrorsForTauAndL()
+    {
+        StepRecord r = stepRecord(0.0, 0.3, 0.1, 40.0, 1.0, 0.01, 1, 2, 0.01, 5);
+        const FopdtFitResult f = fitSteps({r});
+        QVERIFY(std::abs(f.model.K) < 5 * f.model.K_se);  // no gain to speak of
+        QVERIFY(std::isnan(f.model.tau_se) || f.model.tau_se > f.model.tau_s);
+        QVERIFY(std::isnan(f.model.L_se) || f.model.L_se > f.model.L_s);
+    }
+
     void aStepThatNeverHappensIsRefused()
     {
         StepRecord r = stepRecord(1, 0.3, 0.1, 0.0, 0.0, 0.01, 1, 1);
