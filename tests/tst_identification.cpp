@@ -441,6 +441,25 @@ private slots:
         QVERIFY(std::isnan(f.model.L_se) || f.model.L_se > f.model.L_s);
     }
 
+    void aStaircaseIsTwoSteps()
+    {
+        StepRecord r;
+        r.source = "stairs";
+        const double K = 0.01, tau = 0.3, L = 0.15;
+        for (int i = 0; i < 900; ++i) {
+            const double t = i * 0.01;
+            r.t.push_back(t);
+            r.u.push_back(i < 200 ? 0.0 : i < 500 ? 20.0 : 40.0);
+        }
+        for (double t : r.t)
+            r.y.push_back(rampStepResponse(t, r.t[199], r.t[200], 20, K, tau, L)
+                          + rampStepResponse(t, r.t[499], r.t[500], 20, K, tau, L));
+        QString why;
+        QCOMPARE(int(findSteps(r, &why).size()), 2);
+        const FopdtFitResult f = fitSteps({r});
+        QVERIFY(std::abs(f.model.K - K) < 1e-8 && std::abs(f.model.L_s - L) < 1e-6);
+    }
+
     void aStepThatNeverHappensIsRefused()
     {
         StepRecord r = stepRecord(1, 0.3, 0.1, 0.0, 0.0, 0.01, 1, 1);
@@ -452,7 +471,7 @@ private slots:
         for (std::size_t i = 0; i < r.u.size(); ++i)
             r.u[i] = 0.01 * i;  // a ramp is not a step
         QVERIFY(!fitFopdt({r}, {}, &f, &e));
-        QVERIFY2(e.contains("never steps") && e.contains("less than half"), qPrintable(e));
+        QVERIFY2(e.contains("never steps") && e.contains("less than a quarter"), qPrintable(e));
     }
 
     void fopdtJsonRoundTripAndKind()

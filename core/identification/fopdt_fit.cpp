@@ -85,15 +85,17 @@ std::vector<StepEdge> findSteps(const StepRecord& r, QString* why)
     const auto [lo, hi] = std::minmax_element(r.u.begin(), r.u.end());
     const double range = *hi - *lo;
     double largest = 0.0;
-    for (std::size_t i = 1; i < r.u.size(); ++i) {
-        const double jump = std::abs(r.u[i] - r.u[i - 1]);
-        largest = std::max(largest, jump);
-        if (range > 0 && jump > 0.5 * range)
-            edges.push_back({i, r.u[i - 1], r.u[i]});
-    }
+    for (std::size_t i = 1; i < r.u.size(); ++i)
+        largest = std::max(largest, std::abs(r.u[i] - r.u[i - 1]));
+    // A step is a jump of at least a quarter of the range (a ramp has none); with that, every jump
+    // above half the largest counts, so a staircase 0 -> 20 -> 40 gives two steps.
+    if (range > 0 && largest >= 0.25 * range)
+        for (std::size_t i = 1; i < r.u.size(); ++i)
+            if (std::abs(r.u[i] - r.u[i - 1]) > 0.5 * largest)
+                edges.push_back({i, r.u[i - 1], r.u[i]});
     if (edges.empty())
         *why = range > 0 ? QStringLiteral("%1: the input never steps: its largest change between two samples is %2, "
-                                          "less than half its range %3")
+                                          "less than a quarter of its range %3")
                                .arg(r.source).arg(largest).arg(range)
                          : QStringLiteral("%1: the input never steps: it is constant at %2").arg(r.source).arg(*lo);
     return edges;

@@ -19,8 +19,9 @@ struct StepEdge {
     double u_before = 0.0, u_after = 0.0;
 };
 
-// The steps of a record: jumps between two samples larger than half the input's range. Empty
-// (with *why set) when the input never steps.
+// The steps of a record: jumps between two samples larger than half the largest jump, provided
+// that one is at least a quarter of the input's range. Empty (with *why set) when the input never
+// steps.
 std::vector<StepEdge> findSteps(const StepRecord& r, QString* why);
 
 struct FopdtFitOptions {
