@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 extern "C" {
+#include <sim_io.h>
 #include <avr_ioport.h>
 #include <avr_timer.h>
 #include <avr_uart.h>
@@ -23,6 +24,12 @@ void quietLogger(avr_t*, const int level, const char* format, va_list ap)
         vfprintf(stderr, format, ap);
 }
 }  // namespace
+
+// An IO module of our own, only so that simavr tells us when it resets the core.
+struct ServoSim::ResetWatch {
+    avr_io_t io{};
+    ServoSim* owner = nullptr;
+};
 
 ServoSim::ServoSim(const std::string& elf_path)
 {
@@ -45,6 +52,34 @@ ServoSim::ServoSim(const std::string& elf_path)
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), onUartOut, this);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), 1), onPin, this);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_TIMER_GETIRQ('1'), TIMER_IRQ_OUT_PWM0), onPwm, this);
+
+    reset_watch_ = std::make_unique<ResetWatch>();
+    reset_watch_->owner = this;
+    reset_watch_->io.kind = "finlab-reset-watch";
+    reset_watch_->io.reset = onReset;
+    avr_register_io(avr_, &reset_watch_->io);
+}
+
+void ServoSim::onReset(avr_io_t* io)
+{
+    ServoSim* self = reinterpret_cast<ResetWatch*>(io)->owner;
+    self->resets_.push_back(self->now());
+    if (self->hang_) {
+        self->avr_->flash[self->hang_->addr] = self->hang_->original[0];
+        self->avr_->flash[self->hang_->addr + 1] = self->hang_->original[1];
+        self->hang_.reset();
+    }
+}
+
+bool ServoSim::hangMainLoop()
+{
+    if (avr_->state != cpu_Sleeping || hang_)
+        return false;
+    const uint32_t addr = avr_->pc;
+    hang_ = Patch{addr, {avr_->flash[addr], avr_->flash[addr + 1]}};
+    avr_->flash[addr] = 0xff;  // 0xcfff, little-endian: rjmp .-2
+    avr_->flash[addr + 1] = 0xcf;
+    return true;
 }
 
 ServoSim::~ServoSim()
@@ -55,7 +90,6 @@ ServoSim::~ServoSim()
 
 double ServoSim::now() const { return static_cast<double>(avr_->cycle) / kFrequencyHz; }
 
-bool ServoSim::crashed() const { return avr_->state == cpu_Crashed || avr_->state == cpu_Done; }
 
 namespace {
 // Does nothing: it only exists so that a sleeping core wakes at the target cycle instead of

@@ -5,12 +5,14 @@
 // Talking through the UART IRQs rather than uart_pty keeps everything on one thread and fully
 // deterministic: the host's bytes arrive at 115200 baud of simulated time, never wall time.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 struct avr_t;
 struct avr_irq_t;
+struct avr_io_t;
 
 namespace finlab::firmware {
 
@@ -60,7 +62,12 @@ public:
     // Pulse widths measured from pin edges alone (rising to falling edge on D9).
     std::vector<Frame> pinPulses() const;
 
-    bool crashed() const;
+    // Fault injection: the instruction the sleeping main loop resumes at becomes a jump to itself.
+    // Interrupts still run, but the main loop never again reads a line or feeds the AVR
+    // watchdog. The next reset puts the instruction back. Returns false if the core was awake.
+    bool hangMainLoop();
+    // When the core was reset (by the AVR watchdog) since power-on.
+    const std::vector<double>& resets() const { return resets_; }
 
 private:
     static void onUartOut(avr_irq_t*, uint32_t value, void* self);
@@ -68,6 +75,7 @@ private:
     static void onPwm(avr_irq_t*, uint32_t value, void* self);
     static uint64_t feedNextByte(avr_t*, uint64_t when, void* self);
     void scheduleFeed();
+    static void onReset(avr_io_t* io);
 
     avr_t* avr_ = nullptr;
     avr_irq_t* uart_in_ = nullptr;
@@ -90,6 +98,15 @@ private:
         uint32_t ocr;
     };
     std::vector<OcrWrite> ocr_writes_;
+
+    std::vector<double> resets_;
+    struct ResetWatch;
+    std::unique_ptr<ResetWatch> reset_watch_;
+    struct Patch {
+        uint32_t addr;
+        uint8_t original[2];
+    };
+    std::optional<Patch> hang_;
 };
 
 }  // namespace finlab::firmware

@@ -255,6 +255,33 @@ private slots:
         QVERIFY(early && early->text == "WATCHDOG");
         QVERIFY2(early->t - quiet >= 0.25 && early->t - quiet <= 0.3, qPrintable(QString::number(early->t - quiet)));
     }
+
+    void avrWatchdogRebootsAHungFirmwareCentred()
+    {
+        auto sim = boot();
+        QCOMPARE(reply(*sim, "T 10000"), QString("OK"));
+        QCOMPARE(reply(*sim, "W 30 0 1"), QString("OK"));
+        sim->run(0.2);
+        while (!sim->hangMainLoop())  // the main loop sleeps between interrupts
+            sim->run(0.0005);
+        const double hung_at = sim->now();
+        // Hung: interrupts still flap the tail, but no line is answered.
+        QVERIFY(!sim->request("?", 0.1));
+        QVERIFY(std::abs(sim->frames().back().pulse_us - 1500.0) > 50.0);
+        sim->runUntil(hung_at + 0.5);
+        QCOMPARE(int(sim->resets().size()), 1);
+        const double reset_after = sim->resets().front() - hung_at;
+        qInfo("hung at %.4f s, AVR watchdog reset %.4f s later", hung_at, reset_after);
+        QVERIFY2(reset_after > 0.2 && reset_after < 0.3, qPrintable(QString::number(reset_after)));
+        const auto after = framesBetween(*sim, sim->resets().front(), sim->now());
+        QVERIFY(after.size() >= 10);
+        for (const auto& f : after)
+            QVERIFY2(std::abs(f.pulse_us - 1500.0) <= 1.0, qPrintable(QString::number(f.pulse_us)));
+        // A fresh boot: answering again, centred, its uptime counted from the reset.
+        const QString status = reply(*sim, "?");
+        QVERIFY2(status.startsWith("STATUS a=0.00 b=0.00 f=0.000 theta=0.00 pulse_us=1500 wd_ms=1000 "), qPrintable(status));
+        QVERIFY(statusField(status, "uptime_ms") < (sim->now() - sim->resets().front()) * 1000 + 1);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestFirmwareSim)
