@@ -17,11 +17,9 @@
 
 /* After a watchdog reset the watchdog stays enabled with its shortest period: turn it off before
  * the C runtime's start-up could outlast it. */
-uint8_t reset_cause __attribute__((section(".noinit")));
 void early_wdt_off(void) __attribute__((naked, used, section(".init3")));
 void early_wdt_off(void)
 {
-    reset_cause = MCUSR;
     MCUSR = 0;
     wdt_disable();
 }

@@ -41,8 +41,11 @@ void servo_init(void)
     TCCR1B = _BV(WGM13) | _BV(WGM12) | _BV(CS11);           /* mode 14 (TOP = ICR1), clk / 8 */
 }
 
-/* At the start of each frame (the pulse already latched) compute the next frame's pulse. */
-ISR(TIMER1_OVF_vect)
+/* At the start of each frame (the pulse already latched) compute the next frame's pulse. The sine
+ * takes a couple of thousand cycles, longer than the USART's two-byte receive buffer lasts at
+ * 115200 baud, so this handler lets the receive interrupt in (it cannot re-enter itself: the
+ * next overflow is 20 ms away). */
+ISR(TIMER1_OVF_vect, ISR_NOBLOCK)
 {
     ++frames;
     current_theta = pending_theta;
