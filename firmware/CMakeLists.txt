@@ -62,6 +62,12 @@ target_include_directories(finlab_servo_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(finlab_servo_sim PUBLIC ${SIMAVR_LIBRARY} ${ELF_LIBRARY} pthread)
 add_dependencies(finlab_servo_sim finlab_servo_firmware)
 
+# The firmware in real time on a pseudo-terminal, for serial clients without an Uno.
+add_executable(finlab-servo-sim sim/servo_sim_main.cpp)
+target_link_libraries(finlab-servo-sim PRIVATE finlab_servo_sim util)
+target_compile_definitions(finlab-servo-sim PRIVATE FINLAB_SERVO_ELF="${FW_ELF}")
+set_target_properties(finlab-servo-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 if(FINLAB_BUILD_TESTS)
   # The protocol and waveform code compiled for the host.
   finlab_add_test(tst_line_protocol SOURCES tests/tst_line_protocol.cpp src/line_protocol.c src/servo_wave.c)
@@ -70,4 +76,8 @@ if(FINLAB_BUILD_TESTS)
   finlab_add_test(tst_firmware_sim SOURCES tests/tst_firmware_sim.cpp LIBS finlab_servo_sim)
   target_compile_definitions(tst_firmware_sim PRIVATE FINLAB_SERVO_ELF="${FW_ELF}")
   add_dependencies(tst_firmware_sim finlab_servo_firmware)
+  # finlab-servo-sim as a serial client sees it.
+  finlab_add_test(tst_servo_sim_pty SOURCES tests/tst_servo_sim_pty.cpp LIBS Qt6::SerialPort)
+  target_compile_definitions(tst_servo_sim_pty PRIVATE FINLAB_SERVO_SIM="$<TARGET_FILE:finlab-servo-sim>")
+  add_dependencies(tst_servo_sim_pty finlab-servo-sim)
 endif()

@@ -148,6 +148,10 @@ void ServoSim::onUartOut(avr_irq_t*, uint32_t value, void* param)
 {
     auto* self = static_cast<ServoSim*>(param);
     const char c = static_cast<char>(value & 0xff);
+    if (self->byte_sink_)
+        self->byte_sink_(c);
+    if (!self->keep_history_)
+        return;
     if (c == '\n') {
         self->lines_.push_back({self->now(), self->rx_partial_});
         self->rx_partial_.clear();
@@ -159,6 +163,8 @@ void ServoSim::onUartOut(avr_irq_t*, uint32_t value, void* param)
 void ServoSim::onPin(avr_irq_t*, uint32_t value, void* param)
 {
     auto* self = static_cast<ServoSim*>(param);
+    if (!self->keep_history_)
+        return;
     const bool high = value != 0;
     if (!self->edges_.empty() && self->edges_.back().high == high)
         return;
@@ -168,7 +174,8 @@ void ServoSim::onPin(avr_irq_t*, uint32_t value, void* param)
 void ServoSim::onPwm(avr_irq_t*, uint32_t value, void* param)
 {
     auto* self = static_cast<ServoSim*>(param);
-    self->ocr_writes_.push_back({self->avr_->cycle, value});
+    if (self->keep_history_)
+        self->ocr_writes_.push_back({self->avr_->cycle, value});
 }
 
 std::optional<ServoSim::Line> ServoSim::readLine(double timeout_s)

@@ -5,6 +5,7 @@
 // Talking through the UART IRQs rather than uart_pty keeps everything on one thread and fully
 // deterministic: the host's bytes arrive at 115200 baud of simulated time, never wall time.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,10 @@ public:
     std::optional<Line> readLine(double timeout_s);
     // Sends a line and returns the firmware's reply (the next line it sends).
     std::optional<Line> request(const std::string& line, double timeout_s = 0.2);
+    // Also hands every byte the firmware sends to `sink`, as it leaves the UART.
+    void setByteSink(std::function<void(char)> sink) { byte_sink_ = std::move(sink); }
+    // Whether to record lines, pin edges and OCR1A writes (on by default).
+    void keepHistory(bool keep) { keep_history_ = keep; }
     // Lines received but not yet read.
     const std::vector<Line>& pendingLines() const { return lines_; }
 
@@ -85,6 +90,8 @@ private:
     bool feeding_ = false;
     double last_byte_at_ = 0;
 
+    bool keep_history_ = true;
+    std::function<void(char)> byte_sink_;
     std::string rx_partial_;
     std::vector<Line> lines_;
 
