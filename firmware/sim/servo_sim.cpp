@@ -1,5 +1,6 @@
 #include "servo_sim.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 extern "C" {
@@ -42,6 +43,8 @@ ServoSim::ServoSim(const std::string& elf_path)
         throw std::runtime_error("simavr has no atmega328p");
     avr_init(avr_);
     avr_load_firmware(avr_, &fw);
+    std::free(fw.flash);  // copied into the core; the symbol table stays, the core points into it
+    std::free(fw.eeprom);
     avr_->frequency = static_cast<uint32_t>(kFrequencyHz);
 
     // No console echo of the UART and no usleep() when the firmware reads the status register.
@@ -64,6 +67,7 @@ void ServoSim::onReset(avr_io_t* io)
 {
     ServoSim* self = reinterpret_cast<ResetWatch*>(io)->owner;
     self->resets_.push_back(self->now());
+    self->timers_lost_ = true;
     if (self->hang_) {
         self->avr_->flash[self->hang_->addr] = self->hang_->original[0];
         self->avr_->flash[self->hang_->addr + 1] = self->hang_->original[1];
@@ -104,6 +108,12 @@ void ServoSim::runUntil(double t)
         return;
     avr_cycle_timer_register(avr_, target - avr_->cycle, wakeUp, this);
     while (avr_->cycle < target) {
+        if (timers_lost_) {  // a core reset cancels every cycle timer, ours included
+            timers_lost_ = false;
+            feeding_ = false;
+            scheduleFeed();
+            avr_cycle_timer_register(avr_, target - avr_->cycle, wakeUp, this);
+        }
         const int state = avr_run(avr_);
         if (state == cpu_Done || state == cpu_Crashed)
             throw std::runtime_error("the firmware stopped (simavr state " + std::to_string(state) + ")");

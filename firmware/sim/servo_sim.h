@@ -107,6 +107,7 @@ private:
     std::vector<OcrWrite> ocr_writes_;
 
     std::vector<double> resets_;
+    bool timers_lost_ = false;
     struct ResetWatch;
     std::unique_ptr<ResetWatch> reset_watch_;
     struct Patch {
