@@ -54,32 +54,43 @@ ISR(TIMER1_OVF_vect, ISR_NOBLOCK)
     load_pending();
 }
 
-void servo_stop(void)
+/* Applies a new command to the next frame. The sine takes about 3000 cycles, longer than the
+ * USART's receive buffer lasts, so it is computed with interrupts on, from a copy of the state;
+ * if a frame began meanwhile (its interrupt advanced the phase) the copy is stale: compute again. */
+static void apply(sw_mode mode, float x, float y, float z)
 {
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
-    {
-        sw_stop(&wave);
-        load_pending();
+    for (;;) {
+        uint32_t seen;
+        sw_wave next;
+        ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+        {
+            seen = frames;
+            next = wave;
+        }
+        switch (mode) {
+        case SW_WAVE: sw_set_wave(&next, x, y, z); break;
+        case SW_HOLD: sw_hold(&next, x); break;
+        default: sw_stop(&next); break;
+        }
+        const float theta = sw_theta(&next);
+        const uint16_t pulse = sw_pulse_us(theta);
+        ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+        {
+            /* Also stale when a frame has begun but its interrupt is still pending. */
+            if (frames == seen && !(TIFR1 & _BV(TOV1))) {
+                wave = next;
+                pending_theta = theta;
+                pending_pulse = pulse;
+                OCR1A = pulse * TICKS_PER_US;
+                return;
+            }
+        }
     }
 }
 
-void servo_hold(float theta_deg)
-{
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
-    {
-        sw_hold(&wave, theta_deg);
-        load_pending();
-    }
-}
-
-void servo_set_wave(float a_deg, float b_deg, float f_hz)
-{
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
-    {
-        sw_set_wave(&wave, a_deg, b_deg, f_hz);
-        load_pending();
-    }
-}
+void servo_stop(void) { apply(SW_STOPPED, 0.0f, 0.0f, 0.0f); }
+void servo_hold(float theta_deg) { apply(SW_HOLD, theta_deg, 0.0f, 0.0f); }
+void servo_set_wave(float a_deg, float b_deg, float f_hz) { apply(SW_WAVE, a_deg, b_deg, f_hz); }
 
 servo_state servo_snapshot(void)
 {

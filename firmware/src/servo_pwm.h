@@ -7,7 +7,7 @@
 #include "servo_wave.h"
 
 void servo_init(void); /* centred from the first frame */
-/* Changes take effect from the next frame; they run with interrupts off. */
+/* Changes take effect from the next frame. */
 void servo_stop(void);
 void servo_hold(float theta_deg);
 void servo_set_wave(float a_deg, float b_deg, float f_hz);
