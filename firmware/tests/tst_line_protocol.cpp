@@ -2,6 +2,7 @@
 // what it refuses and why, and the angles and pulses it commands.
 #include <QtTest>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "line_protocol.h"
@@ -153,6 +154,39 @@ private slots:
         QCOMPARE(f.too_long, 1);
         QCOMPARE(f.lines, QStringList({"S"}));
         QCOMPARE(parse(longest + "y"), LP_ERR_LINE_TOO_LONG);
+    }
+
+    void everyAcceptedLineIsInsideTheLimits()
+    {
+        // Random lines from the protocol's own alphabet: whatever is accepted obeys the limits.
+        std::mt19937 rng(3);
+        const std::string alphabet = "WPST?V 0123456789.-+\t\rx";
+        lp_reader r;
+        lp_reader_init(&r);
+        int lines = 0, accepted = 0;
+        for (int i = 0; i < 400000; ++i) {
+            const char c = (rng() % 12 == 0) ? '\n' : alphabet[rng() % alphabet.size()];
+            if (lp_reader_feed(&r, c) != LP_READER_LINE)
+                continue;
+            ++lines;
+            lp_command cmd;
+            if (lp_parse_line(r.buf, r.len, &cmd) != LP_OK)
+                continue;
+            ++accepted;
+            if (cmd.kind == LP_CMD_WAVE) {
+                QVERIFY(std::abs(cmd.b_deg) <= 20.001f);
+                QVERIFY(cmd.a_deg >= 0 && cmd.a_deg <= 60.001f - std::abs(cmd.b_deg));
+                QVERIFY(cmd.a_deg * cmd.f_hz <= 84.001f);
+                QVERIFY(cmd.a_deg == 0 || cmd.f_hz > 0);
+            } else if (cmd.kind == LP_CMD_HOLD) {
+                QVERIFY(std::abs(cmd.theta_deg) <= 60.001f);
+            } else if (cmd.kind == LP_CMD_TIMEOUT) {
+                QVERIFY(cmd.timeout_ms >= 100 && cmd.timeout_ms <= 10000);
+            }
+        }
+        QVERIFY(lines > 20000);
+        qInfo("%d random lines, %d accepted", lines, accepted);
+        QVERIFY(accepted > 100);  // the generator does reach valid commands
     }
 
     void formatsTheStatusLine()
