@@ -5,6 +5,7 @@
 #include <complex>
 #include <numbers>
 
+#include "identification/fopdt_fit.h"
 #include "rig/acquisition.h"
 #include "rig/sim/sim_rig.h"
 #include "signal/cycle_averager.h"
@@ -188,43 +189,42 @@ private slots:
         QVERIFY(std::abs(last_lc) < 0.05);
     }
 
-    // Item 10: an amplitude step 0 -> 40 deg seen through the cycle average is K = 0.00912 N/deg,
-    // L = 0.28 s, tau = 0.34 s within 20 % (two-point estimate on the mean of 10 repeats).
+    // Item 10: amplitude steps 0 -> 40 deg at 1.4 Hz, seen through the cycle average and fitted
+    // by the application's FOPDT fitter (two-point start, then Levenberg-Marquardt), come out
+    // within 20 % of the paper's K = 0.00912 N/deg, L = 0.28 s, tau = 0.34 s, for several seeds.
     void amplitudeStepMatchesThePaperFopdt()
     {
-        Bench bench;
-        const int repeats = 10, pre = 300, post = 400;
-        std::vector<double> mean(pre + post, 0.0);
-        for (int r = 0; r < repeats; ++r) {
-            bench.hold({0, 0, 1.4}, 1);
-            bench.run(pre / 100.0 - 0.01, [](const ProcessedSample&) {});
-            std::vector<double> y;
-            auto take = [&](const ProcessedSample& s) { y.push_back(std::hypot(s.forward_cycle_N, s.lateral_cycle_N)); };
-            bench.run(0.0, take);  // the last sample before the step
+        for (quint64 seed : {1, 2, 3}) {
+            SimRigConfig config;
+            config.seed = seed;
+            Bench bench(config);
+            StepRecord record;
+            record.source = "sim";
+            auto take = [&](const ProcessedSample& s) {
+                if (std::isnan(s.forward_cycle_N)) return;
+                record.t.push_back(s.raw.t_s);
+                record.u.push_back(s.raw.waveform.a_deg);
+                record.y.push_back(s.forward_cycle_N);
+            };
             QString error;
-            QVERIFY(bench.rig().setWaveform({40, 0, 1.4}, &error));
-            bench.run(post / 100.0, take);
-            QCOMPARE(int(y.size()), post + 1);
-            for (int i = 0; i < post; ++i)
-                mean[pre + i] += y[i + 1] / repeats;
-            for (int i = 0; i < pre; ++i)
-                mean[i] += y[0] / repeats;
+            QVERIFY(bench.rig().setWaveform({0, 0, 1.4}, &error));
+            bench.run(3.0, take);
+            for (int r = 0; r < 5; ++r) {
+                QVERIFY(bench.rig().setWaveform({40, 0, 1.4}, &error));
+                bench.run(4.0, take);
+                QVERIFY(bench.rig().setWaveform({0, 0, 1.4}, &error));
+                bench.run(4.0, take);
+            }
+            FopdtFitResult fit;
+            QVERIFY2(fitFopdt({record}, {}, &fit, &error), qPrintable(error));
+            const FopdtModel& m = fit.model;
+            qInfo("seed %llu amplitude steps: K %.5f N/deg, L %.3f s, tau %.3f s (%zu steps)", seed, m.K, m.L_s,
+                  m.tau_s, fit.steps);
+            QCOMPARE(fit.steps, std::size_t(10));
+            QVERIFY(std::abs(m.K - 0.00912) < 0.2 * 0.00912);
+            QVERIFY(std::abs(m.L_s - 0.28) < 0.2 * 0.28);
+            QVERIFY(std::abs(m.tau_s - 0.34) < 0.2 * 0.34);
         }
-        double y0 = mean[pre - 1], y1 = 0;
-        for (int i = pre + post - 100; i < pre + post; ++i) y1 += mean[i] / 100.0;
-        auto crossing = [&](double share) {
-            const double level = y0 + share * (y1 - y0);
-            for (int i = pre; i < pre + post; ++i)
-                if (mean[i] >= level)
-                    return (i - pre) * 0.01 + 0.01 * (level - mean[i - 1]) / (mean[i] - mean[i - 1]) - 0.01;
-            return -1.0;
-        };
-        const double t28 = crossing(0.283), t63 = crossing(0.632);
-        const double tau = 1.5 * (t63 - t28), L = t63 - tau, K = (y1 - y0) / 40.0;
-        qInfo("amplitude step: K %.5f N/deg, L %.3f s, tau %.3f s", K, L, tau);
-        QVERIFY(std::abs(K - 0.00912) < 0.2 * 0.00912);
-        QVERIFY(std::abs(L - 0.28) < 0.2 * 0.28);
-        QVERIFY(std::abs(tau - 0.34) < 0.2 * 0.34);
     }
 
     void sameSeedSameSamplesAndTestsReseed()

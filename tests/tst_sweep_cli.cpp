@@ -77,12 +77,22 @@ void compareResults(const QString& a_path, const QString& b_path)
     QVERIFY2(CsvTable::read(b_path, &b, &e), qPrintable(e));
     QCOMPARE(a.columns, b.columns);
     QCOMPARE(a.rows(), b.rows());
+    // A resumed run restarts the rig's clock, so a force can round to the neighbouring sensor
+    // count in one sample of a test (0.001 N*m / 0.15 m over ~300 samples: 2e-5 N on a mean).
+    // Forces must agree to a tenth of the FT300's 0.01 N resolution; the angle of a near-zero
+    // force to 0.05 deg;
+    // everything else (test, a, b, f) exactly.
     double worst = 0;
-    for (int c = 0; c < a.columns.size(); ++c)
-        for (std::size_t r = 0; r < a.rows(); ++r)
-            worst = std::max(worst, std::abs(a.data[c][r] - b.data[c][r]));
-    qInfo("%zu rows; largest difference between the runs: %.3g", a.rows(), worst);
-    QVERIFY(worst < 1e-6);
+    for (int c = 0; c < a.columns.size(); ++c) {
+        const QString& name = a.columns[c];
+        const double tolerance = name.endsWith("_N") ? 1e-3 : name == "angle_deg" ? 0.05 : 1e-12;
+        for (std::size_t r = 0; r < a.rows(); ++r) {
+            const double d = std::abs(a.data[c][r] - b.data[c][r]);
+            if (name.endsWith("_N")) worst = std::max(worst, d);
+            QVERIFY2(d <= tolerance, qPrintable(QString("%1 row %2 differs by %3").arg(name).arg(r).arg(d)));
+        }
+    }
+    qInfo("%zu rows; largest force difference between the runs: %.3g N", a.rows(), worst);
 }
 }  // namespace
 

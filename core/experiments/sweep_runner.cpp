@@ -72,10 +72,16 @@ bool SweepRunner::command(const TailWaveform& w, quint64 index, bool warm_up, do
 void SweepRunner::startNext(bool warm_up, double t_begin)
 {
     const std::optional<TailWaveform> next = design_.next(results_);
-    if (warm_up && next && !results_.empty()) {
-        command(results_.back().waveform, results_.back().index, true, t_begin);
+    if (warm_up && next && !results_.empty())
+        warm_ups_left_ = std::min<std::size_t>(kWarmUpTests, results_.size());
+    if (warm_ups_left_ > 0 && next) {
+        // Replay the last completed tests, oldest first, so the tank's slow lags carry the same
+        // history into the next test as in an uninterrupted run.
+        const TestResult& replay = results_[results_.size() - warm_ups_left_--];
+        command(replay.waveform, replay.index, true, t_begin);
         return;
     }
+    warm_ups_left_ = 0;
     if (!next) {
         rig_.centre();
         has_active_ = false;

@@ -99,6 +99,10 @@ private:
 
     void handle(const ProcessedSample& s, SampleRole* role);
     void startNext(bool warm_up, double t_begin);
+    // Completed tests replayed (unrecorded) before a resumed run's first new test: the force
+    // lag forgets a test within a few settling periods; three leave no trace of the history.
+    static constexpr std::size_t kWarmUpTests = 3;
+    std::size_t warm_ups_left_ = 0;
     bool command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin);
     void endMeasurement(const ProcessedSample& s);
     void fail(const QString& why);

@@ -28,8 +28,8 @@ struct TankModelParams {
     double forward_ripple_share = 0.5;
     double lateral_swing_N_per_deg_s = 0.002;
     // Lag of the mean forces behind the command: delay, then first order.
-    double magnitude_delay_s = 0.20;
-    double magnitude_tau_s = 0.02;
+    double magnitude_delay_s = 0.05;
+    double magnitude_tau_s = 0.20;
     double angle_delay_s = 0.12;
     double angle_tau_s = 0.13;
 };
