@@ -1,8 +1,10 @@
 add_library(finlab_cli STATIC
   command_line.cpp rig_options.cpp commands.cpp
   cmd_record.cpp)
+target_sources(finlab_cli PRIVATE cmd_plot.cpp)
 target_include_directories(finlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_cli PUBLIC finlab_core)
+target_link_libraries(finlab_cli PUBLIC finlab_ui)  # finlab plot renders with the GUI's plot classes
 
 add_executable(finlab main.cpp)
 target_link_libraries(finlab PRIVATE finlab_cli finlab_ui)

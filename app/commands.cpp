@@ -6,6 +6,7 @@ const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
         {"record", "Flap the tail and record the sensor to a samples CSV.", runRecord},
+        {"plot", "Render columns of a CSV to PNG, SVG or PDF (no display needed).", runPlot},
     };
     return table;
 }

@@ -16,5 +16,6 @@ const std::vector<Command>& commands();
 const Command* findCommand(const QString& name);
 
 int runRecord(const QStringList& args);
+int runPlot(const QStringList& args);
 
 }  // namespace finlab::cli

@@ -2,11 +2,13 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <cstring>
+#include <memory>
 
 #include "command_line.h"
 #include "commands.h"
 #include "finlab_version.h"
 #include "main_window.h"
+#include "rig_options.h"
 
 namespace {
 
@@ -23,6 +25,24 @@ void printUsage()
     out.flush();
 }
 
+// The GUI builds its rigs with the same factory as the headless commands.
+finlab::RigFactory rigFactory()
+{
+    return [](const finlab::RigSpec& spec, const finlab::SimRigConfig& sim, QString* error) {
+        finlab::cli::RigOptions o;
+        o.spec = spec;
+        o.fin = sim.fin.name;
+        o.seed = sim.seed;
+        o.sim_speed = sim.speed;
+        o.mapping.bar_length_m = sim.sensor.bar_length_m;
+        return o.makeRig(error);
+    };
+}
+
+// Commands that render with widget classes (QChartView) need a QApplication; without a display
+// they get the offscreen platform.
+bool needsWidgets(const char* command) { return std::strcmp(command, "plot") == 0; }
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -34,10 +54,14 @@ int main(int argc, char** argv)
         QApplication::setOrganizationName("FinLab");
         QApplication::setApplicationName("FinLab");
         QApplication::setApplicationVersion(FINLAB_VERSION);
-        return finlab::ui::runMainWindow(app);
+        return finlab::ui::runMainWindow(app, rigFactory());
     }
 
-    QCoreApplication app(argc, argv);
+    if (needsWidgets(argv[1]) && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")
+        && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::unique_ptr<QCoreApplication> app_holder(needsWidgets(argv[1]) ? new QApplication(argc, argv)
+                                                                       : new QCoreApplication(argc, argv));
     QCoreApplication::setOrganizationName("FinLab");
     QCoreApplication::setApplicationName("FinLab");
     QCoreApplication::setApplicationVersion(FINLAB_VERSION);

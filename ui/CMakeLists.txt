@@ -1,4 +1,14 @@
 # libfinlab_ui: Qt Widgets + Qt Charts on top of core. No device or math code here.
-add_library(finlab_ui STATIC main_window.cpp)
+add_library(finlab_ui STATIC
+  main_window.cpp rig_panel.cpp tail_panel.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
+  session_status_bar.cpp export_dialog.cpp language.cpp
+  plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp)
 target_include_directories(finlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_ui PUBLIC finlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)
+
+# English is the source language (finlab_en.ts holds plural forms only); Spanish is complete.
+# Both are compiled to .qm and embedded under :/i18n/.
+qt_add_translations(finlab_ui
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/finlab_en.ts ${PROJECT_SOURCE_DIR}/translations/finlab_es.ts
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete)

@@ -1,0 +1,221 @@
+#include "session/rig_session.h"
+
+#include <QCoreApplication>
+#include <QPointer>
+
+#include "io/csv_table.h"
+#include "session/acquisition_thread.h"
+
+namespace finlab {
+
+RigSession::RigSession(RigFactory factory, QObject* parent) : QObject(parent), factory_(std::move(factory)) {}
+
+RigSession::~RigSession()
+{
+    QString ignored;
+    disconnectRig();
+    recorder_.stop({}, &ignored);
+}
+
+bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QString* error)
+{
+    disconnectRig();
+    std::unique_ptr<Rig> rig = factory_(spec, sim, error);
+    if (!rig)
+        return false;
+    if (!rig->open(error))
+        return false;
+    spec_ = spec;
+    rig_ = std::move(rig);
+    mapping_.bar_length_m = sim.sensor.bar_length_m;
+    tare_ = TareOffsets{};
+    replay_path_.clear();
+    clearHistory();
+    QPointer<RigSession> self(this);
+    thread_ = std::make_unique<AcquisitionThread>(
+        *rig_, mapping_,
+        [self](std::vector<ProcessedSample> batch, StreamHealth health) {
+            QMetaObject::invokeMethod(self, [self, batch = std::move(batch), health]() mutable {
+                if (self) self->takeBatch(std::move(batch), health);
+            }, Qt::QueuedConnection);
+        },
+        [self](bool ok, TareOffsets tare, QString message) {
+            QMetaObject::invokeMethod(self, [self, ok, tare, message] {
+                if (!self) return;
+                if (ok) self->tare_ = tare;
+                self->flapping_ = false;
+                emit self->flappingChanged(false);
+                emit self->tareFinished(ok, message);
+            }, Qt::QueuedConnection);
+        },
+        [self](QString message) {
+            QMetaObject::invokeMethod(self, [self, message] {
+                if (!self) return;
+                self->disconnectRig();
+                emit self->failed(message);
+            }, Qt::QueuedConnection);
+        });
+    thread_->start();
+    since_connect_.start();
+    rate_window_.start();
+    rate_count_ = 0;
+    measured_rate_hz_ = 0.0;
+    emit connectionChanged(true);
+    return true;
+}
+
+void RigSession::stopAcquisition()
+{
+    if (!thread_)
+        return;
+    thread_->requestStop();
+    thread_->wait();
+    thread_.reset();
+    // The batches the thread queued before it stopped still belong to the history and recording.
+    QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
+}
+
+void RigSession::disconnectRig()
+{
+    if (!rig_)
+        return;
+    rig_->centre();
+    stopAcquisition();
+    rig_->close();
+    rig_.reset();
+    health_ = StreamHealth{};
+    if (flapping_) {
+        flapping_ = false;
+        emit flappingChanged(false);
+    }
+    emit connectionChanged(false);
+}
+
+QString RigSession::rigDescription() const { return rig_ ? rig_->description() : QString(); }
+QJsonObject RigSession::rigMetadata() const { return rig_ ? rig_->metadata() : QJsonObject(); }
+RigLimits RigSession::limits() const { return rig_ ? rig_->limits() : RigLimits{}; }
+
+bool RigSession::setWaveform(const TailWaveform& w, QString* error)
+{
+    if (!rig_) {
+        *error = QStringLiteral("no rig is connected");
+        return false;
+    }
+    if (!rig_->setWaveform(w, error))
+        return false;
+    waveform_ = w;
+    flapping_ = w.a_deg > 0.0;
+    emit flappingChanged(flapping_);
+    return true;
+}
+
+void RigSession::stop()
+{
+    if (rig_)
+        rig_->centre();
+    const bool was = flapping_;
+    flapping_ = false;
+    if (was)
+        emit flappingChanged(false);
+}
+
+void RigSession::tare(double seconds)
+{
+    if (thread_)
+        thread_->requestTare(seconds);
+}
+
+void RigSession::setSimSpeed(double speed)
+{
+    if (thread_)
+        thread_->requestSimSpeed(speed);
+}
+
+void RigSession::clearHistory()
+{
+    history_.clear();
+    emit historyReset();
+}
+
+void RigSession::takeBatch(std::vector<ProcessedSample> batch, const StreamHealth& health)
+{
+    health_ = health;
+    for (const ProcessedSample& s : batch)
+        history_.appendSample(s);
+    if (recorder_.isOpen()) {
+        QString error;
+        for (const ProcessedSample& s : batch)
+            if (!recorder_.write(s, &error)) {
+                QString ignored;
+                recorder_.stop({}, &ignored);
+                stop();
+                emit recordingChanged(false);
+                emit failed(error);
+                break;
+            }
+    }
+    rate_count_ += batch.size();
+    if (rate_window_.elapsed() >= 1000) {
+        measured_rate_hz_ = rate_count_ * 1000.0 / rate_window_.restart();
+        rate_count_ = 0;
+    }
+    emit samplesAdded(static_cast<qsizetype>(batch.size()));
+    emit healthUpdated();
+}
+
+bool RigSession::startRecording(const QString& base_dir, const QString& notes, const QJsonObject& parameters,
+                                QString* error)
+{
+    if (!rig_) {
+        *error = QStringLiteral("connect a rig before recording");
+        return false;
+    }
+    SampleCsvHeader header;
+    header.rig = rig_->metadata();
+    header.mapping = mapping_;
+    header.tare = tare_;
+    header.parameters = parameters;
+    if (!recorder_.start(base_dir, header, notes, error))
+        return false;
+    since_record_.start();
+    emit recordingChanged(true);
+    return true;
+}
+
+bool RigSession::stopRecording(const QString& notes, QString* error)
+{
+    if (!recorder_.isOpen())
+        return true;
+    // Samples already read belong to the recording: take what the thread has queued.
+    QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
+    const bool ok = recorder_.stop(notes, error);
+    emit recordingChanged(false);
+    return ok;
+}
+
+double RigSession::elapsedSeconds() const
+{
+    if (recorder_.isOpen())
+        return since_record_.elapsed() / 1000.0;
+    return rig_ ? since_connect_.elapsed() / 1000.0 : 0.0;
+}
+
+bool RigSession::openReplay(const QString& csv_path, QString* error)
+{
+    CsvTable table;
+    if (!CsvTable::read(csv_path, &table, error))
+        return false;
+    if (table.column(QStringLiteral("t_s")) < 0) {
+        *error = QStringLiteral("%1: no t_s column").arg(csv_path);
+        return false;
+    }
+    disconnectRig();
+    // A recording keeps its own columns; the plots find theirs by name.
+    history_ = PlotHistory::fromTable(table);
+    replay_path_ = csv_path;
+    emit historyReset();
+    emit samplesAdded(static_cast<qsizetype>(history_.rows()));
+    return true;
+}
+
+}  // namespace finlab

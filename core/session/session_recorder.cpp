@@ -1,0 +1,69 @@
+#include "session/session_recorder.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <cmath>
+
+namespace finlab {
+
+bool SessionRecorder::start(const QString& base_dir, const SampleCsvHeader& header, const QString& notes,
+                            QString* error)
+{
+    if (open_) {
+        *error = QStringLiteral("a recording is already running in %1").arg(folder_);
+        return false;
+    }
+    QDir base(base_dir);
+    const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+    QString name = stamp;
+    for (int n = 2; base.exists(name); ++n)
+        name = QStringLiteral("%1-%2").arg(stamp).arg(n);
+    if (!base.mkpath(name)) {
+        *error = QStringLiteral("%1: cannot create the session folder").arg(base.filePath(name));
+        return false;
+    }
+    folder_ = base.filePath(name);
+    const double rate = header.rig.value("sample_rate_Hz").toDouble(100.0);
+    flush_every_ = static_cast<quint64>(std::max(1.0, rate));
+    writer_ = std::make_unique<SampleCsvWriter>();
+    if (!writer_->open(csvPath(), header, error) || !writeNotes(notes, error))
+        return false;
+    open_ = true;
+    return true;
+}
+
+QString SessionRecorder::csvPath() const { return QDir(folder_).filePath(QStringLiteral("samples.csv")); }
+
+bool SessionRecorder::write(const ProcessedSample& s, QString* error)
+{
+    if (!open_)
+        return true;
+    if (writer_->rows() == 0)
+        t0_ = s.raw.t_s;
+    ProcessedSample row = s;
+    row.raw.t_s = std::round((s.raw.t_s - t0_) * 1e6) / 1e6;  // to the microsecond, as finlab record
+    writer_->write(row);
+    return writer_->rows() % flush_every_ != 0 || writer_->flush(error);
+}
+
+bool SessionRecorder::stop(const QString& notes, QString* error)
+{
+    if (!open_)
+        return true;
+    open_ = false;
+    const bool closed = writer_->close(error);
+    return writeNotes(notes, error) && closed;
+}
+
+bool SessionRecorder::writeNotes(const QString& notes, QString* error) const
+{
+    QFile f(QDir(folder_).filePath(QStringLiteral("notes.txt")));
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text) || f.write(notes.toUtf8()) < 0) {
+        *error = QStringLiteral("%1: %2").arg(f.fileName(), f.errorString());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace finlab

@@ -1,0 +1,100 @@
+#pragma once
+// A time-series plot of history columns: follows the latest samples over a time window (5 s to
+// the whole history), or holds still when paused, zoomed or panned; two cursors; statistics of
+// the visible window. The history is decimated per pixel column before QXYSeries::replace().
+//
+// Mouse: wheel zooms the time axis about the pointer, drag pans, click puts cursor 1,
+// shift+click cursor 2. Keys: +/- zoom, left/right pan, Home follows the latest data again.
+#include <QList>
+#include <QPointF>
+#include <optional>
+
+#include "plot/chart_view.h"
+#include "signal/running_stats.h"
+
+class QLineSeries;
+class QValueAxis;
+
+namespace finlab::ui {
+
+struct SeriesSpec {
+    QString column;  // column name in the history
+    QString label;   // legend text
+};
+
+struct SeriesReadout {
+    QString label;
+    RunningStats stats;  // of the visible window
+    double at_cursor[2];  // NaN when the cursor is unset or outside the data
+};
+
+class PlotView : public ChartView {
+    Q_OBJECT
+public:
+    explicit PlotView(QWidget* parent = nullptr);
+
+    void setSource(const PlotHistory* history, const QString& x_column, const QList<SeriesSpec>& series);
+    void setAxisTitles(const QString& x, const QString& y);
+    const QList<SeriesSpec>& series() const { return specs_; }
+    void setSeriesLabels(const QStringList& labels);
+
+    // Seconds of the latest data shown; 0 shows the whole history.
+    void setWindowSeconds(double seconds);
+    double windowSeconds() const { return window_s_; }
+    void setPaused(bool paused);
+    bool isPaused() const { return paused_; }
+    // Zoom the x range by `factor` (< 1 zooms in) about x = `centre` (the middle when unset).
+    void zoomBy(double factor, std::optional<double> centre = std::nullopt);
+    // Pan by a fraction of the visible width (positive: later).
+    void panBy(double fraction);
+    // Follow the latest data again over the window length.
+    void resetView();
+    bool isFollowing() const { return !paused_ && !manual_; }
+
+    QPair<double, double> visibleRange() const { return {x0_, x1_}; }
+    void setCursor(int index, double x);
+    void clearCursors();
+    std::optional<double> cursor(int index) const { return cursors_[index]; }
+    QList<SeriesReadout> readout() const;
+
+    // Points handed to each series at the last refresh (after decimation).
+    QList<qsizetype> drawnPointCounts() const;
+
+    void refresh() override;
+    bool exportCsv(const QString& path, bool visible_only, QString* error) const override;
+    ChartView* cloneForExport() const override;
+
+signals:
+    void viewChanged();
+
+protected:
+    void wheelEvent(QWheelEvent* e) override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void keyPressEvent(QKeyEvent* e) override;
+
+private:
+    double xAtPixel(double px) const;
+    void computeRange();
+    void updateCursorLines(double y0, double y1);
+
+    const PlotHistory* history_ = nullptr;
+    QString x_column_;
+    QList<SeriesSpec> specs_;
+    QList<QLineSeries*> lines_;
+    QLineSeries* cursor_lines_[2] = {nullptr, nullptr};
+    QValueAxis* x_axis_;
+    QValueAxis* y_axis_;
+    double window_s_ = 10.0;
+    bool paused_ = false;
+    bool manual_ = false;
+    double x0_ = 0.0, x1_ = 1.0;
+    std::optional<double> cursors_[2];
+    QPointF press_pos_;
+    double press_x0_ = 0.0, press_x1_ = 0.0;
+    bool dragging_ = false;
+    bool pressed_ = false;
+};
+
+}  // namespace finlab::ui
