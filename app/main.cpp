@@ -15,7 +15,7 @@ namespace {
 void printUsage()
 {
     auto& out = finlab::cli::out();
-    out << "Usage: finlab                 start the GUI on the simulated rig\n"
+    out << "Usage: finlab [--connect [--start]]  start the GUI (connect to the last rig, start flapping)\n"
            "       finlab COMMAND [OPTIONS]   run a headless command (no display needed)\n\n"
            "Commands:\n";
     for (const auto& c : finlab::cli::commands())
@@ -43,6 +43,16 @@ finlab::RigFactory rigFactory()
 // they get the offscreen platform.
 bool needsWidgets(const char* command) { return std::strcmp(command, "plot") == 0; }
 
+// A headless machine has no XDG_RUNTIME_DIR; Qt's note about it would break the rule of one
+// line on stderr per failure, so it is dropped and everything else passes through.
+QtMessageHandler g_default_handler = nullptr;
+void quietHeadlessNotes(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (type == QtWarningMsg && message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR")))
+        return;
+    g_default_handler(type, context, message);
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -57,6 +67,8 @@ int main(int argc, char** argv)
         return finlab::ui::runMainWindow(app, rigFactory());
     }
 
+    if (needsWidgets(argv[1]))
+        g_default_handler = qInstallMessageHandler(quietHeadlessNotes);
     if (needsWidgets(argv[1]) && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")
         && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -23,3 +23,12 @@ finlab_add_test(tst_sim_targets)
 finlab_add_test(tst_csv)
 finlab_add_test(tst_record_cli)
 add_dependencies(tst_record_cli finlab)
+
+# GUI (issue 7): plot data logic, the window driven as an operator would, translations, finlab plot.
+finlab_add_test(tst_plot_core)
+finlab_add_test(tst_gui LIBS finlab_ui)
+finlab_add_test(tst_gui_latency LIBS finlab_ui)
+finlab_add_test(tst_translations LIBS finlab_ui)
+target_compile_definitions(tst_translations PRIVATE LUPDATE_BIN="$<TARGET_FILE:Qt6::lupdate>")
+finlab_add_test(tst_plot_cli LIBS Qt6::Svg Qt6::Gui)
+add_dependencies(tst_plot_cli finlab)

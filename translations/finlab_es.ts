@@ -6,17 +6,17 @@
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="36"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el nombre del archivo debe terminar en .png, .svg o .pdf</translation>
     </message>
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="40"/>
         <source>%1: the size %2 x %3 is outside 16..20000 pixels</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el tamaño %2 x %3 está fuera de 16..20000 píxeles</translation>
     </message>
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="82"/>
         <source>%1: cannot write the image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede escribir la imagen</translation>
     </message>
 </context>
 <context>
@@ -24,538 +24,538 @@
     <message>
         <location filename="../ui/export_dialog.cpp" line="16"/>
         <source>Export plot image</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar imagen del gráfico</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="16"/>
         <source>Export plot data</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar datos del gráfico</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="18"/>
         <source>File to write: .png, .svg or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo a escribir: .png, .svg o .pdf</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="18"/>
         <source>CSV file to write</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo CSV a escribir</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="19"/>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Examinar…</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="20"/>
         <source>Choose the file</source>
-        <translation type="unfinished"></translation>
+        <translation>Elegir el archivo</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="22"/>
         <source>Images (*.png *.svg *.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.png *.svg *.pdf)</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="22"/>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivos CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="31"/>
         <source>File:</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo:</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="37"/>
         <source> px</source>
-        <translation type="unfinished"></translation>
+        <translation> px</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="41"/>
         <source>Width of the image (points for PDF)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ancho de la imagen (puntos en PDF)</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="42"/>
         <source>Height of the image (points for PDF)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alto de la imagen (puntos en PDF)</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="43"/>
         <source>Width:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ancho:</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="44"/>
         <source>Height:</source>
-        <translation type="unfinished"></translation>
+        <translation>Alto:</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="46"/>
         <source>Visible range</source>
-        <translation type="unfinished"></translation>
+        <translation>Rango visible</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="47"/>
         <source>Whole history</source>
-        <translation type="unfinished"></translation>
+        <translation>Todo el historial</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="49"/>
         <source>Only the rows inside the plot&apos;s time axis</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo las filas dentro del eje de tiempo del gráfico</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="50"/>
         <source>Every row the plot holds</source>
-        <translation type="unfinished"></translation>
+        <translation>Todas las filas del gráfico</translation>
     </message>
     <message>
         <location filename="../ui/export_dialog.cpp" line="51"/>
         <source>Rows:</source>
-        <translation type="unfinished"></translation>
+        <translation>Filas:</translation>
     </message>
 </context>
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="63"/>
+        <location filename="../ui/main_window.cpp" line="65"/>
         <source>Rig error, tail centred: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="184"/>
+        <location filename="../ui/main_window.cpp" line="186"/>
         <source>Stopped: tail centred</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="212"/>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Detenido: cola centrada</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="214"/>
         <location filename="../ui/main_window.cpp" line="227"/>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="216"/>
+        <location filename="../ui/main_window.cpp" line="229"/>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="253"/>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>About FinLab</source>
-        <translation type="unfinished"></translation>
+        <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="254"/>
+        <location filename="../ui/main_window.cpp" line="256"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="312"/>
+        <location filename="../ui/main_window.cpp" line="314"/>
         <source>FinLab — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="312"/>
+        <location filename="../ui/main_window.cpp" line="314"/>
         <source>FinLab</source>
-        <translation type="unfinished"></translation>
+        <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Rig</source>
-        <translation type="unfinished"></translation>
+        <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Tail</source>
-        <translation type="unfinished"></translation>
+        <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Force vector</source>
-        <translation type="unfinished"></translation>
+        <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Statistics</source>
-        <translation type="unfinished"></translation>
+        <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>&amp;Rig</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>&amp;Tail</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ajustes</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="319"/>
+        <location filename="../ui/main_window.cpp" line="321"/>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="325"/>
-        <source>STOP</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="325"/>
-        <source>Stop flapping and centre the tail (Esc)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="326"/>
-        <source>Disconnect</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="326"/>
-        <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Idioma</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="327"/>
+        <source>STOP</source>
+        <translation>PARAR</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="327"/>
+        <source>Stop flapping and centre the tail (Esc)</source>
+        <translation>Parar la oscilación y centrar la cola (Esc)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="328"/>
+        <source>Disconnect</source>
+        <translation>Desconectar</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="328"/>
+        <source>Connect</source>
+        <translation>Conectar</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="329"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
-        <translation type="unfinished"></translation>
+        <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="328"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Tare</source>
-        <translation type="unfinished"></translation>
+        <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="328"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
-        <translation type="unfinished"></translation>
+        <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="329"/>
+        <location filename="../ui/main_window.cpp" line="331"/>
         <source>Start flapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="329"/>
+        <location filename="../ui/main_window.cpp" line="331"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="332"/>
         <source>Record</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="332"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
-        <translation type="unfinished"></translation>
+        <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="333"/>
         <source>Open recording…</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="333"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="334"/>
         <source>Export plot image…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="334"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>Export plot data…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="334"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Pause plots</source>
-        <translation type="unfinished"></translation>
+        <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="334"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Freeze or resume the plots (Space)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
-        <source>Follow latest</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
-        <source>Undo zoom and pan (Home)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
-        <source>Quit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
-        <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
-        <translation type="unfinished"></translation>
+        <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="337"/>
+        <source>Follow latest</source>
+        <translation>Seguir lo último</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="337"/>
+        <source>Undo zoom and pan (Home)</source>
+        <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="338"/>
+        <source>Quit</source>
+        <translation>Salir</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="338"/>
+        <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
+        <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>Versions of FinLab and its libraries (F1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>System language</source>
-        <translation type="unfinished"></translation>
+        <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Follow the system&apos;s language</source>
-        <translation type="unfinished"></translation>
+        <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>Stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Parar</translation>
     </message>
 </context>
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="229"/>
+        <location filename="../ui/plot/plot_view.cpp" line="231"/>
         <source>%1: the plot has no data</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el gráfico no tiene datos</translation>
     </message>
 </context>
 <context>
     <name>finlab::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="143"/>
-        <source>Time window:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>5 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>10 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>30 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>1 min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>5 min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>30 min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="144"/>
-        <source>Whole history</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="147"/>
-        <source>How much of the latest data the plots show</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="148"/>
-        <source>Pause</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="149"/>
-        <source>Freeze the plots to read them; acquisition and recording go on (Space)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="150"/>
-        <source>Follow</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="151"/>
-        <source>Undo zoom and pan and follow the latest data again (Home)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../ui/plots_panel.cpp" line="152"/>
-        <source>Export image…</source>
-        <translation type="unfinished"></translation>
+        <source>Time window:</source>
+        <translation>Ventana de tiempo:</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="153"/>
-        <source>Save the active plot as PNG, SVG or PDF at a chosen size</source>
-        <translation type="unfinished"></translation>
+        <source>5 s</source>
+        <translation>5 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
-        <source>Export data…</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <source>10 s</source>
+        <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="155"/>
-        <source>Save the data behind the active plot (visible range or all) as CSV</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <source>30 s</source>
+        <translation>30 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <source>1 min</source>
+        <translation>1 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <source>5 min</source>
+        <translation>5 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <source>30 min</source>
+        <translation>30 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <source>Whole history</source>
+        <translation>Todo el historial</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="156"/>
-        <source>wheel: zoom · drag: pan · click / shift+click: cursors</source>
-        <translation type="unfinished"></translation>
+        <source>How much of the latest data the plots show</source>
+        <translation>Cuánto de los datos más recientes muestran los gráficos</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="157"/>
-        <source>t [s]</source>
-        <translation type="unfinished"></translation>
+        <source>Pause</source>
+        <translation>Pausa</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="158"/>
-        <source>Raw forces</source>
-        <translation type="unfinished"></translation>
+        <source>Freeze the plots to read them; acquisition and recording go on (Space)</source>
+        <translation>Congelar los gráficos para leerlos; la adquisición y la grabación continúan (Espacio)</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="159"/>
-        <location filename="../ui/plots_panel.cpp" line="163"/>
-        <source>force [N]</source>
-        <translation type="unfinished"></translation>
+        <source>Follow</source>
+        <translation>Seguir</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="160"/>
-        <source>Raw torques</source>
-        <translation type="unfinished"></translation>
+        <source>Undo zoom and pan and follow the latest data again (Home)</source>
+        <translation>Deshacer zoom y desplazamiento y seguir de nuevo los últimos datos (Inicio)</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="161"/>
-        <source>torque [N·m]</source>
-        <translation type="unfinished"></translation>
+        <source>Export image…</source>
+        <translation>Exportar imagen…</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="162"/>
-        <source>Forward and lateral force</source>
-        <translation type="unfinished"></translation>
+        <source>Save the active plot as PNG, SVG or PDF at a chosen size</source>
+        <translation>Guardar el gráfico activo como PNG, SVG o PDF al tamaño elegido</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="163"/>
+        <source>Export data…</source>
+        <translation>Exportar datos…</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="164"/>
-        <source>Commanded tail angle</source>
-        <translation type="unfinished"></translation>
+        <source>Save the data behind the active plot (visible range or all) as CSV</source>
+        <translation>Guardar los datos del gráfico activo (rango visible o todo) como CSV</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="165"/>
-        <source>θ [deg]</source>
-        <translation type="unfinished"></translation>
+        <source>wheel: zoom · drag: pan · click / shift+click: cursors</source>
+        <translation>rueda: zoom · arrastrar: desplazar · clic / mayús+clic: cursores</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="166"/>
-        <source>forward</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="166"/>
-        <source>lateral</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="166"/>
-        <source>forward, cycle mean</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="166"/>
-        <source>lateral, cycle mean</source>
-        <translation type="unfinished"></translation>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="167"/>
-        <source>θ commanded</source>
-        <translation type="unfinished"></translation>
+        <source>Raw forces</source>
+        <translation>Fuerzas en bruto</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="168"/>
-        <source>Cycle-mean force vector</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/plots_panel.cpp" line="172"/>
+        <source>force [N]</source>
+        <translation>fuerza [N]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="169"/>
-        <source>latest cycle</source>
-        <translation type="unfinished"></translation>
+        <source>Raw torques</source>
+        <translation>Momentos en bruto</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="169"/>
-        <source>cycle means in the window</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="169"/>
-        <source>|F| [N]</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/plots_panel.cpp" line="170"/>
+        <source>torque [N·m]</source>
+        <translation>momento [N·m]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="171"/>
+        <source>Forward and lateral force</source>
+        <translation>Fuerza de avance y lateral</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="173"/>
+        <source>Commanded tail angle</source>
+        <translation>Ángulo de cola ordenado</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="174"/>
+        <source>θ [deg]</source>
+        <translation>θ [grados]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <source>forward</source>
+        <translation>avance</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <source>lateral</source>
+        <translation>lateral</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <source>forward, cycle mean</source>
+        <translation>avance, media del ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <source>lateral, cycle mean</source>
+        <translation>lateral, media del ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <source>θ commanded</source>
+        <translation>θ ordenado</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="177"/>
+        <source>Cycle-mean force vector</source>
+        <translation>Vector de fuerza medio por ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <source>latest cycle</source>
+        <translation>último ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <source>cycle means in the window</source>
+        <translation>medias de ciclo en la ventana</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <source>|F| [N]</source>
+        <translation>|F| [N]</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="180"/>
         <source>Click to make this the active plot (statistics, export)</source>
-        <translation type="unfinished"></translation>
+        <translation>Clic para hacer de este el gráfico activo (estadísticas, exportación)</translation>
     </message>
 </context>
 <context>
     <name>finlab::ui::PolarView</name>
     <message>
-        <location filename="../ui/plot/polar_view.cpp" line="117"/>
+        <location filename="../ui/plot/polar_view.cpp" line="119"/>
         <source>%1: the plot has no data</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el gráfico no tiene datos</translation>
     </message>
 </context>
 <context>
@@ -563,122 +563,122 @@
     <message>
         <location filename="../ui/recording_panel.cpp" line="57"/>
         <source>Folder for recording sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Carpeta para las sesiones de grabación</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="68"/>
         <source>Open a recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir una grabación</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="69"/>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="87"/>
         <source>Cannot record: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede grabar: %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="90"/>
         <source>Recording into %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabando en %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="100"/>
         <source>Recording stopped with an error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>La grabación se detuvo con un error: %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="103"/>
         <source>Recorded %1 samples to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabadas %1 muestras en %2</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="111"/>
         <source>Cannot open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede abrir: %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="114"/>
         <source>Replaying %1 (%2 samples)</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproduciendo %1 (%2 muestras)</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="122"/>
         <source>Stop recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Detener grabación</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="122"/>
         <source>Record</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabar</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="128"/>
         <source>Recording: %1 samples in %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabando: %1 muestras en %2</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="130"/>
         <source>Replay of %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducción de %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="132"/>
         <source>Not recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin grabar</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="144"/>
         <source>Sessions folder:</source>
-        <translation type="unfinished"></translation>
+        <translation>Carpeta de sesiones:</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="145"/>
         <source>Each recording gets its own folder in here, named after its start time</source>
-        <translation type="unfinished"></translation>
+        <translation>Cada grabación tiene aquí su propia carpeta, con la hora de inicio como nombre</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="146"/>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Examinar…</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="147"/>
         <source>Choose the folder for recording sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Elegir la carpeta para las sesiones de grabación</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="148"/>
         <source>Notes:</source>
-        <translation type="unfinished"></translation>
+        <translation>Notas:</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="149"/>
         <source>Free text saved as notes.txt next to the samples (editable while recording)</source>
-        <translation type="unfinished"></translation>
+        <translation>Texto libre guardado como notes.txt junto a las muestras (editable durante la grabación)</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="150"/>
         <source>Open recording…</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir grabación…</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="151"/>
         <source>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir un CSV de muestras grabado y reproducirlo en los gráficos (Ctrl+O)</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="152"/>
         <source>Start or stop recording every sample into a new session folder (Ctrl+R)</source>
-        <translation type="unfinished"></translation>
+        <translation>Empezar o detener la grabación de cada muestra en una nueva carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
         <location filename="../ui/recording_panel.cpp" line="153"/>
         <source>What is being recorded or replayed</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que se está grabando o reproduciendo</translation>
     </message>
 </context>
 <context>
@@ -686,271 +686,271 @@
     <message>
         <location filename="../ui/rig_panel.cpp" line="115"/>
         <source>Taring: the tail is held still for 2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Tarando: la cola se mantiene quieta 2 s</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="119"/>
         <source>Tare done</source>
-        <translation type="unfinished"></translation>
+        <translation>Tara hecha</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="119"/>
         <source>Tare failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>La tara falló: %1</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="169"/>
         <source>Choose the FT300&apos;s serial port first</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija primero el puerto serie del FT300</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="174"/>
         <source>Cannot connect: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede conectar: %1</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="177"/>
         <source>Connected: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Conectado: %1</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="192"/>
         <location filename="../ui/rig_panel.cpp" line="263"/>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(ninguno)</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="201"/>
         <source>Not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin conexión</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="205"/>
         <source>Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps</source>
-        <translation type="unfinished"></translation>
+        <translation>Flujo: %1 tramas, %2 tramas/s, %3 errores de CRC, %4 resincronizaciones, %5 huecos</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="227"/>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Desconectar</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="227"/>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Conectar</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="233"/>
         <source>Sensor and rig:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor y banco:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="246"/>
         <source>Rig:</source>
-        <translation type="unfinished"></translation>
+        <translation>Banco:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="247"/>
         <source>Simulated tank</source>
-        <translation type="unfinished"></translation>
+        <translation>Tanque simulado</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="248"/>
         <source>Hardware (FT300, servo, UR5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hardware (FT300, servo, UR5)</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="249"/>
         <source>The simulated tank rig, or the hardware on serial ports and the network</source>
-        <translation type="unfinished"></translation>
+        <translation>El banco de tanque simulado, o el hardware en puertos serie y en la red</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="250"/>
         <source>Simulator</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulador</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="251"/>
         <source>Fin:</source>
-        <translation type="unfinished"></translation>
+        <translation>Aleta:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="252"/>
         <source>The fin design the simulated tank reproduces (the paper&apos;s fin table)</source>
-        <translation type="unfinished"></translation>
+        <translation>El diseño de aleta que reproduce el tanque simulado (la tabla de aletas del artículo)</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="253"/>
         <source>Seed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Semilla:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="254"/>
         <source>Seed of the simulated sensor noise: the same seed gives the same run</source>
-        <translation type="unfinished"></translation>
+        <translation>Semilla del ruido simulado del sensor: la misma semilla da la misma ejecución</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="255"/>
         <source>Speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="256"/>
         <source>How much faster than real time the simulated rig runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuánto más rápido que el tiempo real funciona el banco simulado</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="257"/>
         <source>Hardware</source>
-        <translation type="unfinished"></translation>
+        <translation>Hardware</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="258"/>
         <source>FT300 port:</source>
-        <translation type="unfinished"></translation>
+        <translation>Puerto del FT300:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="259"/>
         <source>Serial port of the Robotiq FT300 force-torque sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Puerto serie del sensor de fuerza y momento Robotiq FT300</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="260"/>
         <source>Servo port:</source>
-        <translation type="unfinished"></translation>
+        <translation>Puerto del servo:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="261"/>
         <source>Serial port of the Arduino driving the tail servo (none: sensor only)</source>
-        <translation type="unfinished"></translation>
+        <translation>Puerto serie del Arduino que mueve el servo de la cola (ninguno: solo sensor)</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="264"/>
         <source>UR5 host:</source>
-        <translation type="unfinished"></translation>
+        <translation>Host del UR5:</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="265"/>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>ninguno</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="266"/>
         <source>Host name or address of the UR5 arm that tows the rig (empty: no tow)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre o dirección del brazo UR5 que remolca el banco (vacío: sin remolque)</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="267"/>
         <source>Open the rig and start acquiring, or centre the tail and close it</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir el banco y empezar a adquirir, o centrar la cola y cerrarlo</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="268"/>
         <source>Tare</source>
-        <translation type="unfinished"></translation>
+        <translation>Tara</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="269"/>
         <source>Hold the tail still for 2 s and take the mean as the sensor&apos;s zero</source>
-        <translation type="unfinished"></translation>
+        <translation>Mantener la cola quieta 2 s y tomar la media como cero del sensor</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="270"/>
         <source>What the rig reports about itself; written into every recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Lo que el banco informa de sí mismo; se escribe en cada grabación</translation>
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="271"/>
         <source>Frames received, rate, and frames lost to CRC errors, resyncs or gaps</source>
-        <translation type="unfinished"></translation>
+        <translation>Tramas recibidas, frecuencia y tramas perdidas por errores de CRC, resincronizaciones o huecos</translation>
     </message>
 </context>
 <context>
     <name>finlab::ui::SessionStatusBar</name>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="30"/>
+        <location filename="../ui/session_status_bar.cpp" line="31"/>
         <source>Simulated rig</source>
-        <translation type="unfinished"></translation>
+        <translation>Banco simulado</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="30"/>
+        <location filename="../ui/session_status_bar.cpp" line="31"/>
         <source>Hardware rig: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Banco de hardware: %1</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="31"/>
+        <location filename="../ui/session_status_bar.cpp" line="32"/>
         <source>No rig</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin banco</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="31"/>
+        <location filename="../ui/session_status_bar.cpp" line="32"/>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducción</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="32"/>
+        <location filename="../ui/session_status_bar.cpp" line="33"/>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>conectado</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="32"/>
+        <location filename="../ui/session_status_bar.cpp" line="33"/>
         <source>disconnected</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/session_status_bar.cpp" line="34"/>
-        <source>%1 samples/s</source>
-        <translation type="unfinished"></translation>
+        <translation>desconectado</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="35"/>
+        <source>%1 samples/s</source>
+        <translation>%1 muestras/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/session_status_bar.cpp" line="36"/>
         <source>dropped %1 · CRC errors %2</source>
-        <translation type="unfinished"></translation>
+        <translation>perdidas %1 · errores de CRC %2</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="36"/>
+        <location filename="../ui/session_status_bar.cpp" line="37"/>
         <source>● recording (%1 samples)</source>
-        <translation type="unfinished"></translation>
+        <translation>● grabando (%1 muestras)</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="36"/>
+        <location filename="../ui/session_status_bar.cpp" line="37"/>
         <source>not recording</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/session_status_bar.cpp" line="39"/>
-        <source>elapsed %1:%2:%3</source>
-        <translation type="unfinished"></translation>
+        <translation>sin grabar</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="40"/>
-        <source>The rig in use</source>
-        <translation type="unfinished"></translation>
+        <source>elapsed %1:%2:%3</source>
+        <translation>transcurrido %1:%2:%3</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="41"/>
-        <source>Whether the rig is open and streaming</source>
-        <translation type="unfinished"></translation>
+        <source>The rig in use</source>
+        <translation>El banco en uso</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="42"/>
-        <source>Samples received per second (real time)</source>
-        <translation type="unfinished"></translation>
+        <source>Whether the rig is open and streaming</source>
+        <translation>Si el banco está abierto y transmitiendo</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="43"/>
-        <source>Frames lost (gaps and resyncs) and frames rejected by their CRC</source>
-        <translation type="unfinished"></translation>
+        <source>Samples received per second (real time)</source>
+        <translation>Muestras recibidas por segundo (tiempo real)</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="44"/>
-        <source>Recording state</source>
-        <translation type="unfinished"></translation>
+        <source>Frames lost (gaps and resyncs) and frames rejected by their CRC</source>
+        <translation>Tramas perdidas (huecos y resincronizaciones) y tramas rechazadas por su CRC</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="45"/>
+        <source>Recording state</source>
+        <translation>Estado de la grabación</translation>
+    </message>
+    <message>
+        <location filename="../ui/session_status_bar.cpp" line="46"/>
         <source>Time since the recording started, or since connecting</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo desde que empezó la grabación, o desde la conexión</translation>
     </message>
 </context>
 <context>
@@ -958,67 +958,67 @@
     <message>
         <location filename="../ui/stats_panel.cpp" line="43"/>
         <source>The polar view has no cursors; pick a time plot for statistics</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista polar no tiene cursores; elija un gráfico temporal para las estadísticas</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="62"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="64"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Clic en un gráfico para el cursor 1, mayús+clic para el cursor 2</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>Series</source>
-        <translation type="unfinished"></translation>
+        <translation>Serie</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>Mean</source>
-        <translation type="unfinished"></translation>
+        <translation>Media</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>SD</source>
-        <translation type="unfinished"></translation>
+        <translation>DE</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>Min</source>
-        <translation type="unfinished"></translation>
+        <translation>Mín</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>Max</source>
-        <translation type="unfinished"></translation>
+        <translation>Máx</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>At cursor 1</source>
-        <translation type="unfinished"></translation>
+        <translation>En cursor 1</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="78"/>
         <source>Δ (2 − 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Δ (2 − 1)</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="79"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
-        <translation type="unfinished"></translation>
+        <translation>Estadísticas de los datos visibles en el gráfico activo y los valores en los cursores</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="80"/>
         <source>Time between the two cursors</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo entre los dos cursores</translation>
     </message>
     <message>
         <location filename="../ui/stats_panel.cpp" line="81"/>
         <source>The active plot</source>
-        <translation type="unfinished"></translation>
+        <translation>El gráfico activo</translation>
     </message>
 </context>
 <context>
@@ -1026,97 +1026,97 @@
     <message>
         <location filename="../ui/tail_panel.cpp" line="124"/>
         <source>Largest a at b = %1°, f = %2 Hz: %3° (a + |b| ≤ %4°, a·f ≤ %5 °·Hz)</source>
-        <translation type="unfinished"></translation>
+        <translation>a máxima con b = %1°, f = %2 Hz: %3° (a + |b| ≤ %4°, a·f ≤ %5 °·Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="138"/>
+        <location filename="../ui/tail_panel.cpp" line="140"/>
         <source>Refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechazado: %1</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="141"/>
+        <location filename="../ui/tail_panel.cpp" line="143"/>
         <source>Flapping: a = %1°, b = %2°, f = %3 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>Oscilando: a = %1°, b = %2°, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="148"/>
+        <location filename="../ui/tail_panel.cpp" line="150"/>
         <source>Tail centred</source>
-        <translation type="unfinished"></translation>
+        <translation>Cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="157"/>
+        <location filename="../ui/tail_panel.cpp" line="159"/>
         <source>Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Aplicar</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="157"/>
+        <location filename="../ui/tail_panel.cpp" line="159"/>
         <source>Start flapping</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/tail_panel.cpp" line="172"/>
-        <source>a [deg]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/tail_panel.cpp" line="173"/>
-        <source>b [deg]</source>
-        <translation type="unfinished"></translation>
+        <translation>Empezar a oscilar</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="174"/>
-        <source>f [Hz]</source>
-        <translation type="unfinished"></translation>
+        <source>a [deg]</source>
+        <translation>a [grados]</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="175"/>
-        <source>Amplitude of the tail&apos;s oscillation</source>
-        <translation type="unfinished"></translation>
+        <source>b [deg]</source>
+        <translation>b [grados]</translation>
+    </message>
+    <message>
+        <location filename="../ui/tail_panel.cpp" line="176"/>
+        <source>f [Hz]</source>
+        <translation>f [Hz]</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="177"/>
-        <source>Offset of the oscillation: steers the robot left or right</source>
-        <translation type="unfinished"></translation>
+        <source>Amplitude of the tail&apos;s oscillation</source>
+        <translation>Amplitud de la oscilación de la cola</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="179"/>
-        <source>Flapping frequency</source>
-        <translation type="unfinished"></translation>
+        <source>Offset of the oscillation: steers the robot left or right</source>
+        <translation>Desplazamiento de la oscilación: gira el robot a izquierda o derecha</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="181"/>
-        <source>The rig&apos;s limits for the current offset and frequency</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/tail_panel.cpp" line="182"/>
-        <source>Why the rig would refuse this command</source>
-        <translation type="unfinished"></translation>
+        <source>Flapping frequency</source>
+        <translation>Frecuencia de oscilación</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="183"/>
-        <source>Stop flapping</source>
-        <translation type="unfinished"></translation>
+        <source>The rig&apos;s limits for the current offset and frequency</source>
+        <translation>Los límites del banco para el desplazamiento y la frecuencia actuales</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="184"/>
-        <source>Stop flapping and centre the tail</source>
-        <translation type="unfinished"></translation>
+        <source>Why the rig would refuse this command</source>
+        <translation>Por qué el banco rechazaría esta orden</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="185"/>
-        <source>Send a, b, f to the tail (phase-continuous when already flapping)</source>
-        <translation type="unfinished"></translation>
+        <source>Stop flapping</source>
+        <translation>Parar la oscilación</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="186"/>
-        <source>Tow speed</source>
-        <translation type="unfinished"></translation>
+        <source>Stop flapping and centre the tail</source>
+        <translation>Parar la oscilación y centrar la cola</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="187"/>
+        <source>Send a, b, f to the tail (phase-continuous when already flapping)</source>
+        <translation>Enviar a, b, f a la cola (con fase continua si ya oscila)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tail_panel.cpp" line="188"/>
+        <source>Tow speed</source>
+        <translation>Velocidad de remolque</translation>
+    </message>
+    <message>
+        <location filename="../ui/tail_panel.cpp" line="189"/>
         <source>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad a la que el UR5 remolca el banco, escrita en los parámetros de la grabación</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,7 @@
 #include "language.h"
 
 #include <QCoreApplication>
+#include <QEvent>
 #include <QLocale>
 
 namespace finlab::ui {
@@ -30,6 +31,10 @@ QString Language::apply(const QString& choice)
     } else {
         code = "en";  // the source strings; removing the translator has told the widgets
     }
+    // Qt tells the widgets only once the event loop runs, and by a posted event: tell them now.
+    QEvent change(QEvent::LanguageChange);
+    QCoreApplication::sendEvent(QCoreApplication::instance(), &change);
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);
     current_ = code;
     return code;
 }

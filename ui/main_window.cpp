@@ -4,6 +4,8 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCommandLineParser>
+#include <QTextStream>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -63,11 +65,15 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
         showMessage(tr("Rig error, tail centred: %1").arg(why));
     });
     connect(session_, &RigSession::connectionChanged, this, [this] { retranslate(); });
-    connect(session_, &RigSession::historyReset, plots_, &PlotsPanel::refresh);
+    connect(session_, &RigSession::historyReset, plots_, [this] {
+        for (PlotView* p : plots_->plots())
+            p->invalidate();
+        plots_->refresh();
+    });
 
     refresh_timer_ = new QTimer(this);
     refresh_timer_->setInterval(33);  // ~30 Hz
-    connect(refresh_timer_, &QTimer::timeout, this, &MainWindow::refreshNow);
+    connect(refresh_timer_, &QTimer::timeout, this, &MainWindow::tick);
     refresh_timer_->start();
 
     resize(1600, 1000);
@@ -100,7 +106,7 @@ void MainWindow::createDocks()
         addDockWidget(specs[i].area, docks_[i]);
     }
     polar_->setMinimumSize(300, 300);
-    resizeDocks({docks_[0], docks_[3]}, {340, 360}, Qt::Horizontal);
+    resizeDocks({docks_[0], docks_[3]}, {330, 470}, Qt::Horizontal);
 }
 
 void MainWindow::createActions()
@@ -239,6 +245,16 @@ void MainWindow::refreshNow()
 {
     plots_->refresh();
     stats_->show(plots_->activeView());
+    status_->update();
+    rig_panel_->updateHealth();
+    recording_panel_->updateState();
+}
+
+void MainWindow::tick()
+{
+    plots_->refresh();
+    if (tick_ % 3 == 0)  // statistics at 10 Hz: readable, and a pass over the visible rows each time
+        stats_->show(plots_->activeView());
     if (tick_++ % 10 == 0) {
         status_->update();
         rig_panel_->updateHealth();
@@ -344,10 +360,19 @@ void MainWindow::retranslate()
 
 int runMainWindow(QApplication& app, RigFactory factory)
 {
+    QCommandLineParser parser;
+    parser.addOption({"connect", "Connect to the last rig at start."});
+    parser.addOption({"start", "With --connect: start flapping with the last a, b, f."});
+    if (!parser.parse(app.arguments())) {
+        QTextStream(stderr) << "finlab: " << parser.errorText() << " (see finlab --help)" << Qt::endl;
+        return 2;
+    }
     QSettings settings;
     Language language;
     MainWindow window(std::move(factory), &settings, &language);
     window.show();
+    if (parser.isSet("connect") && window.rigPanel()->connectRig() && parser.isSet("start"))
+        window.tailPanel()->start();
     return app.exec();
 }
 

@@ -48,7 +48,7 @@ public:
     bool exportActiveData(const QString& path, bool visible_only, QString* error);
     // "" follows the system; "en", "es". Saved in the settings.
     void setLanguage(const QString& choice);
-    // One refresh of plots, statistics and status, as the timer does.
+    // Refreshes plots, statistics, status and panels at once (the timer spreads them out).
     void refreshNow();
     void saveSettings() const;
 
@@ -57,6 +57,7 @@ protected:
     void changeEvent(QEvent* e) override;
 
 private:
+    void tick();
     void createDocks();
     void createActions();
     void retranslate();

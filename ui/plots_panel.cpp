@@ -78,12 +78,21 @@ PlotsPanel::PlotsPanel(const PlotHistory* history, PolarView* polar, QWidget* pa
     retranslate();
 }
 
+QList<ChartView*> PlotsPanel::allViews() const
+{
+    QList<ChartView*> views;
+    for (PlotView* p : plots_)
+        views.append(p);
+    views.append(polar_);
+    return views;
+}
+
 void PlotsPanel::setActiveView(ChartView* view)
 {
     if (view == active_)
         return;
     active_ = view;
-    for (ChartView* v : QList<ChartView*>(plots_.begin(), plots_.end()) << polar_)
+    for (ChartView* v : allViews())
         v->setStyleSheet(v == active_ ? "QGraphicsView { border: 2px solid #3a7bd5; }" : "QGraphicsView { border: 2px solid transparent; }");
     emit activeViewChanged(view);
 }
@@ -167,7 +176,7 @@ void PlotsPanel::retranslate()
     plots_[3]->setSeriesLabels({tr("θ commanded")});
     polar_->setTitle(tr("Cycle-mean force vector"));
     polar_->setLabels(tr("latest cycle"), tr("cycle means in the window"), tr("|F| [N]"));
-    for (ChartView* v : QList<ChartView*>(plots_.begin(), plots_.end()) << polar_)
+    for (ChartView* v : allViews())
         v->setToolTip(tr("Click to make this the active plot (statistics, export)"));
 }
 

@@ -26,6 +26,7 @@ public:
     PlotView* thrustPlot() const { return plots_[2]; }
     PlotView* anglePlot() const { return plots_[3]; }
     ChartView* activeView() const { return active_; }
+    QList<ChartView*> allViews() const;  // the four time plots and the polar view
     void setActiveView(ChartView* view);
 
     // Seconds shown (0: whole history), as offered by the window box.

@@ -230,7 +230,7 @@ void RigPanel::updateState()
     for (auto it = meta.begin(); it != meta.end(); ++it)
         identity << QStringLiteral("%1: %2").arg(it.key(), it.value().isDouble() ? QString::number(it.value().toDouble())
                                                                                    : it.value().toVariant().toString());
-    identity_->setText(connected ? tr("Sensor and rig:") + "\n" + identity.join('\n') : QString());
+    identity_->setText(connected ? tr("Sensor and rig:") + QLatin1Char(' ') + identity.join(QStringLiteral(" · ")) : QString());
     updateHealth();
 }
 

@@ -10,6 +10,7 @@ namespace finlab::ui {
 SessionStatusBar::SessionStatusBar(const RigSession* session, QWidget* parent) : QStatusBar(parent), session_(session)
 {
     setObjectName("statusBar");
+    setStyleSheet("QStatusBar QLabel { padding: 0 6px; border-left: 1px solid #b0b0b0; }");
     for (QLabel** l : {&rig_, &connection_, &rate_, &errors_, &recording_, &elapsed_}) {
         *l = new QLabel(this);
         addPermanentWidget(*l);

@@ -128,6 +128,7 @@ void TailPanel::updateLimits()
                         .arg(l.amplitude_sum_max_deg, 0, 'g', 4)
                         .arg(l.speed_limit_deg_hz, 0, 'g', 4));
     refusal_->setText(l.check(w));
+    refusal_->setVisible(!refusal_->text().isEmpty());
 }
 
 bool TailPanel::start()
@@ -135,6 +136,7 @@ bool TailPanel::start()
     QString error;
     if (!session_->setWaveform(waveform(), &error)) {
         refusal_->setText(error);
+        refusal_->setVisible(true);
         emit message(tr("Refused: %1").arg(error));
         return false;
     }

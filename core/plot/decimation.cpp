@@ -21,25 +21,28 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
         return out;
     }
     out.reserve(4 * columns + 4);
-    const double per_column = columns / (x1 - x0);
+    const double column_width = (x1 - x0) / columns;
     std::size_t i = first;
     while (i < last) {
-        const long col = static_cast<long>(std::floor((x[i] - x0) * per_column));
+        // The right edge of the column x[i] falls in; comparing against it avoids a floor() per row.
+        const double col = std::floor((x[i] - x0) / column_width);
+        const double edge = x0 + (col + 1.0) * column_width;
         std::size_t i_first = last, i_min = last, i_max = last, i_last = last;
-        for (; i < last && static_cast<long>(std::floor((x[i] - x0) * per_column)) == col; ++i) {
-            if (std::isnan(y[i]))
+        for (; i < last && x[i] < edge; ++i) {
+            const double v = y[i];
+            if (std::isnan(v))
                 continue;
             if (i_first == last)
                 i_first = i_min = i_max = i;
-            if (y[i] < y[i_min])
+            else if (v < y[i_min])
                 i_min = i;
-            if (y[i] > y[i_max])
+            else if (v > y[i_max])
                 i_max = i;
             i_last = i;
         }
         if (i_first == last)
             continue;
-        std::size_t picks[4] = {i_first, std::min(i_min, i_max), std::max(i_min, i_max), i_last};
+        const std::size_t picks[4] = {i_first, std::min(i_min, i_max), std::max(i_min, i_max), i_last};
         std::size_t previous = last;
         for (std::size_t p : picks)
             if (p != previous) {

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QPointer>
+#include <utility>
 
 #include "io/csv_table.h"
 #include "session/acquisition_thread.h"
@@ -17,7 +18,7 @@ RigSession::~RigSession()
     recorder_.stop({}, &ignored);
 }
 
-bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QString* error)
+bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QString* error, double tare_s)
 {
     disconnectRig();
     std::unique_ptr<Rig> rig = factory_(spec, sim, error);
@@ -42,10 +43,7 @@ bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QStrin
         [self](bool ok, TareOffsets tare, QString message) {
             QMetaObject::invokeMethod(self, [self, ok, tare, message] {
                 if (!self) return;
-                if (ok) self->tare_ = tare;
-                self->flapping_ = false;
-                emit self->flappingChanged(false);
-                emit self->tareFinished(ok, message);
+                self->finishTare(ok, tare, message);
             }, Qt::QueuedConnection);
         },
         [self](QString message) {
@@ -61,7 +59,22 @@ bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QStrin
     rate_count_ = 0;
     measured_rate_hz_ = 0.0;
     emit connectionChanged(true);
+    if (tare_s > 0.0)
+        tare(tare_s);
     return true;
+}
+
+void RigSession::finishTare(bool ok, const TareOffsets& tare, const QString& message)
+{
+    taring_ = false;
+    if (ok)
+        tare_ = tare;
+    QString error;
+    const std::optional<TailWaveform> next = std::exchange(after_tare_, std::nullopt);
+    if (!(ok && next && rig_ && rig_->setWaveform(*next, &error)))
+        flapping_ = false;
+    emit flappingChanged(flapping_);
+    emit tareFinished(ok, ok ? error : message);
 }
 
 void RigSession::stopAcquisition()
@@ -83,6 +96,8 @@ void RigSession::disconnectRig()
     stopAcquisition();
     rig_->close();
     rig_.reset();
+    taring_ = false;
+    after_tare_.reset();
     health_ = StreamHealth{};
     if (flapping_) {
         flapping_ = false;
@@ -101,8 +116,16 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
         *error = QStringLiteral("no rig is connected");
         return false;
     }
-    if (!rig_->setWaveform(w, error))
+    if (taring_) {
+        const QString why = rig_->limits().check(w);
+        if (!why.isEmpty()) {
+            *error = why;
+            return false;
+        }
+        after_tare_ = w;
+    } else if (!rig_->setWaveform(w, error)) {
         return false;
+    }
     waveform_ = w;
     flapping_ = w.a_deg > 0.0;
     emit flappingChanged(flapping_);
@@ -111,6 +134,7 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
 
 void RigSession::stop()
 {
+    after_tare_.reset();
     if (rig_)
         rig_->centre();
     const bool was = flapping_;
@@ -121,8 +145,12 @@ void RigSession::stop()
 
 void RigSession::tare(double seconds)
 {
-    if (thread_)
-        thread_->requestTare(seconds);
+    if (!thread_ || seconds <= 0.0)
+        return;
+    taring_ = true;
+    if (flapping_)
+        after_tare_ = waveform_;  // the tare stops the tail; it flaps again afterwards
+    thread_->requestTare(seconds);
 }
 
 void RigSession::setSimSpeed(double speed)

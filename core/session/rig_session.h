@@ -7,6 +7,7 @@
 #include <QObject>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "plot/plot_history.h"
 #include "rig/rig.h"
@@ -28,8 +29,9 @@ public:
     explicit RigSession(RigFactory factory, QObject* parent = nullptr);
     ~RigSession() override;
 
-    // Builds and opens the rig and starts acquiring. Disconnects any previous rig first.
-    bool connectRig(const RigSpec& spec, const SimRigConfig& sim, QString* error);
+    // Builds and opens the rig and starts acquiring, with a tare of `tare_s` seconds of still
+    // tail first (0: none). Disconnects any previous rig first.
+    bool connectRig(const RigSpec& spec, const SimRigConfig& sim, QString* error, double tare_s = 2.0);
     // Centres the tail, stops acquiring (keeping every sample already read) and closes the rig.
     void disconnectRig();
     bool isConnected() const { return rig_ != nullptr; }
@@ -41,12 +43,16 @@ public:
     // Samples per second over the last second of arrivals.
     double measuredRateHz() const { return measured_rate_hz_; }
 
+    // Checked against the rig's limits; during a tare it is held and sent when the tare ends.
     bool setWaveform(const TailWaveform& w, QString* error);
     // Stop flapping and centre the tail. Safe without a rig.
     void stop();
     bool isFlapping() const { return flapping_; }
     TailWaveform waveform() const { return waveform_; }
+    // Centres the tail and averages `seconds` of still samples as the zero (on the acquisition
+    // thread); flapping asked for meanwhile starts when it ends.
     void tare(double seconds = 2.0);
+    bool isTaring() const { return taring_; }
     const TareOffsets& tareOffsets() const { return tare_; }
     void setSimSpeed(double speed);
 
@@ -82,6 +88,7 @@ signals:
 private:
     void takeBatch(std::vector<ProcessedSample> batch, const StreamHealth& health);
     void stopAcquisition();
+    void finishTare(bool ok, const TareOffsets& tare, const QString& message);
 
     RigFactory factory_;
     RigSpec spec_;
@@ -92,6 +99,8 @@ private:
     StreamHealth health_;
     TailWaveform waveform_;
     bool flapping_ = false;
+    bool taring_ = false;
+    std::optional<TailWaveform> after_tare_;
     PlotHistory history_ = PlotHistory::forSamples();
     SessionRecorder recorder_;
     QString replay_path_;

@@ -12,7 +12,9 @@ namespace finlab::ui {
 
 ChartView::ChartView(QChart* chart, QWidget* parent) : QChartView(chart, parent)
 {
-    setRenderHint(QPainter::Antialiasing);
+    // Live views draw without antialiasing: with thousands of segments per frame, software
+    // antialiased stroking would take most of the GUI thread. Exports are antialiased.
+    setRenderHint(QPainter::Antialiasing, false);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(240, 160);
     chart->setAnimationOptions(QChart::NoAnimation);
@@ -44,6 +46,7 @@ bool ChartView::exportImage(const QString& path, QSize size, QString* error) con
     // size instead of being scaled with the picture.
     std::unique_ptr<ChartView> copy(cloneForExport());
     copy->setAttribute(Qt::WA_DontShowOnScreen);
+    copy->setRenderHint(QPainter::Antialiasing);
     copy->resize(size);
     copy->show();
     QCoreApplication::sendPostedEvents();
@@ -66,6 +69,7 @@ bool ChartView::exportImage(const QString& path, QSize size, QString* error) con
         svg.setFileName(path);
         svg.setSize(size);
         svg.setViewBox(QRect(QPoint(), size));
+        svg.setResolution(96);  // CSS pixels: browsers show the picture at `size`
         svg.setTitle(title());
         ok = paint(&svg);
     } else {

@@ -35,6 +35,7 @@ PlotView::PlotView(QWidget* parent) : ChartView(new QChart, parent)
 
 void PlotView::setSource(const PlotHistory* history, const QString& x_column, const QList<SeriesSpec>& series)
 {
+    dirty_ = true;
     history_ = history;
     x_column_ = x_column;
     specs_ = series;
@@ -78,6 +79,7 @@ void PlotView::setAxisTitles(const QString& x, const QString& y)
 
 void PlotView::setWindowSeconds(double seconds)
 {
+    dirty_ = true;
     window_s_ = std::max(0.0, seconds);
     manual_ = false;
     refresh();
@@ -85,6 +87,7 @@ void PlotView::setWindowSeconds(double seconds)
 
 void PlotView::setPaused(bool paused)
 {
+    dirty_ = true;
     paused_ = paused;
     if (!paused)
         manual_ = false;
@@ -113,6 +116,7 @@ void PlotView::panBy(double fraction)
 
 void PlotView::resetView()
 {
+    dirty_ = true;
     manual_ = false;
     paused_ = false;
     refresh();
@@ -120,12 +124,14 @@ void PlotView::resetView()
 
 void PlotView::setCursor(int index, double x)
 {
+    dirty_ = true;
     cursors_[index] = x;
     refresh();
 }
 
 void PlotView::clearCursors()
 {
+    dirty_ = true;
     cursors_[0].reset();
     cursors_[1].reset();
     refresh();
@@ -155,10 +161,19 @@ void PlotView::computeRange()
 void PlotView::refresh()
 {
     computeRange();
+    const std::size_t rows = history_ ? history_->rows() : 0;
+    const int pixel_columns = std::max(16, static_cast<int>(chart()->plotArea().width()));
+    // Nothing new to draw: same rows, same range, same width (the usual case when paused).
+    if (!dirty_ && rows == drawn_rows_ && x0_ == drawn_x0_ && x1_ == drawn_x1_ && pixel_columns == drawn_columns_)
+        return;
+    dirty_ = false;
+    drawn_rows_ = rows;
+    drawn_x0_ = x0_;
+    drawn_x1_ = x1_;
+    drawn_columns_ = pixel_columns;
     x_axis_->setRange(x0_, x1_);
     double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
     const int xc = history_ ? history_->column(x_column_) : -1;
-    const int pixel_columns = std::max(16, static_cast<int>(chart()->plotArea().width()));
     for (int i = 0; i < lines_.size(); ++i) {
         const int yc = history_ ? history_->column(specs_[i].column) : -1;
         QList<QPointF> points;
@@ -166,13 +181,14 @@ void PlotView::refresh()
             const auto [first, last] = history_->range(xc, x0_, x1_);
             // One point either side keeps the line running to the plot's edges.
             const std::size_t from = first > 0 ? first - 1 : first;
-            const std::size_t to = std::min(last + 1, history_->rows());
+            const std::size_t to = std::min(last + 1, rows);
             points = decimatePerColumn(history_->values(xc), history_->values(yc), from, to, x0_, x1_, pixel_columns);
-            const RunningStats s = windowStats(history_->values(yc), first, last);
-            if (s.count()) {
-                y0 = std::min(y0, s.min());
-                y1 = std::max(y1, s.max());
-            }
+            // Each column's min and max survive decimation, so the points give the data's y range.
+            for (const QPointF& p : points)
+                if (p.x() >= x0_ && p.x() <= x1_) {
+                    y0 = std::min(y0, p.y());
+                    y1 = std::max(y1, p.y());
+                }
         }
         lines_[i]->replace(points);
     }

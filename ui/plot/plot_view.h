@@ -61,6 +61,8 @@ public:
     QList<qsizetype> drawnPointCounts() const;
 
     void refresh() override;
+    // The next refresh redraws even if nothing seems to have changed (e.g. the history was replaced).
+    void invalidate() { dirty_ = true; }
     bool exportCsv(const QString& path, bool visible_only, QString* error) const override;
     ChartView* cloneForExport() const override;
 
@@ -95,6 +97,11 @@ private:
     double press_x0_ = 0.0, press_x1_ = 0.0;
     bool dragging_ = false;
     bool pressed_ = false;
+    // What the last refresh drew, to skip refreshes that would draw the same.
+    bool dirty_ = true;
+    std::size_t drawn_rows_ = 0;
+    double drawn_x0_ = 0.0, drawn_x1_ = 0.0;
+    int drawn_columns_ = 0;
 };
 
 }  // namespace finlab::ui

@@ -14,15 +14,17 @@ namespace finlab::ui {
 
 namespace {
 constexpr int kMaxTrailPoints = 300;
+double chartAngle(double deg) { return deg < 0.0 ? deg + 360.0 : deg; }
 }
 
 PolarView::PolarView(QWidget* parent) : ChartView(new QPolarChart, parent)
 {
     auto* polar = static_cast<QPolarChart*>(chart());
     angular_ = new QValueAxis(this);
-    angular_->setRange(-180, 180);
+    // 0..360 puts forward (0 deg) at the top and +lateral (90 deg) on the right.
+    angular_->setRange(0, 360);
     angular_->setTickCount(9);
-    angular_->setLabelFormat("%.0f°");
+    angular_->setLabelFormat("%.0f");
     radial_ = new QValueAxis(this);
     radial_->setRange(0, 1);
     radial_->setLabelFormat("%.2f");
@@ -85,7 +87,7 @@ void PolarView::refresh()
             if (std::isnan(f[i]) || std::isnan(l[i]))
                 continue;
             const ForceVector v = forceVector(f[i], l[i]);
-            trail.append(QPointF(v.angle_deg, v.magnitude_N));
+            trail.append(QPointF(chartAngle(v.angle_deg), v.magnitude_N));
             r_max = std::max(r_max, v.magnitude_N);
         }
         for (std::size_t i = last; i > first; --i)
@@ -93,7 +95,7 @@ void PolarView::refresh()
                 const ForceVector v = forceVector(f[i - 1], l[i - 1]);
                 magnitude_ = v.magnitude_N;
                 angle_ = v.angle_deg;
-                now = {QPointF(v.angle_deg, 0.0), QPointF(v.angle_deg, v.magnitude_N)};
+                now = {QPointF(chartAngle(v.angle_deg), 0.0), QPointF(chartAngle(v.angle_deg), v.magnitude_N)};
                 r_max = std::max(r_max, v.magnitude_N);
                 break;
             }

@@ -1,0 +1,394 @@
+// The main window driven as an operator drives it, on the simulated rig at x20 and the
+// offscreen platform: connect, flap, watch the series fill, pause, cursors, zoom, a refused
+// command, exports, record and replay, language, tooltips, remembered settings, Esc.
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QSvgRenderer>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QtTest>
+#include <cmath>
+
+#include "io/csv_table.h"
+#include "io/sample_csv.h"
+#include "language.h"
+#include "main_window.h"
+#include "plot/window_stats.h"
+#include "plots_panel.h"
+#include "recording_panel.h"
+#include "rig_panel.h"
+#include "session/system_info.h"
+#include "session_status_bar.h"
+#include "stats_panel.h"
+#include "tail_panel.h"
+
+using namespace finlab;
+using namespace finlab::ui;
+
+namespace {
+RigFactory simOnly()
+{
+    return [](const RigSpec& spec, const SimRigConfig& sim, QString* error) -> std::unique_ptr<Rig> {
+        if (!spec.simulated) {
+            *error = QStringLiteral("no hardware in the tests");
+            return nullptr;
+        }
+        return std::make_unique<SimRig>(sim);
+    };
+}
+
+template <typename T>
+T* child(QWidget* w, const char* name)
+{
+    T* c = w->findChild<T*>(name);
+    if (!c)
+        qFatal("no widget %s", name);
+    return c;
+}
+
+double lastValue(const PlotHistory& h, const char* column) { return h.values(h.column(column)).back(); }
+
+QPoint plotPoint(PlotView* plot, double fx)
+{
+    const QRectF a = plot->chart()->plotArea();
+    return QPoint(static_cast<int>(std::lround(a.left() + fx * a.width())), static_cast<int>(a.center().y()));
+}
+}  // namespace
+
+class TestGui : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir_;
+    std::unique_ptr<QSettings> settings_;
+    std::unique_ptr<Language> language_;
+    std::unique_ptr<MainWindow> w_;
+    QString recorded_csv_;
+
+    RigSession* session() { return w_->session(); }
+    PlotView* thrust() { return w_->plotsPanel()->thrustPlot(); }
+
+private slots:
+    void initTestCase()
+    {
+        settings_ = std::make_unique<QSettings>(dir_.filePath("finlab.ini"), QSettings::IniFormat);
+        settings_->setValue("language", "en");
+        language_ = std::make_unique<Language>();
+        w_ = std::make_unique<MainWindow>(simOnly(), settings_.get(), language_.get());
+        w_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    }
+
+    void connectsTheSimulatedRigAndTares()
+    {
+        child<QComboBox>(w_.get(), "simSpeed")->setCurrentIndex(2);  // x20
+        QCOMPARE(w_->rigPanel()->simSpeed(), 20.0);
+        QTest::mouseClick(child<QPushButton>(w_.get(), "connectButton"), Qt::LeftButton);
+        QVERIFY(session()->isConnected());
+        QCOMPARE(child<QPushButton>(w_.get(), "connectButton")->text(), QString("Disconnect"));
+        QVERIFY(child<QLabel>(w_.get(), "identityLabel")->text().contains("rig: sim"));
+        QTRY_VERIFY(!session()->isTaring());
+        QVERIFY(session()->tareOffsets().valid);
+        // The simulated robot hangs on the bar: the tare takes its weight off Fz.
+        QVERIFY(std::abs(session()->tareOffsets().offset[Fz]) > 0.5);
+    }
+
+    void startsFlappingAndTheSeriesFill()
+    {
+        w_->tailPanel()->setWaveform({60.0, 0.0, 1.4});
+        QTest::mouseClick(child<QPushButton>(w_.get(), "startFlappingButton"), Qt::LeftButton);
+        QVERIFY(session()->isFlapping());
+        const std::size_t rows0 = session()->history().rows();
+        // 12 s of rig time (0.6 s of wall time at x20): more than the 10 s window.
+        QTRY_VERIFY(session()->history().rows() > rows0 + 1200);
+        w_->refreshNow();
+        for (PlotView* p : w_->plotsPanel()->plots())
+            for (qsizetype n : p->drawnPointCounts().mid(0, 2))
+                QVERIFY2(n > 100, qPrintable(p->title()));
+        const auto range = thrust()->visibleRange();
+        QCOMPARE(range.second - range.first, 10.0);  // the default 10 s window, following
+        QCOMPARE(range.second, lastValue(session()->history(), "t_s"));
+        // Paper's best regime: ~0.55 N forward, ~0 lateral, once whole cycles are in.
+        QTRY_VERIFY(std::abs(lastValue(session()->history(), "forward_cycle_N") - 0.55) < 0.15);
+        QVERIFY(std::abs(lastValue(session()->history(), "lateral_cycle_N")) < 0.15);
+        QCOMPARE(lastValue(session()->history(), "a_deg"), 60.0);
+        QVERIFY(w_->polarView()->magnitudeN() > 0.3);
+        QVERIFY(std::abs(w_->polarView()->angleDeg()) < 20.0);  // mostly straight ahead
+        w_->refreshNow();
+        QTRY_VERIFY(w_->sessionStatusBar()->summary().contains("connected"));
+        QVERIFY(w_->sessionStatusBar()->summary().contains("Simulated rig"));
+    }
+
+    void pauseHoldsTheViewWhileSamplesKeepComing()
+    {
+        w_->plotsPanel()->setActiveView(thrust());
+        QTest::mouseClick(child<QPushButton>(w_.get(), "pauseButton"), Qt::LeftButton);
+        QVERIFY(w_->plotsPanel()->isPaused());
+        const auto range = thrust()->visibleRange();
+        const std::size_t rows = session()->history().rows();
+        QTRY_VERIFY(session()->history().rows() > rows + 300);
+        w_->refreshNow();
+        QCOMPARE(thrust()->visibleRange(), range);
+    }
+
+    void cursorsGiveDeltaTAndDeltaValue()
+    {
+        const auto [x0, x1] = thrust()->visibleRange();
+        QTest::mouseClick(thrust()->viewport(), Qt::LeftButton, {}, plotPoint(thrust(), 0.25));
+        QTest::mouseClick(thrust()->viewport(), Qt::LeftButton, Qt::ShiftModifier, plotPoint(thrust(), 0.75));
+        QVERIFY(thrust()->cursor(0) && thrust()->cursor(1));
+        const double pixel = (x1 - x0) / thrust()->chart()->plotArea().width();
+        QVERIFY(std::abs(*thrust()->cursor(0) - (x0 + 0.25 * (x1 - x0))) < pixel);
+        const double dt = *thrust()->cursor(1) - *thrust()->cursor(0);
+        QVERIFY(std::abs(dt - 5.0) < 2 * pixel);
+        w_->refreshNow();
+        QVERIFY2(w_->statsPanel()->deltaText().contains(QString("Δt = %1 s").arg(dt, 0, 'f', 3)),
+                 qPrintable(w_->statsPanel()->deltaText()));
+        // Row "forward": value at cursor 1 and the difference, read off the history.
+        const PlotHistory& h = session()->history();
+        const auto& t = h.values(h.column("t_s"));
+        const auto& f = h.values(h.column("forward_N"));
+        const double v1 = valueAt(t, f, *thrust()->cursor(0)), v2 = valueAt(t, f, *thrust()->cursor(1));
+        QTableWidget* table = w_->statsPanel()->table();
+        QCOMPARE(table->item(0, 0)->text(), QString("forward"));
+        QCOMPARE(table->item(0, 5)->text(), QString::number(v1, 'f', 4));
+        QCOMPARE(table->item(0, 6)->text(), QString::number(v2 - v1, 'f', 4));
+        // Statistics of the visible window, as RunningStats computes them.
+        const auto [first, last] = h.range(h.column("t_s"), x0, x1);
+        const RunningStats s = windowStats(f, first, last);
+        QVERIFY(s.count() >= 999);
+        QCOMPARE(table->item(0, 1)->text(), QString::number(s.mean(), 'f', 4));
+        QCOMPARE(table->item(0, 2)->text(), QString::number(s.sd(), 'f', 4));
+        QCOMPARE(table->item(0, 4)->text(), QString::number(s.max(), 'f', 4));
+    }
+
+    void wheelZoomsAndFollowReturns()
+    {
+        const auto [x0, x1] = thrust()->visibleRange();
+        const QPoint at = plotPoint(thrust(), 0.5);
+        QWheelEvent wheel(at, thrust()->viewport()->mapToGlobal(at), {}, QPoint(0, 240), Qt::NoButton, {},
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(thrust()->viewport(), &wheel);
+        const auto zoomed = thrust()->visibleRange();
+        QVERIFY(std::abs((zoomed.second - zoomed.first) - 0.64 * (x1 - x0)) < 1e-6);  // 0.8^2
+        QTest::keyClick(thrust(), Qt::Key_Right);
+        QVERIFY(thrust()->visibleRange().first > zoomed.first);
+        QTest::mouseClick(child<QPushButton>(w_.get(), "resetViewButton"), Qt::LeftButton);
+        QVERIFY(!w_->plotsPanel()->isPaused());
+        QVERIFY(thrust()->isFollowing());
+        w_->refreshNow();
+        QCOMPARE(thrust()->visibleRange().second - thrust()->visibleRange().first, 10.0);
+    }
+
+    void refusesACommandOutsideTheLimitsWithTheReason()
+    {
+        w_->tailPanel()->setWaveform({60.0, 10.0, 1.4});  // a + |b| = 70 > 60
+        const QString why = RigLimits{}.check({60.0, 10.0, 1.4});
+        QVERIFY(!why.isEmpty());
+        QCOMPARE(child<QLabel>(w_.get(), "refusalLabel")->text(), why);
+        QVERIFY(child<QLabel>(w_.get(), "limitLabel")->text().contains("50.0°"));  // largest a at b = 10
+        QTest::mouseClick(child<QPushButton>(w_.get(), "startFlappingButton"), Qt::LeftButton);
+        QCOMPARE(session()->waveform().b_deg, 0.0);  // still the old command, not a clamped one
+        QTRY_COMPARE(lastValue(session()->history(), "b_deg"), 0.0);
+        QCOMPARE(w_->tailPanel()->waveform().a_deg, 60.0);  // the operator's value is left alone
+        w_->tailPanel()->setWaveform({60.0, 0.0, 1.4});
+        QVERIFY(child<QLabel>(w_.get(), "refusalLabel")->text().isEmpty());
+    }
+
+    void exportsImagesOfTheActivePlot()
+    {
+        QString error;
+        const QString png = dir_.filePath("thrust.png"), svg = dir_.filePath("thrust.svg"), pdf = dir_.filePath("thrust.pdf");
+        QVERIFY2(w_->exportActiveImage(png, QSize(800, 500), &error), qPrintable(error));
+        QImage image(png);
+        QCOMPARE(image.size(), QSize(800, 500));
+        QSet<QRgb> colours;
+        for (int y = 0; y < 500; y += 4)
+            for (int x = 0; x < 800; x += 4)
+                colours.insert(image.pixel(x, y));
+        QVERIFY(colours.size() > 20);
+        QVERIFY2(w_->exportActiveImage(svg, QSize(1000, 600), &error), qPrintable(error));
+        QSvgRenderer renderer(svg);
+        QVERIFY(renderer.isValid());
+        QCOMPARE(renderer.viewBox(), QRect(0, 0, 1000, 600));
+        QFile s(svg);
+        QVERIFY(s.open(QIODevice::ReadOnly));
+        const QByteArray text = s.readAll();
+        QVERIFY(text.contains("Forward and lateral force"));
+        QVERIFY(text.count("<polyline") + text.count("<path") > 4);
+        QVERIFY2(w_->exportActiveImage(pdf, QSize(842, 595), &error), qPrintable(error));
+        QFile p(pdf);
+        QVERIFY(p.open(QIODevice::ReadOnly));
+        const QByteArray bytes = p.readAll();
+        QVERIFY(bytes.startsWith("%PDF-") && bytes.trimmed().endsWith("%%EOF") && bytes.size() > 5000);
+        // The polar view exports too; a bad suffix is refused with the file named.
+        w_->plotsPanel()->setActiveView(w_->polarView());
+        QVERIFY2(w_->exportActiveImage(dir_.filePath("polar.png"), QSize(500, 500), &error), qPrintable(error));
+        QCOMPARE(QImage(dir_.filePath("polar.png")).size(), QSize(500, 500));
+        QVERIFY(!w_->exportActiveImage(dir_.filePath("polar.jpg"), QSize(500, 500), &error));
+        QVERIFY(error.contains("polar.jpg"));
+        w_->plotsPanel()->setActiveView(thrust());
+    }
+
+    void exportsTheDataBehindAPlot()
+    {
+        QTest::mouseClick(child<QPushButton>(w_.get(), "pauseButton"), Qt::LeftButton);  // hold the range still
+        QString error;
+        const QString visible = dir_.filePath("visible.csv"), all = dir_.filePath("all.csv");
+        QVERIFY2(w_->exportActiveData(visible, true, &error), qPrintable(error));
+        QVERIFY2(w_->exportActiveData(all, false, &error), qPrintable(error));
+        const std::size_t rows_all = session()->history().rows();
+        const auto [x0, x1] = thrust()->visibleRange();
+        QTest::mouseClick(child<QPushButton>(w_.get(), "pauseButton"), Qt::LeftButton);
+        CsvTable v, a;
+        QVERIFY2(CsvTable::read(visible, &v, &error), qPrintable(error));
+        QVERIFY2(CsvTable::read(all, &a, &error), qPrintable(error));
+        QCOMPARE(v.columns, (QStringList{"t_s", "forward_N", "lateral_N", "forward_cycle_N", "lateral_cycle_N"}));
+        QVERIFY(v.rows() >= 1000 && v.rows() <= 1001);  // 10 s at 100 Hz
+        QVERIFY(a.rows() <= rows_all && a.rows() > v.rows());
+        QVERIFY(v.values("t_s").front() >= x0 && v.values("t_s").back() <= x1);
+    }
+
+    void recordsASessionAndReplaysIt()
+    {
+        w_->recordingPanel()->setBaseFolder(dir_.filePath("sessions"));
+        QDir().mkpath(dir_.filePath("sessions"));
+        child<QPlainTextEdit>(w_.get(), "recordNotes")->setPlainText("fin A, tank 3");
+        QTest::mouseClick(child<QPushButton>(w_.get(), "recordButton"), Qt::LeftButton);
+        QVERIFY(session()->isRecording());
+        QCOMPARE(child<QPushButton>(w_.get(), "recordButton")->text(), QString("Stop recording"));
+        QTRY_VERIFY(session()->recordedRows() >= 400);
+        child<QPlainTextEdit>(w_.get(), "recordNotes")->appendPlainText("good run");
+        const QString folder = session()->recordingFolder();
+        recorded_csv_ = session()->recordingCsv();
+        QTest::mouseClick(child<QPushButton>(w_.get(), "recordButton"), Qt::LeftButton);
+        QVERIFY(!session()->isRecording());
+        const quint64 rows = session()->recordedRows();
+
+        CsvTable t;
+        QString error;
+        QVERIFY2(CsvTable::read(recorded_csv_, &t, &error), qPrintable(error));
+        QCOMPARE(t.rows(), std::size_t(rows));
+        QCOMPARE(t.columns, sampleCsvColumns());
+        QCOMPARE(t.values("t_s").front(), 0.0);
+        QVERIFY(std::abs(t.values("t_s")[100] - 1.0) < 1e-9);  // no sample lost: 100 Hz throughout
+        QVERIFY(std::abs(t.values("t_s").back() - (rows - 1) * 0.01) < 1e-6);
+        QVERIFY(t.meta.value("tare_offsets") != "none");
+        QVERIFY(t.meta.value("parameters").contains("\"a_deg\":60"));
+        QFile notes(QDir(folder).filePath("notes.txt"));
+        QVERIFY(notes.open(QIODevice::ReadOnly));
+        QCOMPARE(QString::fromUtf8(notes.readAll()), QString("fin A, tank 3\ngood run"));
+
+        QTest::mouseClick(child<QPushButton>(w_.get(), "connectButton"), Qt::LeftButton);  // disconnect
+        QVERIFY(!session()->isConnected());
+        QVERIFY(w_->recordingPanel()->openReplay(recorded_csv_));
+        QCOMPARE(session()->history().rows(), t.rows());
+        w_->plotsPanel()->setWindowSeconds(0.0);  // whole history
+        QCOMPARE(child<QComboBox>(w_.get(), "windowBox")->currentIndex(), 6);
+        w_->refreshNow();
+        QCOMPARE(thrust()->visibleRange().first, 0.0);
+        QCOMPARE(thrust()->visibleRange().second, t.values("t_s").back());
+        QVERIFY(thrust()->drawnPointCounts()[0] > 100);
+        QVERIFY(child<QLabel>(w_.get(), "recordState")->text().contains("samples.csv"));
+        w_->refreshNow();
+        QVERIFY(w_->sessionStatusBar()->summary().contains("Replay"));
+        w_->plotsPanel()->setWindowSeconds(10.0);
+    }
+
+    void switchesLanguage()
+    {
+        w_->setLanguage("es");
+        QCOMPARE(child<QPushButton>(w_.get(), "connectButton")->text(), QString("Conectar"));
+        QCOMPARE(child<QPushButton>(w_.get(), "pauseButton")->text(), QString("Pausa"));
+        QCOMPARE(child<QDockWidget>(w_.get(), "rigDock")->windowTitle(), QString("Banco"));
+        QCOMPARE(w_->statsPanel()->table()->horizontalHeaderItem(1)->text(), QString("Media"));
+        QCOMPARE(thrust()->title(), QString("Fuerza de avance y lateral"));
+        QCOMPARE(w_->stopButton()->text(), QString("PARAR"));
+        QCOMPARE(settings_->value("language").toString(), QString("es"));
+        w_->setLanguage("en");
+        QCOMPARE(child<QPushButton>(w_.get(), "connectButton")->text(), QString("Connect"));
+        QCOMPARE(thrust()->title(), QString("Forward and lateral force"));
+        QCOMPARE(w_->stopButton()->text(), QString("STOP"));
+    }
+
+    void everyControlHasATooltip()
+    {
+        QStringList missing;
+        const QList<QWidget*> widgets = w_->findChildren<QWidget*>();
+        for (QWidget* c : widgets) {
+            const bool control = qobject_cast<QAbstractButton*>(c) || qobject_cast<QAbstractSpinBox*>(c)
+                                 || qobject_cast<QComboBox*>(c) || qobject_cast<QSlider*>(c) || qobject_cast<QLineEdit*>(c)
+                                 || qobject_cast<QPlainTextEdit*>(c) || qobject_cast<ChartView*>(c);
+            // Qt's own parts (dock title buttons, a spin box's line edit, a combo's inner edit) are not ours.
+            if (!control || c->objectName().startsWith("qt_") || qobject_cast<QAbstractSpinBox*>(c->parentWidget())
+                || qobject_cast<QComboBox*>(c->parentWidget()) || qobject_cast<QAbstractItemView*>(c->parentWidget()))
+                continue;
+            if (c->toolTip().isEmpty())
+                missing << QStringLiteral("%1 (%2)").arg(c->objectName(), c->metaObject()->className());
+        }
+        QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
+    }
+
+    void escStopsAndCentresTheTail()
+    {
+        QVERIFY(w_->rigPanel()->connectRig());
+        QTRY_VERIFY(!session()->isTaring());
+        QVERIFY(w_->tailPanel()->start());
+        QTRY_VERIFY(std::abs(lastValue(session()->history(), "theta_deg")) > 5.0);
+        QVERIFY(w_->stopButton()->isVisible());
+        QTest::keyClick(w_.get(), Qt::Key_Escape);
+        QVERIFY(!session()->isFlapping());
+        QTRY_COMPARE(lastValue(session()->history(), "a_deg"), 0.0);
+        QCOMPARE(lastValue(session()->history(), "theta_deg"), 0.0);
+        QTest::mouseClick(w_->stopButton(), Qt::LeftButton);  // the button does the same, harmlessly twice
+        QVERIFY(!session()->isFlapping());
+    }
+
+    void remembersLayoutRigAndSettings()
+    {
+        child<QDockWidget>(w_.get(), "statsDock")->hide();
+        w_->tailPanel()->setWaveform({40.0, 5.0, 1.0});
+        w_->plotsPanel()->setWindowSeconds(30.0);
+        w_->saveSettings();
+        child<QDockWidget>(w_.get(), "statsDock")->show();
+        MainWindow again(simOnly(), settings_.get(), language_.get());
+        QCOMPARE(again.rigPanel()->simSpeed(), 20.0);
+        QCOMPARE(again.tailPanel()->waveform().a_deg, 40.0);
+        QCOMPARE(again.tailPanel()->waveform().b_deg, 5.0);
+        QCOMPARE(again.tailPanel()->waveform().f_hz, 1.0);
+        QCOMPARE(again.plotsPanel()->windowSeconds(), 30.0);
+        QCOMPARE(again.recordingPanel()->baseFolder(), dir_.filePath("sessions"));
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(child<QDockWidget>(&again, "statsDock")->isHidden());
+        QVERIFY(child<QDockWidget>(&again, "rigDock")->isVisible());
+    }
+
+    void aboutNamesTheLibraryVersions()
+    {
+        const QString v = libraryVersions().join(' ');
+        QVERIFY(v.contains("FinLab 0."));
+        QVERIFY(v.contains(QStringLiteral("Qt %1").arg(qVersion())));
+        QVERIFY(QRegularExpression("Eigen 3\\.[0-9]+\\.[0-9]+").match(v).hasMatch());
+        QVERIFY(QRegularExpression("libmodbus 3\\.[0-9]+\\.[0-9]+").match(v).hasMatch());
+    }
+
+    void cleanupTestCase()
+    {
+        w_->close();  // centres and disconnects
+        QVERIFY(!session()->isConnected());
+        w_.reset();
+    }
+};
+
+QTEST_MAIN(TestGui)
+#include "tst_gui.moc"

@@ -1,0 +1,155 @@
+// The data logic behind the plots (core/plot) and the session recorder (core/session): what the
+// GUI and `finlab plot` draw and write, without widgets.
+#include <QDir>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "io/csv_table.h"
+#include "io/sample_csv.h"
+#include "plot/decimation.h"
+#include "plot/plot_history.h"
+#include "plot/window_stats.h"
+#include "session/session_recorder.h"
+
+using namespace finlab;
+
+class TestPlotCore : public QObject {
+    Q_OBJECT
+private slots:
+    void decimationKeepsEveryColumnsExtremesAndEnds()
+    {
+        // An hour at 100 Hz of a noisy sine with a few spikes.
+        const std::size_t n = 360000;
+        std::vector<double> x(n), y(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            x[i] = i * 0.01;
+            y[i] = std::sin(2 * M_PI * 1.4 * x[i]) + 0.1 * std::sin(i * 7.7);
+        }
+        y[123456] = 9.0;
+        y[234567] = -7.0;
+        const int columns = 800;
+        const QList<QPointF> pts = decimatePerColumn(x, y, 0, n, x.front(), x.back(), columns);
+        QVERIFY(pts.size() <= 4 * columns + 4);
+        QVERIFY(pts.size() > 2 * columns);
+        QCOMPARE(pts.front(), QPointF(x.front(), y.front()));
+        QCOMPARE(pts.back(), QPointF(x.back(), y.back()));
+        double lo = 1e9, hi = -1e9;
+        for (const QPointF& p : pts) {
+            lo = std::min(lo, p.y());
+            hi = std::max(hi, p.y());
+        }
+        QCOMPARE(hi, 9.0);
+        QCOMPARE(lo, -7.0);
+        // Points stay in time order, so the line is drawn left to right.
+        for (int i = 1; i < pts.size(); ++i)
+            QVERIFY(pts[i].x() >= pts[i - 1].x());
+        // Per column: the decimated min and max equal the data's.
+        const double width = (x.back() - x.front()) / columns;
+        for (int c : {0, 17, 400, 799}) {
+            double dlo = 1e9, dhi = -1e9, plo = 1e9, phi = -1e9;
+            for (std::size_t i = 0; i < n; ++i)
+                if (std::floor(x[i] / width) == c) {
+                    dlo = std::min(dlo, y[i]);
+                    dhi = std::max(dhi, y[i]);
+                }
+            for (const QPointF& p : pts)
+                if (std::floor(p.x() / width) == c) {
+                    plo = std::min(plo, p.y());
+                    phi = std::max(phi, p.y());
+                }
+            QCOMPARE(plo, dlo);
+            QCOMPARE(phi, dhi);
+        }
+    }
+
+    void shortSeriesPassThroughAndNanIsLeftOut()
+    {
+        std::vector<double> x{0, 1, 2, 3, 4}, y{1, NAN, 3, 4, NAN};
+        const QList<QPointF> pts = decimatePerColumn(x, y, 0, x.size(), 0, 4, 100);
+        QCOMPARE(pts, (QList<QPointF>{{0, 1}, {2, 3}, {3, 4}}));
+        QVERIFY(decimatePerColumn(x, y, 3, 3, 0, 4, 100).isEmpty());
+    }
+
+    void historyFindsTheVisibleRowsAndReadsTables()
+    {
+        PlotHistory h = PlotHistory::forSamples();
+        QCOMPARE(h.columns(), sampleCsvColumns());
+        for (int i = 0; i < 1000; ++i) {
+            ProcessedSample s;
+            s.raw.t_s = i * 0.01;
+            s.forward_N = i;
+            h.appendSample(s);
+        }
+        QCOMPARE(h.rows(), std::size_t(1000));
+        const auto [first, last] = h.range(h.column("t_s"), 2.0, 3.0);
+        QCOMPARE(first, std::size_t(200));
+        QCOMPARE(last, std::size_t(301));
+        QCOMPARE(h.values(h.column("forward_N"))[250], 250.0);
+        CsvTable t;
+        t.columns = {"t", "v"};
+        t.data = {{0, 1, 2}, {5, 6, 7}};
+        const PlotHistory from = PlotHistory::fromTable(t);
+        QCOMPARE(from.rows(), std::size_t(3));
+        QCOMPARE(from.values(from.column("v"))[2], 7.0);
+    }
+
+    void windowStatisticsCursorValuesAndForceVector()
+    {
+        std::vector<double> y{1, 2, NAN, 3, 4, 100};
+        const RunningStats s = windowStats(y, 0, 5);
+        QCOMPARE(s.count(), std::size_t(4));
+        QCOMPARE(s.mean(), 2.5);
+        QVERIFY(std::abs(s.sd() - std::sqrt(5.0 / 3.0)) < 1e-12);
+        QCOMPARE(s.min(), 1.0);
+        QCOMPARE(s.max(), 4.0);
+        std::vector<double> x{0, 1, 2}, v{0, 10, 30};
+        QCOMPARE(valueAt(x, v, 0.25), 2.5);
+        QCOMPARE(valueAt(x, v, 1.5), 20.0);
+        QCOMPARE(valueAt(x, v, 2.0), 30.0);
+        QVERIFY(std::isnan(valueAt(x, v, 2.5)));
+        const ForceVector ahead = forceVector(0.5, 0.0);
+        QCOMPARE(ahead.magnitude_N, 0.5);
+        QCOMPARE(ahead.angle_deg, 0.0);
+        const ForceVector side = forceVector(0.3, 0.4);
+        QVERIFY(std::abs(side.magnitude_N - 0.5) < 1e-12);
+        QVERIFY(std::abs(side.angle_deg - 53.130102354) < 1e-6);
+        QVERIFY(std::abs(forceVector(-1, 0).angle_deg - 180.0) < 1e-12);
+    }
+
+    void recorderWritesTheSessionFolder()
+    {
+        QTemporaryDir dir;
+        SessionRecorder rec;
+        SampleCsvHeader header;
+        header.rig = {{"rig", "sim"}, {"sample_rate_Hz", 100.0}};
+        QString error;
+        QVERIFY2(rec.start(dir.path(), header, "first notes", &error), qPrintable(error));
+        QVERIFY(!rec.start(dir.path(), header, "again", &error));
+        QVERIFY(error.contains("already"));
+        for (int i = 0; i < 250; ++i) {
+            ProcessedSample s;
+            s.raw.t_s = 12.5 + i * 0.01;
+            s.forward_N = 0.5;
+            QVERIFY(rec.write(s, &error));
+        }
+        QVERIFY2(rec.stop("final notes", &error), qPrintable(error));
+        QVERIFY(rec.folder().startsWith(dir.path()));
+        CsvTable t;
+        QVERIFY2(CsvTable::read(QDir(rec.folder()).filePath("samples.csv"), &t, &error), qPrintable(error));
+        QCOMPARE(t.rows(), std::size_t(250));
+        QCOMPARE(t.columns, sampleCsvColumns());
+        QCOMPARE(t.values("t_s").front(), 0.0);  // starts at 0 like finlab record
+        QCOMPARE(t.values("t_s")[100], 1.0);
+        QFile notes(QDir(rec.folder()).filePath("notes.txt"));
+        QVERIFY(notes.open(QIODevice::ReadOnly));
+        QCOMPARE(QString::fromUtf8(notes.readAll()), QString("final notes"));
+        // A second session gets its own folder, even within the same second.
+        QVERIFY(rec.start(dir.path(), header, "", &error));
+        QVERIFY(rec.stop("", &error));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size(), 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPlotCore)
+#include "tst_plot_core.moc"
