@@ -4,17 +4,17 @@
 <context>
     <name>finlab::ui::ChartView</name>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="36"/>
+        <location filename="../ui/plot/chart_view.cpp" line="38"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: the file name must end in .png, .svg or .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="40"/>
+        <location filename="../ui/plot/chart_view.cpp" line="42"/>
         <source>%1: the size %2 x %3 is outside 16..20000 pixels</source>
         <translation>%1: the size %2 x %3 is outside 16..20000 pixels</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="82"/>
+        <location filename="../ui/plot/chart_view.cpp" line="86"/>
         <source>%1: cannot write the image</source>
         <translation>%1: cannot write the image</translation>
     </message>
@@ -120,240 +120,240 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="65"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="186"/>
+        <location filename="../ui/main_window.cpp" line="197"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
-        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="216"/>
-        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="276"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="256"/>
+        <location filename="../ui/main_window.cpp" line="277"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="321"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="327"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="327"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="328"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="328"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="329"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="334"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="334"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="340"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="340"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="343"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
@@ -361,7 +361,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="231"/>
+        <location filename="../ui/plot/plot_view.cpp" line="255"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -511,13 +511,13 @@
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="175"/>
-        <source>forward, cycle mean</source>
-        <translation>forward, cycle mean</translation>
+        <source>forward (cycle)</source>
+        <translation>forward (cycle)</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="175"/>
-        <source>lateral, cycle mean</source>
-        <translation>lateral, cycle mean</translation>
+        <source>lateral (cycle)</source>
+        <translation>lateral (cycle)</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="176"/>
@@ -526,8 +526,8 @@
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="177"/>
-        <source>Cycle-mean force vector</source>
-        <translation>Cycle-mean force vector</translation>
+        <source>Cycle-mean force [N], 0° = forward</source>
+        <translation>Cycle-mean force [N], 0° = forward</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="178"/>
@@ -538,11 +538,6 @@
         <location filename="../ui/plots_panel.cpp" line="178"/>
         <source>cycle means in the window</source>
         <translation>cycle means in the window</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
-        <source>|F| [N]</source>
-        <translation>|F| [N]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="180"/>
@@ -956,67 +951,67 @@
 <context>
     <name>finlab::ui::StatsPanel</name>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="43"/>
+        <location filename="../ui/stats_panel.cpp" line="48"/>
         <source>The polar view has no cursors; pick a time plot for statistics</source>
         <translation>The polar view has no cursors; pick a time plot for statistics</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="62"/>
+        <location filename="../ui/stats_panel.cpp" line="67"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
         <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="64"/>
+        <location filename="../ui/stats_panel.cpp" line="69"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
         <translation>Click a plot for cursor 1, shift+click for cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Series</source>
         <translation>Series</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Mean</source>
         <translation>Mean</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>SD</source>
         <translation>SD</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Min</source>
         <translation>Min</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Max</source>
         <translation>Max</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
-        <source>At cursor 1</source>
-        <translation>At cursor 1</translation>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <source>Cursor 1</source>
+        <translation>Cursor 1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
-        <source>Δ (2 − 1)</source>
-        <translation>Δ (2 − 1)</translation>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <source>Δ 2−1</source>
+        <translation>Δ 2−1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="79"/>
+        <location filename="../ui/stats_panel.cpp" line="84"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
         <translation>Statistics of the data visible in the active plot, and the values at the cursors</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="80"/>
+        <location filename="../ui/stats_panel.cpp" line="85"/>
         <source>Time between the two cursors</source>
         <translation>Time between the two cursors</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="81"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>The active plot</source>
         <translation>The active plot</translation>
     </message>

@@ -4,17 +4,17 @@
 <context>
     <name>finlab::ui::ChartView</name>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="36"/>
+        <location filename="../ui/plot/chart_view.cpp" line="38"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: el nombre del archivo debe terminar en .png, .svg o .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="40"/>
+        <location filename="../ui/plot/chart_view.cpp" line="42"/>
         <source>%1: the size %2 x %3 is outside 16..20000 pixels</source>
         <translation>%1: el tamaño %2 x %3 está fuera de 16..20000 píxeles</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="82"/>
+        <location filename="../ui/plot/chart_view.cpp" line="86"/>
         <source>%1: cannot write the image</source>
         <translation>%1: no se puede escribir la imagen</translation>
     </message>
@@ -120,240 +120,240 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="65"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="186"/>
+        <location filename="../ui/main_window.cpp" line="197"/>
         <source>Stopped: tail centred</source>
         <translation>Detenido: cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
-        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="216"/>
-        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="276"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="256"/>
+        <location filename="../ui/main_window.cpp" line="277"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Settings</source>
         <translation>&amp;Ajustes</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="321"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="327"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="327"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="328"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="328"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="329"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="330"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="333"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="334"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="334"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="340"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="340"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="343"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>
@@ -361,7 +361,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="231"/>
+        <location filename="../ui/plot/plot_view.cpp" line="255"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -511,13 +511,13 @@
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="175"/>
-        <source>forward, cycle mean</source>
-        <translation>avance, media del ciclo</translation>
+        <source>forward (cycle)</source>
+        <translation>avance (ciclo)</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="175"/>
-        <source>lateral, cycle mean</source>
-        <translation>lateral, media del ciclo</translation>
+        <source>lateral (cycle)</source>
+        <translation>lateral (ciclo)</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="176"/>
@@ -526,8 +526,8 @@
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="177"/>
-        <source>Cycle-mean force vector</source>
-        <translation>Vector de fuerza medio por ciclo</translation>
+        <source>Cycle-mean force [N], 0° = forward</source>
+        <translation>Fuerza media por ciclo [N], 0° = avance</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="178"/>
@@ -538,11 +538,6 @@
         <location filename="../ui/plots_panel.cpp" line="178"/>
         <source>cycle means in the window</source>
         <translation>medias de ciclo en la ventana</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
-        <source>|F| [N]</source>
-        <translation>|F| [N]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="180"/>
@@ -956,67 +951,67 @@
 <context>
     <name>finlab::ui::StatsPanel</name>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="43"/>
+        <location filename="../ui/stats_panel.cpp" line="48"/>
         <source>The polar view has no cursors; pick a time plot for statistics</source>
         <translation>La vista polar no tiene cursores; elija un gráfico temporal para las estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="62"/>
+        <location filename="../ui/stats_panel.cpp" line="67"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
         <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="64"/>
+        <location filename="../ui/stats_panel.cpp" line="69"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
         <translation>Clic en un gráfico para el cursor 1, mayús+clic para el cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>SD</source>
         <translation>DE</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Min</source>
         <translation>Mín</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
         <source>Max</source>
         <translation>Máx</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
-        <source>At cursor 1</source>
-        <translation>En cursor 1</translation>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <source>Cursor 1</source>
+        <translation>Cursor 1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="78"/>
-        <source>Δ (2 − 1)</source>
-        <translation>Δ (2 − 1)</translation>
+        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <source>Δ 2−1</source>
+        <translation>Δ 2−1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="79"/>
+        <location filename="../ui/stats_panel.cpp" line="84"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
         <translation>Estadísticas de los datos visibles en el gráfico activo y los valores en los cursores</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="80"/>
+        <location filename="../ui/stats_panel.cpp" line="85"/>
         <source>Time between the two cursors</source>
         <translation>Tiempo entre los dos cursores</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="81"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>The active plot</source>
         <translation>El gráfico activo</translation>
     </message>

@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QIcon>
 #include <QPushButton>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -28,12 +29,18 @@
 #include "stats_panel.h"
 #include "tail_panel.h"
 
+// resources/finlab.qrc is compiled into this static library: its initialiser must be called
+// explicitly, and outside any namespace.
+static void initResources() { Q_INIT_RESOURCE(finlab); }
+
 namespace finlab::ui {
 
 MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* language, QWidget* parent)
     : QMainWindow(parent), settings_(settings), language_(language)
 {
     setObjectName("mainWindow");
+    initResources();
+    setWindowIcon(QIcon(QStringLiteral(":/icons/finlab.svg")));
     session_ = new RigSession(std::move(factory), this);
     polar_ = new PolarView(this);
     polar_->setObjectName("polarView");

@@ -57,8 +57,8 @@ PlotsPanel::PlotsPanel(const PlotHistory* history, PolarView* polar, QWidget* pa
     plots_[0]->setSource(history, t, {{"fx_N", "Fx"}, {"fy_N", "Fy"}, {"fz_N", "Fz"}});
     plots_[1]->setSource(history, t, {{"mx_Nm", "Mx"}, {"my_Nm", "My"}, {"mz_Nm", "Mz"}});
     plots_[2]->setSource(history, t, {{"forward_N", "forward"}, {"lateral_N", "lateral"},
-                                      {"forward_cycle_N", "forward, cycle mean"},
-                                      {"lateral_cycle_N", "lateral, cycle mean"}});
+                                      {"forward_cycle_N", "forward (cycle)"},
+                                      {"lateral_cycle_N", "lateral (cycle)"}});
     plots_[3]->setSource(history, t, {{"theta_deg", "θ"}});
     polar_->setSource(history, t, "forward_cycle_N", "lateral_cycle_N");
     connect(polar_, &ChartView::activated, this, &PlotsPanel::setActiveView);
@@ -172,10 +172,10 @@ void PlotsPanel::retranslate()
     plots_[2]->setAxisTitles(t, tr("force [N]"));
     plots_[3]->setTitle(tr("Commanded tail angle"));
     plots_[3]->setAxisTitles(t, tr("θ [deg]"));
-    plots_[2]->setSeriesLabels({tr("forward"), tr("lateral"), tr("forward, cycle mean"), tr("lateral, cycle mean")});
+    plots_[2]->setSeriesLabels({tr("forward"), tr("lateral"), tr("forward (cycle)"), tr("lateral (cycle)")});
     plots_[3]->setSeriesLabels({tr("θ commanded")});
-    polar_->setTitle(tr("Cycle-mean force vector"));
-    polar_->setLabels(tr("latest cycle"), tr("cycle means in the window"), tr("|F| [N]"));
+    polar_->setTitle(tr("Cycle-mean force [N], 0° = forward"));
+    polar_->setLabels(tr("latest cycle"), tr("cycle means in the window"), QString());
     for (ChartView* v : allViews())
         v->setToolTip(tr("Click to make this the active plot (statistics, export)"));
 }

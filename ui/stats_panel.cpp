@@ -1,6 +1,7 @@
 #include "stats_panel.h"
 
 #include <QEvent>
+#include <QFont>
 #include <QHeaderView>
 #include <QLabel>
 #include <QTableWidget>
@@ -22,6 +23,10 @@ StatsPanel::StatsPanel(QWidget* parent) : QWidget(parent)
     table_->verticalHeader()->setVisible(false);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    QFont small = table_->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    table_->setFont(small);
+    table_->horizontalHeader()->setFont(small);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(title_);
     layout->addWidget(table_, 1);
@@ -75,7 +80,7 @@ void StatsPanel::changeEvent(QEvent* e)
 
 void StatsPanel::retranslate()
 {
-    table_->setHorizontalHeaderLabels({tr("Series"), tr("Mean"), tr("SD"), tr("Min"), tr("Max"), tr("At cursor 1"), tr("Δ (2 − 1)")});
+    table_->setHorizontalHeaderLabels({tr("Series"), tr("Mean"), tr("SD"), tr("Min"), tr("Max"), tr("Cursor 1"), tr("Δ 2−1")});
     table_->setToolTip(tr("Statistics of the data visible in the active plot, and the values at the cursors"));
     delta_->setToolTip(tr("Time between the two cursors"));
     title_->setToolTip(tr("The active plot"));

@@ -53,14 +53,17 @@ bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QStrin
                 emit self->failed(message);
             }, Qt::QueuedConnection);
         });
+    if (tare_s > 0.0) {
+        // Asked before the thread starts, so no sample is taken before the tare.
+        taring_ = true;
+        thread_->requestTare(tare_s);
+    }
     thread_->start();
     since_connect_.start();
     rate_window_.start();
     rate_count_ = 0;
     measured_rate_hz_ = 0.0;
     emit connectionChanged(true);
-    if (tare_s > 0.0)
-        tare(tare_s);
     return true;
 }
 

@@ -172,6 +172,14 @@ void PlotView::refresh()
     drawn_x1_ = x1_;
     drawn_columns_ = pixel_columns;
     x_axis_->setRange(x0_, x1_);
+    // Ticks on round times (1-2-5 steps, about five of them) that scroll with the data.
+    const double raw_step = (x1_ - x0_) / 5.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw_step)));
+    const double step = decade * (raw_step / decade < 1.5 ? 1.0 : raw_step / decade < 3.5 ? 2.0 : raw_step / decade < 7.5 ? 5.0 : 10.0);
+    x_axis_->setTickType(QValueAxis::TicksDynamic);
+    x_axis_->setTickAnchor(0.0);
+    x_axis_->setTickInterval(step);
+    x_axis_->setLabelFormat(step >= 1.0 ? "%.0f" : step >= 0.1 ? "%.1f" : "%.2f");
     double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
     const int xc = history_ ? history_->column(x_column_) : -1;
     for (int i = 0; i < lines_.size(); ++i) {
