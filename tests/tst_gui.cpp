@@ -88,6 +88,21 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
     }
 
+    void saysWhenAHardwareRigCannotBeBuilt()
+    {
+        auto* kind = child<QComboBox>(w_.get(), "rigKind");
+        kind->setCurrentIndex(1);
+        QVERIFY(child<QWidget>(w_.get(), "ft300Port")->isVisibleTo(w_.get()));
+        QVERIFY(!child<QWidget>(w_.get(), "simSeed")->isVisibleTo(w_.get()));
+        child<QComboBox>(w_.get(), "ft300Port")->setCurrentText("/dev/ttyUSB9");
+        QCOMPARE(w_->rigPanel()->spec().ft300_port, QString("/dev/ttyUSB9"));
+        QVERIFY(!w_->rigPanel()->connectRig());
+        QVERIFY(!session()->isConnected());
+        QVERIFY2(w_->statusBar()->currentMessage().contains("no hardware in the tests"),
+                 qPrintable(w_->statusBar()->currentMessage()));
+        kind->setCurrentIndex(0);
+    }
+
     void connectsTheSimulatedRigAndTares()
     {
         child<QComboBox>(w_.get(), "simSpeed")->setCurrentIndex(2);  // x20

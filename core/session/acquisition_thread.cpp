@@ -41,8 +41,11 @@ void AcquisitionThread::run()
             batch.clear();
             const bool ok = loop_.tare(tare_s, &error);
             tare_done_(ok, pipeline_.tare(), ok ? QString() : error);
-            if (!ok)
-                break;
+            if (!ok) {
+                rig_.centre();
+                failed_(error);
+                return;
+            }
         }
         const bool ok = loop_.runUntil(
             [&](const ProcessedSample& s) {
