@@ -143,7 +143,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
@@ -209,151 +209,146 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="339"/>
-        <source>&amp;Settings</source>
-        <translation>&amp;Ajustes</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="342"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>

@@ -336,10 +336,9 @@ void MainWindow::retranslate()
     const QStringList dock_titles{tr("Rig"), tr("Tail"), tr("Recording"), tr("Force vector"), tr("Statistics")};
     for (int i = 0; i < 5; ++i)
         docks_[i]->setWindowTitle(dock_titles[i]);
-    const QStringList menu_titles{tr("&File"), tr("&Rig"), tr("&Tail"), tr("&View"), tr("&Settings"), tr("&Help")};
+    const QStringList menu_titles{tr("&File"), tr("&Rig"), tr("&Tail"), tr("&View"), tr("&Language"), tr("&Help")};
     for (int i = 0; i < 6; ++i)
         menus_[i]->setTitle(menu_titles[i]);
-    menus_[4]->setTitle(tr("&Language"));
     auto set = [](QAction* a, const QString& text, const QString& tip) {
         a->setText(text);
         a->setToolTip(tip);

@@ -97,6 +97,12 @@ void RigSession::disconnectRig()
         return;
     rig_->centre();
     stopAcquisition();
+    if (recorder_.isOpen()) {
+        // The recording ends with its rig; every sample read is in the file.
+        QString ignored;
+        recorder_.stop(notes_, &ignored);
+        emit recordingChanged(false);
+    }
     rig_->close();
     rig_.reset();
     taring_ = false;
@@ -208,6 +214,7 @@ bool RigSession::startRecording(const QString& base_dir, const QString& notes, c
     header.parameters = parameters;
     if (!recorder_.start(base_dir, header, notes, error))
         return false;
+    notes_ = notes;
     since_record_.start();
     emit recordingChanged(true);
     return true;

@@ -32,7 +32,8 @@ public:
     // Builds and opens the rig and starts acquiring, with a tare of `tare_s` seconds of still
     // tail first (0: none). Disconnects any previous rig first.
     bool connectRig(const RigSpec& spec, const SimRigConfig& sim, QString* error, double tare_s = 2.0);
-    // Centres the tail, stops acquiring (keeping every sample already read) and closes the rig.
+    // Centres the tail, stops acquiring (keeping every sample already read), ends a recording
+    // and closes the rig.
     void disconnectRig();
     bool isConnected() const { return rig_ != nullptr; }
     const RigSpec& spec() const { return spec_; }
@@ -103,6 +104,7 @@ private:
     std::optional<TailWaveform> after_tare_;
     PlotHistory history_ = PlotHistory::forSamples();
     SessionRecorder recorder_;
+    QString notes_;  // as given at the start: kept if the rig goes away mid-recording
     QString replay_path_;
     QElapsedTimer since_connect_;
     QElapsedTimer since_record_;
