@@ -368,6 +368,23 @@ private slots:
         QVERIFY(!session()->isFlapping());
     }
 
+    void disconnectingEndsTheRecordingWithEverySample()
+    {
+        QVERIFY(session()->isConnected());
+        QVERIFY(w_->recordingPanel()->startRecording());
+        QTRY_VERIFY(session()->recordedRows() >= 200);
+        const QString csv = session()->recordingCsv();
+        QTest::mouseClick(child<QPushButton>(w_.get(), "connectButton"), Qt::LeftButton);  // disconnect mid-recording
+        QVERIFY(!session()->isRecording());
+        CsvTable t;
+        QString error;
+        QVERIFY2(CsvTable::read(csv, &t, &error), qPrintable(error));
+        QCOMPARE(t.rows(), std::size_t(session()->recordedRows()));
+        const auto& ts = t.values("t_s");
+        for (std::size_t i = 1; i < ts.size(); ++i)
+            QVERIFY(std::abs(ts[i] - ts[i - 1] - 0.01) < 1e-6);  // no gap: every sample read is in the file
+    }
+
     void remembersLayoutRigAndSettings()
     {
         child<QDockWidget>(w_.get(), "statsDock")->hide();
