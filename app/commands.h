@@ -22,5 +22,6 @@ int runModulate(const QStringList& args);
 int runStep(const QStringList& args);
 int runFit(const QStringList& args);
 int runFitStep(const QStringList& args);
+int runPlot(const QStringList& args);
 
 }  // namespace finlab::cli
