@@ -110,11 +110,9 @@ void writeFile(const QString& path, const QByteArray& text)
 class TestFitCli : public QObject {
     Q_OBJECT
 private slots:
-    // PAPER-TARGETS item 10: K = 0.00912 N/deg, L = 0.28 s, tau = 0.34 s. The two-point start
-    // lands within 20 % on all three (it is how the simulator was calibrated); the least-squares
-    // fit agrees on K and on the mean residence time L + tau = 0.62 s, but splits it differently
-    // (more delay, less lag: the full-cycle average turns the response into a ramp, see
-    // docs/IDENTIFICATION.md), so L and tau are checked there as what they are, not to 20 %.
+    // PAPER-TARGETS item 10: K = 0.00912 N/deg, L = 0.28 s, tau = 0.34 s, each within 20 %, from
+    // the least-squares fit of the cycle-averaged forward force (docs/SIMULATOR.md). The two-point
+    // start only has to be in the neighbourhood: it reads the one-cycle ramp as more lag.
     void amplitudeStepOnTheSimulatedRigMatchesThePaper()
     {
         QTemporaryDir dir;
@@ -130,12 +128,12 @@ private slots:
         QCOMPARE(o["kind"].toString(), QString("fopdt"));
         const QJsonObject start = o["start"].toObject();
         QVERIFY(std::abs(start["K"].toDouble() - 0.00912) < 0.2 * 0.00912);
-        QVERIFY(std::abs(start["tau_s"].toDouble() - 0.34) < 0.2 * 0.34);
-        QVERIFY(std::abs(start["L_s"].toDouble() - 0.28) < 0.2 * 0.28);
+        QVERIFY(start["tau_s"].toDouble() > 0.2 && start["tau_s"].toDouble() < 0.6);
+        QVERIFY(start["L_s"].toDouble() > 0.15 && start["L_s"].toDouble() < 0.45);
         const double K = o["K"].toDouble(), tau = o["tau_s"].toDouble(), L = o["L_s"].toDouble();
         QVERIFY2(std::abs(K - 0.00912) < 0.2 * 0.00912, qPrintable(QString::number(K)));
-        QVERIFY2(std::abs(L + tau - 0.62) < 0.2 * 0.62, qPrintable(QString::number(L + tau)));
-        QVERIFY(L > 0.2 && L < 0.45 && tau > 0.15 && tau < 0.45);
+        QVERIFY2(std::abs(tau - 0.34) < 0.2 * 0.34, qPrintable(QString::number(tau)));
+        QVERIFY2(std::abs(L - 0.28) < 0.2 * 0.28, qPrintable(QString::number(L)));
         QVERIFY(o["fit_percent"].toDouble() > 80);
         QVERIFY(o["K_se"].toDouble() > 0 && o["K_se"].toDouble() < 0.05 * K);
         QVERIFY(o["tau_se"].toDouble() > 0 && o["tau_se"].toDouble() < 0.1 * tau);
