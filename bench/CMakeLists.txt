@@ -1,4 +1,5 @@
 # finlab-bench: performance targets, each measured against a baseline in the same run.
-add_executable(finlab-bench main.cpp bench_pipeline.cpp bench_sim.cpp)
-target_link_libraries(finlab-bench PRIVATE finlab_core)
+add_executable(finlab-bench main.cpp bench_stream.cpp bench_pipeline.cpp bench_sim.cpp bench_plot.cpp
+  bench_experiments.cpp)
+target_link_libraries(finlab-bench PRIVATE finlab_core finlab_ui)
 set_target_properties(finlab-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -57,6 +57,9 @@ inline void keep(double v)
 }
 
 std::vector<Metric> pipelineMetrics(const BenchOptions& o);
+std::vector<Metric> streamMetrics(const BenchOptions& o);
 std::vector<Metric> simulatorMetrics(const BenchOptions& o);
+std::vector<Metric> plotMetrics(const BenchOptions& o);
+std::vector<Metric> experimentMetrics(const BenchOptions& o);
 
 }  // namespace finlab::bench

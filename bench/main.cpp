@@ -1,6 +1,6 @@
 // finlab-bench: each performance target measured against its baseline in the same run.
 //   finlab-bench [--json FILE] [--quick]
-#include <QCoreApplication>
+#include <QApplication>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -14,8 +14,10 @@ using namespace finlab::bench;
 
 int main(int argc, char** argv)
 {
-    QCoreApplication app(argc, argv);
-    const QStringList args = QCoreApplication::arguments();
+    // The plot figures render Qt Charts offscreen: no display is needed or used.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    const QStringList args = QApplication::arguments();
     QTextStream out(stdout), err(stderr);
     BenchOptions options;
     QString json_path;
@@ -32,7 +34,7 @@ int main(int argc, char** argv)
     }
 
     std::vector<Metric> all;
-    for (auto* group : {pipelineMetrics, simulatorMetrics})
+    for (auto* group : {streamMetrics, pipelineMetrics, simulatorMetrics, plotMetrics, experimentMetrics})
         for (const Metric& m : group(options)) {
             all.push_back(m);
             out << QString("%1 %2 %3 ratio %4 (%5 %6) %7\n")
