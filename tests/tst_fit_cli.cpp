@@ -1,6 +1,7 @@
 // `finlab fit` and `finlab fit-step` end to end: step and modulated runs recorded on the
 // simulated rig through the acquisition pipeline into samples CSVs, then fitted by the real
 // binary, and its refusals of bad input.
+#include "support/finlab_process.h"
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QProcess>
@@ -16,22 +17,9 @@
 #include "rig/sim/sim_rig.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 
 namespace {
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run runFinlab(const QStringList& args)
-{
-    QProcess p;
-    p.start(FINLAB_BIN, args);
-    if (!p.waitForFinished(60000))
-        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
 QJsonObject readJson(const QString& path)
 {
     QFile f(path);

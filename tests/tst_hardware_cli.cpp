@@ -1,5 +1,6 @@
 // `finlab record` and `finlab probe` on the hardware rig, end to end: the real binary talks to a
 // simulated FT300 (and servo firmware) running on pseudo-terminals in this test process.
+#include "support/finlab_process.h"
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -14,20 +15,6 @@ using namespace finlab;
 using namespace finlab::testing;
 
 namespace {
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run runFinlab(const QStringList& args)
-{
-    QProcess p;
-    p.start(FINLAB_BIN, args);
-    if (!p.waitForFinished(60000))
-        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
 quint64 printed(const QString& out, const char* what)
 {
     const auto m = QRegularExpression(QString("([0-9]+) %1").arg(what)).match(out);

@@ -1,4 +1,5 @@
 // `finlab record` end to end, as an operator runs it: the real binary, its CSV, its messages.
+#include "support/finlab_process.h"
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -7,22 +8,9 @@
 #include "io/csv_table.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 
 namespace {
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run runFinlab(const QStringList& args)
-{
-    QProcess p;
-    p.start(FINLAB_BIN, args);
-    if (!p.waitForFinished(60000))
-        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
 double printedForward(const QString& out)
 {
     const QRegularExpression re("forward (-?[0-9.]+) N, lateral (-?[0-9.]+) N");

@@ -1,5 +1,6 @@
 // `finlab sweep`, `modulate` and `step` end to end: the real binary, its session folders, its
 // messages, and a sweep killed outright that resumes to the same results.
+#include "support/finlab_process.h"
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -11,22 +12,9 @@
 #include "io/csv_table.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 
 namespace {
-struct Run {
-    int code = -1;
-    QString out, err;
-};
-
-Run runFinlab(const QStringList& args)
-{
-    QProcess p;
-    p.start(FINLAB_BIN, args);
-    if (!p.waitForFinished(60000))
-        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
 int journalLines(const QString& dir)
 {
     QFile f(dir + "/journal.jsonl");
