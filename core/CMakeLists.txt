@@ -8,3 +8,4 @@ target_link_libraries(finlab_core PUBLIC Qt6::Core Qt6::Network Qt6::SerialPort 
 add_subdirectory(signal)
 add_subdirectory(rig)
 add_subdirectory(io)
+add_subdirectory(control)

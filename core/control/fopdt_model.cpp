@@ -1,0 +1,62 @@
+#include "control/fopdt_model.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+
+namespace finlab {
+
+QString FopdtModel::check() const
+{
+    if (!std::isfinite(K) || K == 0.0)
+        return QStringLiteral("K = %1 must be a finite, non-zero gain").arg(K);
+    if (!std::isfinite(tau_s) || tau_s <= 0.0)
+        return QStringLiteral("tau_s = %1 s must be greater than 0").arg(tau_s);
+    if (!std::isfinite(L_s) || L_s < 0.0)
+        return QStringLiteral("L_s = %1 s must not be negative").arg(L_s);
+    return {};
+}
+
+bool FopdtModel::readJson(const QString& path, FopdtModel* out, QString* error)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot open: %2").arg(path, file.errorString());
+        return false;
+    }
+    QJsonParseError parse{};
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
+    if (parse.error != QJsonParseError::NoError || !doc.isObject()) {
+        *error = QStringLiteral("%1: not a JSON object (%2 at offset %3)")
+                     .arg(path, parse.errorString()).arg(parse.offset);
+        return false;
+    }
+    const QJsonObject o = doc.object();
+    const QString kind = o.value("kind").toString();
+    if (kind != QLatin1String("fopdt")) {
+        *error = QStringLiteral("%1: field \"kind\" is '%2', not 'fopdt' (give the output of finlab fit-step)")
+                     .arg(path, o.contains("kind") ? kind : QStringLiteral("missing"));
+        return false;
+    }
+    FopdtModel m;
+    for (auto [name, field] : {std::pair{"K", &m.K}, std::pair{"tau_s", &m.tau_s}, std::pair{"L_s", &m.L_s}}) {
+        const QJsonValue v = o.value(QLatin1String(name));
+        // JSON has no NaN or infinity: Qt reads them (or text) as non-numbers.
+        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+            *error = QStringLiteral("%1: field \"%2\" is missing or not a finite number").arg(path, QLatin1String(name));
+            return false;
+        }
+        *field = v.toDouble();
+    }
+    m.fit_percent = o.value("fit_percent").toDouble(-1.0);
+    const QString why = m.check();
+    if (!why.isEmpty()) {
+        *error = path + ": " + why;
+        return false;
+    }
+    *out = m;
+    return true;
+}
+
+}  // namespace finlab
