@@ -1,6 +1,7 @@
 add_library(finlab_cli STATIC
   command_line.cpp rig_options.cpp commands.cpp
-  cmd_record.cpp)
+  cmd_record.cpp
+  cmd_tune.cpp cmd_track.cpp track_session.cpp)
 target_include_directories(finlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_cli PUBLIC finlab_core)
 

@@ -6,6 +6,8 @@ const std::vector<Command>& commands()
 {
     static const std::vector<Command> table = {
         {"record", "Flap the tail and record the sensor to a samples CSV.", runRecord},
+        {"tune", "PID gains and robustness figures from a FOPDT model.", runTune},
+        {"track", "Track a forward-force reference in closed loop.", runTrack},
     };
     return table;
 }

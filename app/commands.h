@@ -16,5 +16,7 @@ const std::vector<Command>& commands();
 const Command* findCommand(const QString& name);
 
 int runRecord(const QStringList& args);
+int runTune(const QStringList& args);
+int runTrack(const QStringList& args);
 
 }  // namespace finlab::cli

@@ -1,0 +1,192 @@
+#include "track_session.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+
+#include "command_line.h"
+#include "io/csv_writer.h"
+#include "rig/acquisition.h"
+#include "rig/pipeline.h"
+
+namespace finlab::cli {
+
+bool prepareTrack(TrackRequest* req, QString* message)
+{
+    TrackingConfig& c = req->config;
+    const ControllerSpec& spec = req->controller;
+    const std::shared_ptr<const Feedforward> model_ff = c.feedforward;
+    if (spec.feedforward && !model_ff) {
+        *message = QStringLiteral("--controller %1 needs the static model for its feedforward: give --model STATIC.json").arg(spec.name);
+        return false;
+    }
+    if (!spec.feedforward)
+        c.feedforward.reset();
+    if (spec.smith && !req->fopdt) {
+        *message = QStringLiteral("--controller %1 needs the FOPDT model for its predictor: give --fopdt FOPDT.json").arg(spec.name);
+        return false;
+    }
+    if (spec.smith)
+        c.smith = req->fopdt;
+
+    PidGains g;
+    if (req->gains) {
+        g = *req->gains;
+        req->gains_source = "--gains";
+    } else if (spec.preset) {
+        g = *spec.preset;
+        req->gains_source = "paper";
+    } else if (req->fopdt && spec.smith) {
+        g = smithGains(*req->fopdt, spec.type, -1.0);
+        req->gains_source = "imc on the delay-free FOPDT";
+    } else if (req->fopdt) {
+        TuningResult r;
+        if (!tune(*req->fopdt, req->rule, spec.type, {}, &r, message)) {
+            *message = "--fopdt: " + *message;
+            return false;
+        }
+        g = r.gains;
+        c.pid.Tf_s = r.Tf_s;
+        req->gains_source = tuningRuleName(req->rule) + " on the FOPDT";
+    } else if (const auto paper = paperGainsFor(spec)) {
+        g = *paper;
+        req->gains_source = "paper";
+    } else {
+        *message = QStringLiteral("--gains: give Kp,Ki,Kd for %1, or --fopdt to tune them").arg(spec.name);
+        return false;
+    }
+    if (spec.type == ControllerType::P && (g.Ki != 0.0 || g.Kd != 0.0)) {
+        *message = QStringLiteral("--gains: a %1 controller takes Kp only (Ki = %2, Kd = %3)").arg(spec.name).arg(g.Ki).arg(g.Kd);
+        return false;
+    }
+    if (spec.type == ControllerType::PI && g.Kd != 0.0) {
+        *message = QStringLiteral("--gains: a %1 controller has no D term (Kd = %2)").arg(spec.name).arg(g.Kd);
+        return false;
+    }
+    c.pid.gains = g;
+
+    const double lo = c.reference.minOver(c.duration_s), hi = c.reference.maxOver(c.duration_s);
+    if (lo < 0.0) {
+        *message = QStringLiteral("--reference goes down to %1 N: the loop pushes forward, it cannot hold a force below 0 N").arg(lo);
+        return false;
+    }
+    const double a_max = c.limits.maxAmplitude(c.b_deg, c.f_hz);
+    if (model_ff) {
+        const double reach = model_ff->maxForce(c.b_deg, c.f_hz);
+        if (hi > reach) {
+            *message = QStringLiteral("--reference reaches %1 N, beyond the rig's reach at b = %2 deg, f = %3 Hz: "
+                                      "the static model gives at most %4 N with a <= %5 deg")
+                           .arg(hi).arg(c.b_deg).arg(c.f_hz).arg(reach, 0, 'g', 4).arg(a_max);
+            return false;
+        }
+    } else if (req->fopdt) {
+        const double reach = req->fopdt->K * a_max;
+        if (hi > reach) {
+            *message = QStringLiteral("--reference reaches %1 N, beyond the rig's reach at b = %2 deg, f = %3 Hz: "
+                                      "the FOPDT gain gives at most %4 N with a <= %5 deg")
+                           .arg(hi).arg(c.b_deg).arg(c.f_hz).arg(reach, 0, 'g', 4).arg(a_max);
+            return false;
+        }
+    }
+    return true;
+}
+
+int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* outcome, bool quiet)
+{
+    const QString cmd = "track";
+    QString message;
+    if (!QDir().mkpath(dir))
+        return fail(cmd, QStringLiteral("%1: cannot create the folder").arg(dir), kRuntimeFailure);
+    std::unique_ptr<Rig> rig = req.rig.makeRig(&message);
+    if (!rig)
+        return fail(cmd, message, kRuntimeFailure);
+    installStopSignals();
+    if (!rig->open(&message))
+        return fail(cmd, message, kRuntimeFailure);
+    AcquisitionPipeline pipeline(req.rig.mapping);
+    AcquisitionLoop loop(*rig, pipeline);
+    auto abort = [&](const QString& why) {
+        rig->close();  // centres the tail
+        return fail(cmd, why, kRuntimeFailure);
+    };
+    if (req.tare_s > 0.0 && !loop.tare(req.tare_s, &message))
+        return abort(message);
+
+    const TrackingConfig& c = req.config;
+    const PidGains& g = c.pid.gains;
+    const QString form = "parallel, seconds: a = ff + Kp (b r - y) + Ki integral(r - y) dt + Kd s/(Tf s + 1) (c r - y), "
+                         "bounded to [0, a_max(b, f)]";
+    CsvWriter csv;
+    const QString csv_path = QDir(dir).filePath("track.csv");
+    if (!csv.open(csv_path, &message))
+        return abort(message);
+    const QJsonObject rig_meta = rig->metadata();
+    for (auto it = rig_meta.begin(); it != rig_meta.end(); ++it)
+        csv.writeMeta(it.key(), it.value().toVariant().toString());
+    csv.writeMeta("controller", req.controller.name);
+    csv.writeMeta("gains", QStringLiteral("Kp %1 deg/N, Ki %2 deg/(N s), Kd %3 deg s/N (%4)")
+                               .arg(g.Kp).arg(g.Ki).arg(g.Kd).arg(req.gains_source));
+    csv.writeMeta("form", form);
+    csv.writeMeta("reference", c.reference.spec());
+    csv.writeMeta("estimator", thrustEstimateName(c.estimate));
+    if (c.feedforward)
+        csv.writeMeta("feedforward", QStringLiteral("%1, preview %2 s, lag %3 s").arg(c.feedforward->description()).arg(c.preview_s).arg(c.ff_lag_s));
+    if (c.smith)
+        csv.writeMeta("smith_predictor", QStringLiteral("K %1, tau %2 s, L %3 s").arg(c.smith->K).arg(c.smith->tau_s).arg(c.smith->L_s));
+
+    TrackingRunner runner(*rig, c);
+    runner.setCsv(&csv);
+    loop.addConsumer(&runner);
+    QElapsedTimer wall;
+    wall.start();
+    bool interrupted = false;
+    const bool ok = loop.runUntil(
+        [&](const ProcessedSample&) {
+            interrupted = stopRequested().load();
+            return interrupted || runner.finished();
+        },
+        &message);
+    runner.stop();
+    rig->close();
+    QString csv_error;
+    const bool csv_ok = csv.close(&csv_error);
+    const TrackingMetrics m = runner.metrics();
+    outcome->metrics = m;
+
+    QJsonObject json = metricsJson(m);
+    json.insert("controller", req.controller.name);
+    json.insert("gains", gainsJson(g));
+    json.insert("gains_source", req.gains_source);
+    json.insert("form", form);
+    json.insert("reference", c.reference.spec());
+    json.insert("duration_s", c.duration_s);
+    json.insert("b_deg", c.b_deg);
+    json.insert("f_Hz", c.f_hz);
+    json.insert("estimator", thrustEstimateName(c.estimate));
+    json.insert("preview_s", c.preview_s);
+    json.insert("ff_lag_s", c.ff_lag_s);
+    json.insert("rig", rig_meta);
+    json.insert("completed", ok && !interrupted && !runner.failed() && runner.finished());
+    if (!writeJsonFile(QDir(dir).filePath("metrics.json"), json, &message))
+        return fail(cmd, message, kRuntimeFailure);
+    if (!csv_ok)
+        return fail(cmd, csv_error, kRuntimeFailure);
+    if (!ok)
+        return fail(cmd, message + QStringLiteral(" (the samples so far are in %1)").arg(csv_path), kRuntimeFailure);
+    if (runner.failed())
+        return fail(cmd, runner.error(), kRuntimeFailure);
+    if (interrupted)
+        return fail(cmd, QStringLiteral("interrupted; the tail is centred and the samples so far are in %1").arg(csv_path),
+                    kRuntimeFailure);
+    outcome->completed = true;
+    if (!quiet) {
+        out() << req.controller.name << " (Kp " << g.Kp << ", Ki " << g.Ki << ", Kd " << g.Kd << "; " << req.gains_source
+              << ") on " << c.reference.spec() << " for " << c.duration_s << " s in " << wall.elapsed() << " ms" << Qt::endl;
+        out() << "rmse " << QString::number(m.rmse_N, 'f', 4) << " N, iae " << QString::number(m.iae_Ns, 'f', 4)
+              << " N s, max |error| after the first cycle " << QString::number(m.max_abs_error_N, 'f', 4)
+              << " N, saturated " << QString::number(m.saturated_s, 'f', 2) << " s" << Qt::endl;
+        out() << "wrote " << csv_path << " and " << QDir(dir).filePath("metrics.json") << Qt::endl;
+    }
+    return kOk;
+}
+
+}  // namespace finlab::cli
