@@ -1,5 +1,8 @@
 #include "control/delay_line.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace finlab {
 
 void DelayLine::push(double t, double v)
@@ -24,10 +27,13 @@ double DelayLine::delayedAt(double t)
     // Keep one point at or before `when` so the next query can still interpolate.
     while (points_.size() > 1 && points_[1].t <= when)
         points_.pop_front();
-    if (points_.empty() || when < points_.front().t)
-        // Before the first push: the state the line started in. Once read past it, a query a
-        // rounding error before the kept point (t - L computed from another t) gets that point.
-        return read_past_start_ && !points_.empty() ? points_.front().v : initial_;
+    // t - L computed from another t may fall a rounding error before a pushed time: within a
+    // nanosecond-relative tolerance (or once read past the start) that point is the answer.
+    const double eps = 1e-9 * std::max(1.0, std::abs(t));
+    if (points_.empty() || (when < points_.front().t - eps && !read_past_start_))
+        return initial_;  // before anything was pushed: the state the line started in
+    if (when < points_.front().t)
+        return points_.front().v;
     read_past_start_ = true;
     if (points_.size() == 1)
         return points_.front().v;

@@ -10,7 +10,6 @@ namespace finlab {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr int kGridPoints = 20000;
 
 // Bisection on a sign change of f between a and b (f(a), f(b) of opposite signs), in log ω.
 template <class F>
@@ -30,15 +29,15 @@ double refine(F f, double a, double b)
     return std::sqrt(a * b);
 }
 
-std::vector<double> frequencyGrid(const FopdtModel& m, double Tf)
+std::vector<double> frequencyGrid(const FopdtModel& m, double Tf, int points)
 {
     double fast = std::min(m.tau_s, m.L_s > 0.0 ? m.L_s : m.tau_s);
     if (Tf > 0.0)
         fast = std::min(fast, Tf);
     const double lo = 1e-4 / (m.tau_s + m.L_s), hi = 1e4 / fast;
-    std::vector<double> w(kGridPoints);
-    for (int i = 0; i < kGridPoints; ++i)
-        w[i] = lo * std::pow(hi / lo, double(i) / (kGridPoints - 1));
+    std::vector<double> w(points);
+    for (int i = 0; i < points; ++i)
+        w[i] = lo * std::pow(hi / lo, double(i) / (points - 1));
     return w;
 }
 }  // namespace
@@ -61,7 +60,7 @@ double loopPhase(const FopdtModel& m, const PidGains& g, double Tf, double w)
     return std::arg(controllerResponse(g, Tf, w)) - std::atan(w * m.tau_s) - w * m.L_s;
 }
 
-LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf)
+LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf, int grid_points)
 {
     auto gain = [&](double w) { return std::abs(controllerResponse(g, Tf, w) * plantResponse(m, w)); };
     auto phase = [&](double w) { return loopPhase(m, g, Tf, w); };
@@ -71,12 +70,13 @@ LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf)
     LoopFigures f;
     f.phase_margin_deg = std::numeric_limits<double>::infinity();
     f.gain_margin = std::numeric_limits<double>::infinity();
-    const std::vector<double> w = frequencyGrid(m, Tf);
+    const std::vector<double> w = frequencyGrid(m, Tf, std::max(grid_points, 100));
     double prev_gain = gain(w[0]), prev_band = band(w[0]);
     double ms = 0.0;
     std::size_t ms_at = 0;
     for (std::size_t i = 0; i < w.size(); ++i) {
-        const std::complex<double> L = controllerResponse(g, Tf, w[i]) * plantResponse(m, w[i]);
+        const std::complex<double> C = controllerResponse(g, Tf, w[i]);
+        const std::complex<double> L = C * plantResponse(m, w[i]);
         const double s = 1.0 / std::abs(1.0 + L);
         if (s > ms) {
             ms = s;
@@ -84,7 +84,9 @@ LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf)
         }
         if (i == 0)
             continue;
-        const double gi = std::abs(L), bi = band(w[i]);
+        const double gi = std::abs(L);
+        const double ph = std::arg(C) - std::atan(w[i] * m.tau_s) - w[i] * m.L_s;  // as loopPhase, C reused
+        const double bi = std::floor((ph + kPi) / (2.0 * kPi));
         if ((gi - 1.0 < 0) != (prev_gain - 1.0 < 0)) {
             const double wc = refine([&](double x) { return std::log(gain(x)); }, w[i - 1], w[i]);
             double pm = 180.0 + phase(wc) * 180.0 / kPi;

@@ -31,7 +31,10 @@ std::complex<double> controllerResponse(const PidGains& g, double Tf_s, double w
 // Unwrapped phase of the loop in radians.
 double loopPhase(const FopdtModel& m, const PidGains& g, double Tf_s, double w);
 
-LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf_s);
+// grid_points: log-spaced frequencies over 8 decades around the model's time constants; every
+// crossing found on it is refined by bisection, so a coarser grid only risks missing two
+// crossings closer than one grid step.
+LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf_s, int grid_points = 20000);
 // Of the plant alone (K > 0). Ku = inf when L = 0 (no finite stability limit).
 UltimatePoint ultimatePoint(const FopdtModel& m);
 

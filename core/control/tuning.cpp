@@ -48,13 +48,15 @@ bool phaseMarginDesign(const FopdtModel& m, ControllerType type, const TuningOpt
         *error = QStringLiteral("phase margin %1 deg must be between 0 and 90 deg").arg(o.phase_margin_deg);
         return false;
     }
+    // The search runs on a coarser grid (crossings are still bisected exactly); the chosen design
+    // is analysed on the full one at the end.
     auto design = [&](double wc, TuningResult* r) {
         PidGains g = shapeAt(type, wc);
         const double Tf = g.Kd > 0.0 ? g.Kd / (g.Kp * o.N) : 0.0;
         const double scale = 1.0 / std::abs(controllerResponse(g, Tf, wc) * plantResponse(m, wc));
         r->gains = {g.Kp * scale, g.Ki * scale, g.Kd * scale};
         r->Tf_s = Tf;  // Tf = Kd / (Kp N) is unchanged by the scale
-        r->figures = analyseLoop(m, r->gains, Tf);
+        r->figures = analyseLoop(m, r->gains, Tf, 2000);
         return r->figures.stable && r->figures.phase_margin_deg >= o.phase_margin_deg
                && r->figures.gain_margin >= o.min_gain_margin;
     };
@@ -62,8 +64,8 @@ bool phaseMarginDesign(const FopdtModel& m, ControllerType type, const TuningOpt
     const double T = m.tau_s + m.L_s;
     double lo = 0.0, hi = 0.0;
     TuningResult best;
-    for (int i = 0; i <= 400; ++i) {
-        const double wc = 0.01 / T * std::pow(1e4, i / 400.0);
+    for (int i = 0; i <= 200; ++i) {
+        const double wc = 0.01 / T * std::pow(1e4, i / 200.0);
         TuningResult r;
         if (design(wc, &r)) {
             lo = wc;
@@ -78,7 +80,7 @@ bool phaseMarginDesign(const FopdtModel& m, ControllerType type, const TuningOpt
                      .arg(controllerTypeName(type)).arg(o.phase_margin_deg).arg(o.min_gain_margin);
         return false;
     }
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 40; ++i) {
         const double mid = std::sqrt(lo * hi);
         TuningResult r;
         if (design(mid, &r)) {
@@ -88,6 +90,7 @@ bool phaseMarginDesign(const FopdtModel& m, ControllerType type, const TuningOpt
             hi = mid;
         }
     }
+    best.figures = analyseLoop(m, best.gains, best.Tf_s);
     *out = best;
     return true;
 }
