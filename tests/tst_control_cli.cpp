@@ -1,0 +1,227 @@
+// `finlab tune` and `finlab track` end to end: the real binary, its files, its refusals.
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "io/csv_table.h"
+
+using namespace finlab;
+
+namespace {
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run runFinlab(const QStringList& args)
+{
+    QProcess p;
+    p.start(FINLAB_BIN, args);
+    if (!p.waitForFinished(120000))
+        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+void writeFile(const QString& path, const QByteArray& text)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+
+QJsonObject readJson(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+// The simulator's static map at 1.4 Hz, b = 0, as a cubic over 20..60 deg (fitted offline to
+// TankModel::steadyForward; any reasonable static model would do for these tests).
+const QByteArray kStatic =
+    R"({"kind":"static","terms":["1","a","a2","a3"],"coefficients":{"1":-0.1930215,"a":0.022689035,"a2":-0.00030696977,"a3":2.2708591e-06}})";
+const QByteArray kFopdt =
+    R"({"kind":"fopdt","K":0.00912,"tau_s":0.34,"L_s":0.28,"fit_percent":92.0,"K_se":0.0001,"tau_se":0.01,"L_se":0.01})";
+}  // namespace
+
+class TestControlCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString fopdt_, static_;
+
+private slots:
+    void initTestCase()
+    {
+        fopdt_ = dir_.filePath("fopdt.json");
+        static_ = dir_.filePath("static.json");
+        writeFile(fopdt_, kFopdt);
+        writeFile(static_, kStatic);
+    }
+
+    void tuneWritesGainsAndFigures()
+    {
+        const QString json = dir_.filePath("simc.json");
+        const Run r = runFinlab({"tune", "--model", fopdt_, "--rule", "simc", "--type", "pi", "--json", json});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = readJson(json);
+        for (const char* key : {"Kp", "Ki", "Kd", "phase_margin_deg", "gain_margin", "Ms", "crossover_rad_s",
+                                "ultimate_gain", "ultimate_period_s", "step_response", "half_sine_response"})
+            QVERIFY2(o.contains(key), key);
+        // Independent: Kp = tau / (K 2L), Ki = Kp / tau, PM = 90° - (Kp K / tau) L.
+        const double Kp = 0.34 / (0.00912 * 0.56);
+        QVERIFY(std::abs(o["Kp"].toDouble() - Kp) < 1e-6);
+        QVERIFY(std::abs(o["Ki"].toDouble() - Kp / 0.34) < 1e-6);
+        QCOMPARE(o["Kd"].toDouble(), 0.0);
+        QVERIFY(std::abs(o["phase_margin_deg"].toDouble() - (90 - Kp * 0.00912 / 0.34 * 0.28 * 180 / M_PI)) < 1e-4);
+        QVERIFY(r.out.contains("Kp 66.57 deg/N"));
+        QVERIFY(r.out.contains("phase margin 61.35 deg"));
+        // The simulated step settles on the reference with the integrator.
+        const QJsonObject step = o["step_response"].toObject();
+        QVERIFY(step["overshoot_percent"].toDouble() < 15.0);
+        QVERIFY(step["settling_time_s"].toDouble() < 5.0);
+
+        for (const char* rule : {"imc", "amigo", "zn", "zn-ultimate", "cc", "pm"}) {
+            const Run t = runFinlab({"tune", "--model", fopdt_, "--rule", rule, "--type", "pid", "--json", json});
+            QVERIFY2(t.code == 0, qPrintable(QString(rule) + ": " + t.err));
+            QVERIFY(readJson(json)["Kd"].toDouble() > 0.0);
+        }
+        const Run pm = runFinlab({"tune", "--model", fopdt_, "--rule", "pm", "--type", "pi", "--pm", "50", "--json", json});
+        QCOMPARE(pm.code, 0);
+        QVERIFY(std::abs(readJson(json)["phase_margin_deg"].toDouble() - 50.0) < 0.01);
+    }
+
+    void tuneRefusesWithExitTwo()
+    {
+        const QString json = dir_.filePath("x.json");
+        struct Case { QStringList args; QString says; };
+        const QList<Case> cases = {
+            {{"tune", "--model", static_, "--json", json}, "\"kind\" is 'static'"},
+            {{"tune", "--model", dir_.filePath("missing.json"), "--json", json}, "missing.json"},
+            {{"tune", "--model", fopdt_, "--rule", "magic"}, "--rule"},
+            {{"tune", "--model", fopdt_, "--type", "pd"}, "--type"},
+            {{"tune", "--model", fopdt_, "--rule", "amigo", "--type", "p"}, "AMIGO has no P rule"},
+            {{"tune", "--model", fopdt_, "--rule", "pm", "--pm", "120"}, "--pm"},
+            {{"tune"}, "--model"},
+        };
+        for (const Case& c : cases) {
+            const Run r = runFinlab(c.args);
+            QVERIFY2(r.code == 2, qPrintable(c.args.join(' ') + " -> " + QString::number(r.code)));
+            QVERIFY2(r.err.contains(c.says), qPrintable(r.err));
+            QCOMPARE(r.err.trimmed().count('\n'), 0);
+        }
+        QVERIFY(!QFile::exists(json));
+    }
+
+    void trackWritesTheRunAndItsMetrics()
+    {
+        const QString out = dir_.filePath("ffpi");
+        const Run r = runFinlab({"track", "--rig", "sim", "--controller", "paper-ff-pi", "--model", static_, "--reference",
+                                 "half-sine:min=0.2,max=0.45,period=10", "--duration", "30", "--out", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(out + "/track.csv", &t, &e), qPrintable(e));
+        for (const char* c : {"t_s", "reference_N", "forward_cycle_N", "a_deg", "ff_deg", "fb_deg", "b_deg", "f_Hz"})
+            QVERIFY2(t.column(c) >= 0, c);
+        QCOMPARE(t.rows(), std::size_t(3001));  // 30 s at 100 Hz, both ends
+        QVERIFY(t.meta.value("controller") == "paper-ff-pi");
+        QVERIFY(t.meta.value("gains").contains("Kp 9 deg/N, Ki 0.05"));
+        QVERIFY(t.meta.value("form").startsWith("parallel"));
+        // a = ff + fb on every row, inside the rig's limits.
+        for (std::size_t i = 0; i < t.rows(); ++i) {
+            const double a = t.values("a_deg")[i];
+            QVERIFY(a >= 0.0 && a <= 60.0);
+            QVERIFY(std::abs(a - t.values("ff_deg")[i] - t.values("fb_deg")[i]) < 1e-9);
+        }
+        const QJsonObject m = readJson(out + "/metrics.json");
+        for (const char* key : {"rmse_N", "iae_Ns", "max_abs_error_N", "saturated_s"})
+            QVERIFY2(m.contains(key), key);
+        // The metrics are those of the file: recompute the RMSE from the CSV.
+        double sq = 0;
+        int n = 0;
+        for (std::size_t i = 0; i < t.rows(); ++i) {
+            const double y = t.values("forward_cycle_N")[i];
+            if (std::isnan(y)) continue;
+            sq += std::pow(t.values("reference_N")[i] - y, 2);
+            ++n;
+        }
+        QVERIFY(std::abs(std::sqrt(sq / n) - m["rmse_N"].toDouble()) < 1e-9);
+        QVERIFY(m["rmse_N"].toDouble() < 0.06);  // feedforward does most of the work
+        QVERIFY(r.out.contains("rmse"));
+
+        // Tuned from the FOPDT, with the feedforward looking ahead by L and inverting tau.
+        const QString tuned = dir_.filePath("tuned");
+        const Run t2 = runFinlab({"track", "--controller", "ff-pi", "--model", static_, "--fopdt", fopdt_, "--rule", "amigo",
+                                  "--preview", "fopdt", "--ff-lag", "fopdt", "--reference",
+                                  "half-sine:min=0.2,max=0.45,period=10", "--duration", "30", "--out", tuned});
+        QVERIFY2(t2.code == 0, qPrintable(t2.err));
+        const QJsonObject m2 = readJson(tuned + "/metrics.json");
+        QVERIFY(std::abs(m2["gains"].toObject()["Kp"].toDouble() - 30.07) < 0.01);
+        QVERIFY2(m2["rmse_N"].toDouble() < m["rmse_N"].toDouble(), qPrintable(QString::number(m2["rmse_N"].toDouble())));
+    }
+
+    void trackRefusesWithExitTwo()
+    {
+        const QString out = dir_.filePath("refused");
+        const QStringList base{"track", "--duration", "5", "--out", out};
+        const QString hs = "half-sine:min=0.2,max=0.45,period=10";
+        struct Case { QStringList args; QString says; };
+        const QList<Case> cases = {
+            {{"--controller", "ff-pi", "--model", fopdt_, "--reference", hs}, "\"kind\" is 'fopdt'"},
+            {{"--controller", "pi", "--fopdt", static_, "--reference", hs}, "\"kind\" is 'static'"},
+            {{"--controller", "pi", "--gains", "-5,1", "--reference", hs}, "Kp = -5 must not be negative"},
+            {{"--controller", "pi", "--gains", "nan,1", "--reference", hs}, "--gains"},
+            {{"--controller", "pi", "--gains", "10,inf", "--reference", hs}, "--gains"},
+            {{"--controller", "pi", "--gains", "10,x", "--reference", hs}, "--gains: 'x' is not a number"},
+            {{"--controller", "p", "--gains", "10,1", "--reference", hs}, "takes Kp only"},
+            {{"--controller", "ff-pi", "--model", static_, "--reference", "half-sine:min=0.2,max=0.8,period=10"},
+             "beyond the rig's reach"},
+            {{"--controller", "pi", "--fopdt", fopdt_, "--reference", "step:to=0.7"}, "the FOPDT gain gives at most"},
+            {{"--controller", "ff-pi", "--model", static_, "--reference", "step:from=-0.1,to=0.3"}, "below 0 N"},
+            {{"--controller", "ff-pi", "--reference", hs}, "needs the static model"},
+            {{"--controller", "smith-pi", "--reference", hs}, "needs the FOPDT model"},
+            {{"--controller", "pid", "--reference", hs}, "--gains: give Kp,Ki,Kd"},
+            {{"--controller", "lqr", "--reference", hs}, "unknown controller"},
+            {{"--controller", "pi", "--reference", "zigzag:a=1"}, "unknown kind"},
+            {{"--controller", "pi", "--reference", hs, "--b", "30"}, "b = 30"},
+            {{"--controller", "pi", "--reference", hs, "--f", "25"}, "above the limit"},
+            // At 3 Hz the servo speed limit leaves a <= 28 deg: the static model reaches less.
+            {{"--controller", "ff-pi", "--model", static_, "--reference", hs, "--f", "3"}, "with a <= 28 deg"},
+        };
+        for (const Case& c : cases) {
+            const Run r = runFinlab(base + c.args);
+            QVERIFY2(r.code == 2, qPrintable(c.args.join(' ') + " -> " + QString::number(r.code) + " " + r.err));
+            QVERIFY2(r.err.contains(c.says), qPrintable(c.args.join(' ') + " -> " + r.err));
+            QCOMPARE(r.err.trimmed().count('\n'), 0);
+        }
+        QVERIFY(!QFile::exists(out + "/track.csv"));
+    }
+
+    void trackStopsWithTheTailCentredAndKeepsTheRows()
+    {
+        const QString out = dir_.filePath("stopped");
+        QProcess p;
+        p.start(FINLAB_BIN, {"track", "--controller", "paper-ff-pi", "--model", static_, "--reference",
+                             "half-sine:min=0.2,max=0.45,period=10", "--duration", "100000", "--out", out});
+        QVERIFY(p.waitForStarted());
+        // Wait for the first flushed rows, then stop it like Ctrl-C (SIGTERM takes the same path).
+        for (int i = 0; i < 200 && QFileInfo(out + "/track.csv").size() < 20000; ++i)
+            QTest::qWait(20);
+        p.terminate();
+        QVERIFY(p.waitForFinished(20000));
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("tail is centred"));
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(out + "/track.csv", &t, &e), qPrintable(e));
+        QVERIFY(t.rows() > 100);
+        QCOMPARE(readJson(out + "/metrics.json")["completed"].toBool(), false);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestControlCli)
+#include "tst_control_cli.moc"
