@@ -124,8 +124,8 @@ int runTrack(const QStringList& args)
     if (!parseControllerSpec(p.value("controller"), &req.controller, &message))
         return fail(cmd, message, kBadInput);
     if (p.isSet("fopdt")) {
-        FopdtModel m;
-        if (!FopdtModel::readJson(p.value("fopdt"), &m, &message))
+        FopdtPlant m;
+        if (!FopdtPlant::readJson(p.value("fopdt"), &m, &message))
             return fail(cmd, "--fopdt: " + message, kBadInput);
         req.fopdt = m;
     }

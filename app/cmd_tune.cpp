@@ -84,8 +84,8 @@ int runTune(const QStringList& args)
     if (a_max <= 0.0 || duration <= 0.0)
         return fail(cmd, "--a-max and --duration must be greater than 0", kBadInput);
 
-    FopdtModel model;
-    if (!FopdtModel::readJson(p.value("model"), &model, &message))
+    FopdtPlant model;
+    if (!FopdtPlant::readJson(p.value("model"), &model, &message))
         return fail(cmd, message, kBadInput);
     TuningResult r;
     if (!tune(model, rule, type, o, &r, &message))

@@ -14,7 +14,7 @@ struct TrackRequest {
     ControllerSpec controller;
     TrackingConfig config;            // feedforward: the static model's, when one was given
     std::optional<PidGains> gains;    // --gains
-    std::optional<FopdtModel> fopdt;  // --fopdt
+    std::optional<FopdtPlant> fopdt;  // --fopdt
     TuningRule rule = TuningRule::Simc;
     double tare_s = 2.0;
     QString gains_source;             // filled by prepareTrack: "--gains", "paper", "simc on FILE", …

@@ -17,11 +17,11 @@
 using namespace finlab;
 
 namespace {
-const FopdtModel kPaper{0.00912, 0.34, 0.28};  // PAPER-TARGETS item 10
+const FopdtPlant kPaper{0.00912, 0.34, 0.28};  // PAPER-TARGETS item 10
 constexpr double kPi = std::numbers::pi;
 
 // |1 + L| minimum by brute force on a uniform grid: no refinement, no log spacing.
-double bruteForceMs(const FopdtModel& m, const PidGains& g, double Tf)
+double bruteForceMs(const FopdtPlant& m, const PidGains& g, double Tf)
 {
     double ms = 0;
     for (double w = 1e-3; w < 200.0; w += 1e-3) {
@@ -174,9 +174,9 @@ private slots:
         QTemporaryDir dir;
         const QString good = dir.filePath("good.json");
         writeFile(good, R"({"kind":"fopdt","K":0.00912,"tau_s":0.34,"L_s":0.28,"fit_percent":93.1,"K_se":1e-4,"tau_se":0.01,"L_se":0.01})");
-        FopdtModel m;
+        FopdtPlant m;
         QString e;
-        QVERIFY2(FopdtModel::readJson(good, &m, &e), qPrintable(e));
+        QVERIFY2(FopdtPlant::readJson(good, &m, &e), qPrintable(e));
         QCOMPARE(m.K, 0.00912);
         QCOMPARE(m.L_s, 0.28);
         QCOMPARE(m.fit_percent, 93.1);
@@ -193,7 +193,7 @@ private slots:
         for (const auto& b : bad) {
             const QString path = dir.filePath("bad.json");
             writeFile(path, b.text);
-            QVERIFY(!FopdtModel::readJson(path, &m, &e));
+            QVERIFY(!FopdtPlant::readJson(path, &m, &e));
             QVERIFY2(e.contains(path) && e.contains(b.says), qPrintable(e));
         }
     }

@@ -74,7 +74,7 @@ std::optional<PidGains> paperGainsFor(const ControllerSpec& s)
     return std::nullopt;
 }
 
-PidGains smithGains(const FopdtModel& m, ControllerType type, double lambda)
+PidGains smithGains(const FopdtPlant& m, ControllerType type, double lambda)
 {
     const double l = lambda > 0.0 ? lambda : (m.L_s > 0.0 ? m.L_s : 0.5 * m.tau_s);
     const double Kp = m.tau_s / (m.K * l);

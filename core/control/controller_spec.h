@@ -30,7 +30,7 @@ bool parseControllerSpec(const QString& name, ControllerSpec* out, QString* erro
 // The paper's gains for a plain p / pi / ff-p / ff-pi, used when neither gains nor a model are given.
 std::optional<PidGains> paperGainsFor(const ControllerSpec& spec);
 // Gains for a Smith predictor: IMC on the delay-free model, Kp = τ / (K λ), Ti = τ, λ default L.
-PidGains smithGains(const FopdtModel& m, ControllerType type, double lambda_s);
+PidGains smithGains(const FopdtPlant& m, ControllerType type, double lambda_s);
 
 // JSON of numbers that may be infinite: JSON has no infinity, such a figure is written as null.
 QJsonValue jsonNumber(double v);

@@ -72,6 +72,8 @@ bool StaticForceModel::readJson(const QString& path, StaticForceModel* out, QStr
     QMap<QString, double> coefficients;
     const QJsonObject c = cv.toObject();
     for (auto it = c.begin(); it != c.end(); ++it) {
+        if (it.value().isNull())
+            continue;  // a term the fit could not tell apart from the others: left out (zero)
         if (!it.value().isDouble()) {
             *error = QStringLiteral("%1: field \"coefficients.%2\" is not a number").arg(path, it.key());
             return false;

@@ -8,7 +8,7 @@
 
 namespace finlab {
 
-SimulatedResponse simulateClosedLoop(const FopdtModel& plant, PidSettings settings,
+SimulatedResponse simulateClosedLoop(const FopdtPlant& plant, PidSettings settings,
                                      const std::function<double(double)>& reference, double duration, double dt,
                                      const std::function<double(double)>& feedforward)
 {

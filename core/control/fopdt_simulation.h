@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "control/fopdt_model.h"
+#include "control/fopdt_plant.h"
 #include "control/pid_controller.h"
 
 namespace finlab {
@@ -28,7 +28,7 @@ struct ResponseMetrics {
 
 // Runs from rest (plant and controller at zero) for duration_s. `feedforward` (may be empty) maps
 // the reference to a command share added before the bound.
-SimulatedResponse simulateClosedLoop(const FopdtModel& plant, PidSettings controller,
+SimulatedResponse simulateClosedLoop(const FopdtPlant& plant, PidSettings controller,
                                      const std::function<double(double)>& reference, double duration_s,
                                      double dt_s = 1e-3, const std::function<double(double)>& feedforward = {});
 

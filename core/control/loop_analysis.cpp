@@ -29,7 +29,7 @@ double refine(F f, double a, double b)
     return std::sqrt(a * b);
 }
 
-std::vector<double> frequencyGrid(const FopdtModel& m, double Tf, int points)
+std::vector<double> frequencyGrid(const FopdtPlant& m, double Tf, int points)
 {
     double fast = std::min(m.tau_s, m.L_s > 0.0 ? m.L_s : m.tau_s);
     if (Tf > 0.0)
@@ -42,7 +42,7 @@ std::vector<double> frequencyGrid(const FopdtModel& m, double Tf, int points)
 }
 }  // namespace
 
-std::complex<double> plantResponse(const FopdtModel& m, double w)
+std::complex<double> plantResponse(const FopdtPlant& m, double w)
 {
     return m.K * std::polar(1.0, -w * m.L_s) / std::complex<double>(1.0, w * m.tau_s);
 }
@@ -53,14 +53,14 @@ std::complex<double> controllerResponse(const PidGains& g, double Tf, double w)
     return g.Kp + g.Ki / s + g.Kd * s / (Tf * s + 1.0);
 }
 
-double loopPhase(const FopdtModel& m, const PidGains& g, double Tf, double w)
+double loopPhase(const FopdtPlant& m, const PidGains& g, double Tf, double w)
 {
     // arg C is in (-90°, 90°) for non-negative gains (its real part is positive), so the
     // principal value is already continuous; the plant's phase is written out unwrapped.
     return std::arg(controllerResponse(g, Tf, w)) - std::atan(w * m.tau_s) - w * m.L_s;
 }
 
-LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf, int grid_points)
+LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf, int grid_points)
 {
     auto gain = [&](double w) { return std::abs(controllerResponse(g, Tf, w) * plantResponse(m, w)); };
     auto phase = [&](double w) { return loopPhase(m, g, Tf, w); };
@@ -127,7 +127,7 @@ LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf, int g
     return f;
 }
 
-UltimatePoint ultimatePoint(const FopdtModel& m)
+UltimatePoint ultimatePoint(const FopdtPlant& m)
 {
     UltimatePoint u;
     if (m.L_s <= 0.0 || m.K <= 0.0) {

@@ -6,7 +6,7 @@
 // -540° are both seen.
 #include <complex>
 
-#include "control/fopdt_model.h"
+#include "control/fopdt_plant.h"
 #include "control/pid_controller.h"
 
 namespace finlab {
@@ -26,16 +26,16 @@ struct UltimatePoint {
     double omega_rad_s = 0.0;
 };
 
-std::complex<double> plantResponse(const FopdtModel& m, double w);
+std::complex<double> plantResponse(const FopdtPlant& m, double w);
 std::complex<double> controllerResponse(const PidGains& g, double Tf_s, double w);
 // Unwrapped phase of the loop in radians.
-double loopPhase(const FopdtModel& m, const PidGains& g, double Tf_s, double w);
+double loopPhase(const FopdtPlant& m, const PidGains& g, double Tf_s, double w);
 
 // grid_points: log-spaced frequencies over 8 decades around the model's time constants; every
 // crossing found on it is refined by bisection, so a coarser grid only risks missing two
 // crossings closer than one grid step.
-LoopFigures analyseLoop(const FopdtModel& m, const PidGains& g, double Tf_s, int grid_points = 20000);
+LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf_s, int grid_points = 20000);
 // Of the plant alone (K > 0). Ku = inf when L = 0 (no finite stability limit).
-UltimatePoint ultimatePoint(const FopdtModel& m);
+UltimatePoint ultimatePoint(const FopdtPlant& m);
 
 }  // namespace finlab

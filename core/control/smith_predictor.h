@@ -5,13 +5,13 @@
 // difference, so a static nonlinearity of the plant (the force onset at small amplitude) only
 // matters through the slope K.
 #include "control/delay_line.h"
-#include "control/fopdt_model.h"
+#include "control/fopdt_plant.h"
 
 namespace finlab {
 
 class SmithPredictor {
 public:
-    explicit SmithPredictor(FopdtModel model) : m_(model), delay_(model.L_s, 0.0) {}
+    explicit SmithPredictor(FopdtPlant model) : m_(model), delay_(model.L_s, 0.0) {}
 
     // Starts the model at rest at t with the command u already in force (no correction yet).
     void start(double t_s, double u);
@@ -20,10 +20,10 @@ public:
     double advance(double t_s);
     // The command that the model is given from now on.
     void setCommand(double u) { u_ = u; }
-    const FopdtModel& model() const { return m_; }
+    const FopdtPlant& model() const { return m_; }
 
 private:
-    FopdtModel m_;
+    FopdtPlant m_;
     DelayLine delay_;
     double x_ = 0.0;  // delay-free model output
     double u_ = 0.0;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "control/feedforward.h"
-#include "control/fopdt_model.h"
+#include "control/fopdt_plant.h"
 #include "control/force_reference.h"
 #include "control/pid_controller.h"
 #include "control/smith_predictor.h"
@@ -28,7 +28,7 @@ struct TrackingConfig {
     ForceReference reference;
     PidSettings pid;  // u_min / u_max are set from the rig's limits
     std::shared_ptr<const Feedforward> feedforward;  // may be null
-    std::optional<FopdtModel> smith;                 // dead-time compensator on this model
+    std::optional<FopdtPlant> smith;                 // dead-time compensator on this model
     ThrustEstimate estimate = ThrustEstimate::FullCycle;
     double control_period_s = 0.0;  // 0: every sample
     double b_deg = 0.0;

@@ -41,7 +41,7 @@ PidGains shapeAt(ControllerType type, double wc)
     return {};
 }
 
-bool phaseMarginDesign(const FopdtModel& m, ControllerType type, const TuningOptions& o, TuningResult* out,
+bool phaseMarginDesign(const FopdtPlant& m, ControllerType type, const TuningOptions& o, TuningResult* out,
                        QString* error)
 {
     if (!(o.phase_margin_deg > 0.0 && o.phase_margin_deg < 90.0)) {
@@ -142,7 +142,7 @@ QString controllerTypeName(ControllerType t)
     return {};
 }
 
-bool tune(const FopdtModel& m, TuningRule rule, ControllerType type, const TuningOptions& o, TuningResult* out,
+bool tune(const FopdtPlant& m, TuningRule rule, ControllerType type, const TuningOptions& o, TuningResult* out,
           QString* error)
 {
     QString why = m.check();

@@ -18,7 +18,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "control/fopdt_model.h"
+#include "control/fopdt_plant.h"
 #include "control/loop_analysis.h"
 #include "control/pid_controller.h"
 
@@ -50,7 +50,7 @@ QString controllerTypeName(ControllerType t);
 
 // False with *error (one sentence) when the rule has no such controller type or the model or
 // options cannot be used.
-bool tune(const FopdtModel& m, TuningRule rule, ControllerType type, const TuningOptions& options,
+bool tune(const FopdtPlant& m, TuningRule rule, ControllerType type, const TuningOptions& options,
           TuningResult* out, QString* error);
 
 }  // namespace finlab

@@ -2,11 +2,13 @@
 // The plant as the tuners see it: a first-order-plus-dead-time model K e^{-L s} / (tau s + 1),
 // read from the JSON `finlab fit-step` writes ({"kind":"fopdt","K":…,"tau_s":…,"L_s":…, …}).
 // Units: K in N/deg (force per degree of amplitude), tau_s and L_s in seconds.
+// core/identification has the fit's own value type (with standard errors and columns); this is
+// the tuners' view of the plant, so control does not depend on how the model was fitted.
 #include <QString>
 
 namespace finlab {
 
-struct FopdtModel {
+struct FopdtPlant {
     double K = 0.0;
     double tau_s = 0.0;
     double L_s = 0.0;
@@ -17,7 +19,7 @@ struct FopdtModel {
 
     // Reads a fit-step JSON file. Refuses (false, *error naming the file and field) a file whose
     // "kind" is not "fopdt" or whose K, tau_s, L_s are missing or not finite numbers.
-    static bool readJson(const QString& path, FopdtModel* out, QString* error);
+    static bool readJson(const QString& path, FopdtPlant* out, QString* error);
 };
 
 }  // namespace finlab

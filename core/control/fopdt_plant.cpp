@@ -1,4 +1,4 @@
-#include "control/fopdt_model.h"
+#include "control/fopdt_plant.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -7,7 +7,7 @@
 
 namespace finlab {
 
-QString FopdtModel::check() const
+QString FopdtPlant::check() const
 {
     if (!std::isfinite(K) || K == 0.0)
         return QStringLiteral("K = %1 must be a finite, non-zero gain").arg(K);
@@ -18,7 +18,7 @@ QString FopdtModel::check() const
     return {};
 }
 
-bool FopdtModel::readJson(const QString& path, FopdtModel* out, QString* error)
+bool FopdtPlant::readJson(const QString& path, FopdtPlant* out, QString* error)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -39,7 +39,7 @@ bool FopdtModel::readJson(const QString& path, FopdtModel* out, QString* error)
                      .arg(path, o.contains("kind") ? kind : QStringLiteral("missing"));
         return false;
     }
-    FopdtModel m;
+    FopdtPlant m;
     for (auto [name, field] : {std::pair{"K", &m.K}, std::pair{"tau_s", &m.tau_s}, std::pair{"L_s", &m.L_s}}) {
         const QJsonValue v = o.value(QLatin1String(name));
         // JSON has no NaN or infinity: Qt reads them (or text) as non-numbers.
