@@ -69,7 +69,13 @@ void TrackingRunner::consume(const ProcessedSample& s)
             saturated_ = false;
         } else {
             if (!pid_started_) {
-                pid_.start(a_cmd_, r, y_fb, ff_);
+                // Bumpless only from a flapping tail: from rest there is no amplitude to continue,
+                // and an integrator set to hold a = 0 against the first error would bias a weak
+                // integral (the paper's Ki = 0.12) for the whole run.
+                if (a_cmd_ > 0.0)
+                    pid_.start(a_cmd_, r, y_fb, ff_);
+                else
+                    pid_.reset();
                 pid_started_ = true;
             }
             const PidOutput out = pid_.update(r, y_fb, h, ff_);

@@ -6,8 +6,9 @@
 // [0, RigLimits::maxAmplitude(b, f)], so every command is one the rig accepts.
 //
 // Start is bumpless: until the estimate is valid the command is the feedforward (or the amplitude
-// already in force); at the first valid estimate the integrator is set so the output continues
-// from the current amplitude. stop() centres the tail.
+// already in force); at the first valid estimate, if the tail is flapping, the integrator is set
+// so the output continues from the current amplitude (from rest it starts at zero). stop()
+// centres the tail.
 #include <QString>
 #include <memory>
 #include <optional>
