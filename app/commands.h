@@ -16,6 +16,12 @@ const std::vector<Command>& commands();
 const Command* findCommand(const QString& name);
 
 int runRecord(const QStringList& args);
+int runProbe(const QStringList& args);
+int runSweep(const QStringList& args);
+int runModulate(const QStringList& args);
+int runStep(const QStringList& args);
+int runFit(const QStringList& args);
+int runFitStep(const QStringList& args);
 int runTune(const QStringList& args);
 int runTrack(const QStringList& args);
 
