@@ -130,10 +130,10 @@ int runTrack(const QStringList& args)
         req.fopdt = m;
     }
     if (p.isSet("model")) {
-        StaticForceModel m;
-        if (!StaticForceModel::readJson(p.value("model"), &m, &message))
+        auto ff = StaticModelFeedforward::load(p.value("model"), req.config.limits, &message);
+        if (!ff)
             return fail(cmd, "--model: " + message, kBadInput);
-        req.config.feedforward = std::make_shared<StaticModelFeedforward>(m, req.config.limits);
+        req.config.feedforward = ff;
     }
     if (p.isSet("gains") && !parseGains(p.value("gains"), &req.gains.emplace(), &message))
         return fail(cmd, message, kBadInput);

@@ -39,6 +39,22 @@ void writeFile(const QString& path, const QByteArray& text)
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write(text);
 }
+
+StaticModel staticModel(double intercept, const std::vector<std::pair<QString, double>>& terms)
+{
+    StaticModel m;
+    m.target = "forward_cycle_N";
+    m.intercept = intercept;
+    for (const auto& [name, c] : terms) {
+        RegressorTerm t;
+        QString e;
+        if (!parseRegressorTerm(name, &t, &e))
+            qFatal("%s", qPrintable(e));
+        m.terms.push_back(t);
+        m.coefficients.push_back(c);
+    }
+    return m;
+}
 }  // namespace
 
 class TestControl : public QObject {
@@ -379,36 +395,33 @@ private slots:
 
     void staticModelFeedforwardInverts()
     {
-        StaticForceModel m;
-        QString e;
-        QVERIFY(StaticForceModel::fromTerms({{"1", -0.1}, {"a", 0.01}, {"b", 0.002}, {"da", 5.0}}, &m, &e));
         RigLimits limits;
-        StaticModelFeedforward ff(m, limits);
-        // -0.1 + 0.01 a + 0.002 b = 0.3 at b = 0: a = 40; at b = 10: a = 38. da drops out.
+        // -0.1 + 0.01 a + 0.002 b = 0.3 at b = 0: a = 40; at b = 10: a = 38. da drops out at steady state.
+        StaticModelFeedforward ff(staticModel(-0.1, {{"a", 0.01}, {"b", 0.002}, {"da", 5.0}}), limits);
         QVERIFY(std::abs(ff.amplitudeFor(0.3, 0, 1.4) - 40.0) < 1e-9);
         QVERIFY(std::abs(ff.amplitudeFor(0.3, 10, 1.4) - 38.0) < 1e-9);
         QVERIFY(std::abs(ff.maxForce(0, 1.4) - 0.5) < 1e-12);   // a <= 60
         QVERIFY(std::abs(ff.maxForce(10, 1.4) - 0.42) < 1e-12); // a <= 50 at |b| = 10
         double a;
+        QString e;
         QVERIFY(!ff.invert(0.6, 0, 1.4, &a, &e));
-        QVERIFY(e.contains("0.6 N") && e.contains("0.5 N"));
-        QCOMPARE(a, 60.0);
+        QVERIFY2(e.contains("out of reach"), qPrintable(e));
+        QCOMPARE(a, 60.0);                       // beyond reach: the bound
         QCOMPARE(ff.amplitudeFor(-1.0, 0, 1.4), 0.0);
-        // A cubic (with an a*b cross term): the inverse reproduces the force.
-        QVERIFY(StaticForceModel::fromTerms({{"1", -0.193}, {"a", 0.0227}, {"a2", -3.07e-4}, {"a3", 2.27e-6}, {"a*b", 1e-4}}, &m, &e));
-        StaticModelFeedforward cubic(m, limits);
+        // A cubic with an a*b cross term: the inverse reproduces the force.
+        const StaticModel cubic = staticModel(-0.193, {{"a", 0.0227}, {"a2", -3.07e-4}, {"a3", 2.27e-6}, {"a*b", 1e-4}});
+        StaticModelFeedforward inv(cubic, limits);
         for (double f : {0.15, 0.3, 0.45})
-            QVERIFY(std::abs(m.force(cubic.amplitudeFor(f, 5, 1.4), 5) - f) < 1e-9);
-        QVERIFY(!StaticForceModel::fromTerms({{"f", 1.0}}, &m, &e));
-        QVERIFY(e.contains("'f'"));
+            QVERIFY(std::abs(cubic.steadyState(inv.amplitudeFor(f, 5, 1.4), 5) - f) < 1e-9);
         // The file format, and a file of another kind.
         QTemporaryDir dir;
-        writeFile(dir.filePath("s.json"), R"({"kind":"static","terms":["1","a","a2"],"coefficients":{"1":-0.1,"a":0.01,"a2":0.0}})");
-        QVERIFY2(StaticForceModel::readJson(dir.filePath("s.json"), &m, &e), qPrintable(e));
-        QVERIFY(std::abs(m.force(40, 0) - 0.3) < 1e-12);
+        writeFile(dir.filePath("s.json"), R"({"kind":"static","terms":["a","a2"],"coefficients":{"1":-0.1,"a":0.01,"a2":0.0}})");
+        auto loaded = StaticModelFeedforward::load(dir.filePath("s.json"), limits, &e);
+        QVERIFY2(loaded, qPrintable(e));
+        QVERIFY(std::abs(loaded->amplitudeFor(0.3, 0, 1.4) - 40.0) < 1e-9);
         writeFile(dir.filePath("f.json"), R"({"kind":"fopdt","K":0.01,"tau_s":0.3,"L_s":0.2})");
-        QVERIFY(!StaticForceModel::readJson(dir.filePath("f.json"), &m, &e));
-        QVERIFY(e.contains("f.json") && e.contains("'fopdt'"));
+        QVERIFY(!StaticModelFeedforward::load(dir.filePath("f.json"), limits, &e));
+        QVERIFY2(e.contains("f.json") && e.contains("'fopdt'"), qPrintable(e));
     }
 
     void smithPredictorRemovesTheDelayOnAnExactModel()
@@ -469,9 +482,8 @@ private slots:
     {
         // Feedforward from the simulator's own static map (cubic over 20..60 deg) plus a PI, in
         // virtual time: bumpless from a flapping tail, bounded commands, small error.
-        StaticForceModel model;
+        const StaticModel model = staticModel(-0.1930215, {{"a", 0.022689035}, {"a2", -0.00030696977}, {"a3", 2.2708591e-06}});
         QString e;
-        QVERIFY(StaticForceModel::fromTerms({{"1", -0.1930215}, {"a", 0.022689035}, {"a2", -0.00030696977}, {"a3", 2.2708591e-06}}, &model, &e));
         SimRigConfig rc;
         rc.seed = 3;
         SimRig rig(rc);

@@ -43,7 +43,7 @@ QJsonObject readJson(const QString& path)
 // The simulator's static map at 1.4 Hz, b = 0, as a cubic over 20..60 deg (fitted offline to
 // TankModel::steadyForward; any reasonable static model would do for these tests).
 const QByteArray kStatic =
-    R"({"kind":"static","terms":["1","a","a2","a3"],"coefficients":{"1":-0.1930215,"a":0.022689035,"a2":-0.00030696977,"a3":2.2708591e-06}})";
+    R"({"kind":"static","terms":["a","a2","a3"],"coefficients":{"1":-0.1930215,"a":0.022689035,"a2":-0.00030696977,"a3":2.2708591e-06}})";
 const QByteArray kFopdt =
     R"({"kind":"fopdt","K":0.00912,"tau_s":0.34,"L_s":0.28,"fit_percent":92.0,"K_se":0.0001,"tau_se":0.01,"L_se":0.01})";
 }  // namespace

@@ -1,144 +1,50 @@
 #include "control/feedforward.h"
 
-#include <QFile>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QRegularExpression>
 #include <algorithm>
-#include <cmath>
 
 namespace finlab {
 
 namespace {
-constexpr int kScanSteps = 600;  // 0.1 deg at a_max = 60: finer than any fitted curvature
+constexpr int kScanSteps = 600;  // 0.1 deg over 60 deg: finer than any fitted curvature
 }
 
-bool StaticForceModel::fromTerms(const QMap<QString, double>& coefficients, StaticForceModel* out, QString* error)
+StaticModelFeedforward::StaticModelFeedforward(StaticModel model, RigLimits limits, QString source)
+    : inverse_(std::move(model), limits, true), source_(std::move(source))
 {
-    static const QRegularExpression factor("^(d*)([ab])([0-9]*)$");
-    StaticForceModel m;
-    for (auto it = coefficients.begin(); it != coefficients.end(); ++it) {
-        Monomial t{it.key(), it.value()};
-        if (!std::isfinite(t.c)) {
-            *error = QStringLiteral("coefficient of term '%1' is not a finite number").arg(it.key());
-            return false;
-        }
-        bool derivative = false;
-        if (it.key() != QLatin1String("1")) {
-            for (const QString& f : it.key().split('*')) {
-                const auto match = factor.match(f.trimmed());
-                if (!match.hasMatch()) {
-                    *error = QStringLiteral("unknown term '%1' (terms are products of a, b, their powers "
-                                            "like a2, and derivatives like da)").arg(it.key());
-                    return false;
-                }
-                derivative = derivative || !match.captured(1).isEmpty();
-                const int power = match.captured(3).isEmpty() ? 1 : match.captured(3).toInt();
-                (match.captured(2) == QLatin1String("a") ? t.pa : t.pb) += power;
-            }
-        }
-        if (!derivative)  // a held command has no rate: the term is zero in the static inverse
-            m.terms_.push_back(t);
-    }
-    *out = m;
-    return true;
 }
 
-bool StaticForceModel::readJson(const QString& path, StaticForceModel* out, QString* error)
+std::shared_ptr<StaticModelFeedforward> StaticModelFeedforward::load(const QString& path, RigLimits limits, QString* error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, file.errorString());
-        return false;
-    }
-    QJsonParseError parse{};
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
-    if (parse.error != QJsonParseError::NoError || !doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, parse.errorString());
-        return false;
-    }
-    const QJsonObject o = doc.object();
-    if (o.value("kind").toString() != QLatin1String("static")) {
-        *error = QStringLiteral("%1: field \"kind\" is '%2', not 'static' (give the output of finlab fit-static)")
-                     .arg(path, o.contains("kind") ? o.value("kind").toString() : QStringLiteral("missing"));
-        return false;
-    }
-    const QJsonValue cv = o.value("coefficients");
-    if (!cv.isObject() || cv.toObject().isEmpty()) {
-        *error = QStringLiteral("%1: field \"coefficients\" is missing or empty").arg(path);
-        return false;
-    }
-    QMap<QString, double> coefficients;
-    const QJsonObject c = cv.toObject();
-    for (auto it = c.begin(); it != c.end(); ++it) {
-        if (it.value().isNull())
-            continue;  // a term the fit could not tell apart from the others: left out (zero)
-        if (!it.value().isDouble()) {
-            *error = QStringLiteral("%1: field \"coefficients.%2\" is not a number").arg(path, it.key());
-            return false;
-        }
-        coefficients.insert(it.key(), it.value().toDouble());
-    }
-    QString why;
-    if (!fromTerms(coefficients, out, &why)) {
-        *error = path + ": " + why;
-        return false;
-    }
+    StaticModel m;
+    if (!loadStaticModel(path, &m, error))
+        return nullptr;
     bool has_a = false;
-    for (const Monomial& t : out->terms_)
-        has_a = has_a || (t.pa > 0 && t.c != 0.0);
+    for (std::size_t j = 0; j < m.terms.size(); ++j)
+        for (const RegressorFactor& f : m.terms[j].factors)
+            has_a = has_a || (f.signal == 0 && f.derivative == 0 && m.coefficients[j] != 0.0);
     if (!has_a) {
         *error = QStringLiteral("%1: the model has no term in a: the force cannot be set by the amplitude").arg(path);
-        return false;
+        return nullptr;
     }
-    out->source_ = path;
-    return true;
+    return std::make_shared<StaticModelFeedforward>(m, limits, path);
 }
 
-double StaticForceModel::force(double a, double b) const
+bool StaticModelFeedforward::invert(double force, double b, double f, double* a, QString* why) const
 {
-    double f = 0.0;
-    for (const Monomial& t : terms_)
-        f += t.c * std::pow(a, t.pa) * std::pow(b, t.pb);
-    return f;
-}
-
-QStringList StaticForceModel::terms() const
-{
-    QStringList names;
-    for (const Monomial& t : terms_)
-        names << t.name;
-    return names;
-}
-
-bool StaticModelFeedforward::invert(double force, double b, double f, double* a_out, QString* why) const
-{
-    const double a_max = limits_.maxAmplitude(b, f);
-    auto g = [&](double a) { return model_.force(a, b) - force; };
-    if (g(0.0) >= 0.0) {  // even a still tail gives that much (or the model's floor is above it)
-        *a_out = 0.0;
+    FeedforwardCommand c;
+    QString error;
+    if (inverse_.amplitudeFor(force, b, f, &c, &error)) {
+        *a = c.a_deg;
         return true;
     }
-    double prev = 0.0;
-    for (int i = 1; i <= kScanSteps; ++i) {
-        const double a = a_max * i / kScanSteps;
-        if (g(a) >= 0.0) {
-            double lo = prev, hi = a;
-            for (int k = 0; k < 60; ++k) {
-                const double mid = 0.5 * (lo + hi);
-                (g(mid) < 0.0 ? lo : hi) = mid;
-            }
-            *a_out = 0.5 * (lo + hi);
-            return true;
-        }
-        prev = a;
-    }
-    *a_out = a_max;
+    double lo = 0.0, hi = 0.0;
+    QString ignored;
+    if (inverse_.allowedAmplitudes(b, f, &lo, &hi, &ignored))
+        *a = force > maxForce(b, f) ? hi : lo;
+    else
+        *a = 0.0;
     if (why)
-        *why = QStringLiteral("a force of %1 N is beyond the static model's reach at b = %2 deg, f = %3 Hz "
-                              "(at most %4 N with a <= %5 deg)")
-                   .arg(force).arg(b).arg(f).arg(maxForce(b, f), 0, 'g', 4).arg(a_max);
+        *why = error;
     return false;
 }
 
@@ -151,16 +57,20 @@ double StaticModelFeedforward::amplitudeFor(double force, double b, double f) co
 
 double StaticModelFeedforward::maxForce(double b, double f) const
 {
-    const double a_max = limits_.maxAmplitude(b, f);
-    double best = model_.force(0.0, b);
+    double lo = 0.0, hi = 0.0;
+    QString error;
+    if (!inverse_.allowedAmplitudes(b, f, &lo, &hi, &error))
+        return 0.0;
+    double best = model().steadyState(lo, b);
     for (int i = 1; i <= kScanSteps; ++i)
-        best = std::max(best, model_.force(a_max * i / kScanSteps, b));
+        best = std::max(best, model().steadyState(lo + (hi - lo) * i / kScanSteps, b));
     return best;
 }
 
 QString StaticModelFeedforward::description() const
 {
-    return QStringLiteral("inverse static model (%1) from %2").arg(model_.terms().join(", "), model_.source());
+    return QStringLiteral("inverse static model (%1) from %2")
+        .arg(termNames(model().terms).join(", "), source_.isEmpty() ? QStringLiteral("memory") : source_);
 }
 
 }  // namespace finlab
