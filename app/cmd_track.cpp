@@ -69,6 +69,8 @@ int runTrack(const QStringList& args)
     p.addOption({"tt", "Back-calculation tracking time in s (default Ti, sqrt(Ti Td) with D).", "S"});
     p.addOption({"weights", "Setpoint weights b,c on the P and D terms (default 1,0).", "B,C"});
     p.addOption({"tare", "Seconds of still tail for the tare before tracking (default 2).", "S"});
+    p.addOption({"auto", "Simulated rig only: identify the models, tune, track with the best candidate and with the "
+                         "paper's FF-PI; DIR/auto, DIR/paper_ff_pi, DIR/comparison.json."});
     int code = 0;
     if (!parseOrExit(p, args, cmd,
                      "Track a forward-force reference in closed loop: the tail amplitude a is the command, b and f\n"
@@ -121,6 +123,13 @@ int runTrack(const QStringList& args)
     if (!parseTuningRule(p.value("rule"), &req.rule))
         return fail(cmd, QStringLiteral("--rule: unknown rule '%1' (one of: %2)").arg(p.value("rule"), tuningRuleNames().join(", ")), kBadInput);
 
+    if (p.isSet("auto")) {
+        if (!rig_options.spec.simulated)
+            return fail(cmd, "--auto runs on the simulated rig only (--rig sim)", kBadInput);
+        if (req.config.reference.minOver(req.config.duration_s) < 0.0)
+            return fail(cmd, "--reference goes below 0 N: the loop pushes forward", kBadInput);
+        return runTrackAuto(req, p.value("out"));
+    }
     if (!parseControllerSpec(p.value("controller"), &req.controller, &message))
         return fail(cmd, message, kBadInput);
     if (p.isSet("fopdt")) {

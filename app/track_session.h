@@ -34,4 +34,9 @@ bool prepareTrack(TrackRequest* req, QString* message);
 // DIR/track.csv and DIR/metrics.json and prints the metrics. Returns the exit code.
 int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* outcome, bool quiet = false);
 
+// --auto on the simulated rig: identify (modulated sweep -> static model, steps -> FOPDT), tune,
+// track with each candidate and with the paper's FF-PI; DIR/auto, DIR/paper_ff_pi,
+// DIR/candidates/*, DIR/comparison.json. `base` holds the rig, reference, duration, b, f.
+int runTrackAuto(const TrackRequest& base, const QString& dir);
+
 }  // namespace finlab::cli
