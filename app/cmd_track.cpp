@@ -69,6 +69,7 @@ int runTrack(const QStringList& args)
     p.addOption({"tt", "Back-calculation tracking time in s (default Ti, sqrt(Ti Td) with D).", "S"});
     p.addOption({"weights", "Setpoint weights b,c on the P and D terms (default 1,0).", "B,C"});
     p.addOption({"tare", "Seconds of still tail for the tare before tracking (default 2).", "S"});
+    p.addOption({"pre-roll", "Seconds of flapping at the feedforward's amplitude for r(0) before tracking (default 0).", "S"});
     p.addOption({"auto", "Simulated rig only: identify the models, tune, track with the best candidate and with the "
                          "paper's FF-PI; DIR/auto, DIR/paper_ff_pi, DIR/comparison.json."});
     int code = 0;
@@ -86,7 +87,8 @@ int runTrack(const QStringList& args)
     req.rig = rig_options;
     if (!numberOption(p, "duration", &req.config.duration_s, &message) || !numberOption(p, "b", &req.config.b_deg, &message)
         || !numberOption(p, "f", &req.config.f_hz, &message) || !numberOption(p, "period", &req.config.control_period_s, &message)
-        || !numberOption(p, "tt", &req.config.pid.Tt_s, &message) || !numberOption(p, "tare", &req.tare_s, &message))
+        || !numberOption(p, "tt", &req.config.pid.Tt_s, &message) || !numberOption(p, "tare", &req.tare_s, &message)
+        || !numberOption(p, "pre-roll", &req.pre_roll_s, &message))
         return fail(cmd, message, kBadInput);
     if (!p.isSet("reference"))
         return fail(cmd, "--reference: give the force reference (e.g. half-sine:min=0.2,max=0.45,period=10)", kBadInput);
@@ -94,8 +96,8 @@ int runTrack(const QStringList& args)
         return fail(cmd, "--duration: give a tracking time greater than 0 s", kBadInput);
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output folder", kBadInput);
-    if (req.config.control_period_s < 0.0 || req.config.pid.Tt_s < 0.0 || req.tare_s < 0.0)
-        return fail(cmd, "--period, --tt and --tare must not be negative", kBadInput);
+    if (req.config.control_period_s < 0.0 || req.config.pid.Tt_s < 0.0 || req.tare_s < 0.0 || req.pre_roll_s < 0.0)
+        return fail(cmd, "--period, --tt, --tare and --pre-roll must not be negative", kBadInput);
     req.config.limits = rig_options.limits();
     if (req.config.f_hz <= 0.0)
         return fail(cmd, QStringLiteral("--f: %1 Hz must be greater than 0").arg(req.config.f_hz), kBadInput);

@@ -133,6 +133,21 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     if (c.smith)
         csv.writeMeta("smith_predictor", QStringLiteral("K %1, tau %2 s, L %3 s").arg(c.smith->K).arg(c.smith->tau_s).arg(c.smith->L_s));
 
+    if (req.pre_roll_s > 0.0 && c.feedforward) {
+        const double a0 = c.feedforward->amplitudeFor(c.reference.at(0.0), c.b_deg, c.f_hz);
+        if (!rig->setWaveform({a0, c.b_deg, c.f_hz}, &message))
+            return abort(message);
+        double t_end = -1.0;
+        if (!loop.runUntil(
+                [&](const ProcessedSample& s) {
+                    if (t_end < 0.0)
+                        t_end = s.raw.t_s + req.pre_roll_s;
+                    return stopRequested().load() || s.raw.t_s >= t_end - 1e-9;
+                },
+                &message))
+            return abort(message);
+        csv.writeMeta("pre_roll", QStringLiteral("%1 s at a = %2 deg before t = 0").arg(req.pre_roll_s).arg(a0));
+    }
     TrackingRunner runner(*rig, c);
     runner.setCsv(&csv);
     loop.addConsumer(&runner);
@@ -164,6 +179,7 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     json.insert("estimator", thrustEstimateName(c.estimate));
     json.insert("preview_s", c.preview_s);
     json.insert("ff_lag_s", c.ff_lag_s);
+    json.insert("pre_roll_s", req.pre_roll_s);
     json.insert("rig", rig_meta);
     json.insert("completed", ok && !interrupted && !runner.failed() && runner.finished());
     if (!writeJsonFile(QDir(dir).filePath("metrics.json"), json, &message))

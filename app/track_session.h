@@ -17,6 +17,9 @@ struct TrackRequest {
     std::optional<FopdtPlant> fopdt;  // --fopdt
     TuningRule rule = TuningRule::Simc;
     double tare_s = 2.0;
+    // Seconds of flapping at the feedforward's amplitude for r(0) before tracking starts, so the
+    // run starts bumpless from a settled tail rather than from rest (0: start from rest).
+    double pre_roll_s = 0.0;
     QString gains_source;             // filled by prepareTrack: "--gains", "paper", "simc on FILE", …
 };
 

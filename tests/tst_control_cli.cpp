@@ -201,6 +201,46 @@ private slots:
         QVERIFY(!QFile::exists(out + "/track.csv"));
     }
 
+    void autoChainBeatsThePaperFfPi()
+    {
+        // The whole chain on the simulated rig; the reference spans most of the fin's range
+        // (the paper gives neither its half-sine's levels nor its period).
+        const QString out = dir_.filePath("auto");
+        const Run r = runFinlab({"track", "--rig", "sim", "--seed", "1", "--auto", "--reference",
+                                 "half-sine:min=0.15,max=0.5,period=10", "--duration", "60", "--out", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        for (const char* sub : {"auto", "paper_ff_pi"}) {
+            QVERIFY2(QFile::exists(out + "/" + sub + "/track.csv"), sub);
+            QVERIFY2(readJson(out + "/" + sub + "/metrics.json").contains("rmse_N"), sub);
+        }
+        // The identified models are written and are of the right kinds.
+        QCOMPARE(readJson(out + "/auto/static.json")["kind"].toString(), QString("static"));
+        const QJsonObject fopdt = readJson(out + "/auto/fopdt.json");
+        QCOMPARE(fopdt["kind"].toString(), QString("fopdt"));
+        QVERIFY(std::abs(fopdt["K"].toDouble() - 0.0092) < 0.0015);  // the simulator's slope, 0.0092 N/deg
+        const QJsonObject c = readJson(out + "/comparison.json");
+        const QJsonObject a = c["auto"].toObject(), paper = c["paper_ff_pi"].toObject();
+        QVERIFY(a.contains("controller") && a.contains("gains") && a.contains("rmse_N"));
+        QCOMPARE(paper["gains"].toObject()["Kp"].toDouble(), 9.0);
+        // Same run length and seed: both files have the same rows and times.
+        CsvTable ta, tp;
+        QString e;
+        QVERIFY(CsvTable::read(out + "/auto/track.csv", &ta, &e));
+        QVERIFY(CsvTable::read(out + "/paper_ff_pi/track.csv", &tp, &e));
+        QCOMPARE(ta.rows(), tp.rows());
+        QCOMPARE(ta.meta.value("seed"), tp.meta.value("seed"));
+        // The metrics agree with the files.
+        QCOMPARE(readJson(out + "/auto/metrics.json")["rmse_N"].toDouble(), a["rmse_N"].toDouble());
+        QVERIFY2(a["rmse_N"].toDouble() <= 0.5 * paper["rmse_N"].toDouble(),
+                 qPrintable(QString("auto %1 N vs paper %2 N").arg(a["rmse_N"].toDouble()).arg(paper["rmse_N"].toDouble())));
+        QVERIFY(r.out.contains("ratio"));
+        // --auto is the simulator's only.
+        const Run hw = runFinlab({"track", "--rig", "ft300:/dev/null", "--auto", "--reference", "step:to=0.3", "--duration",
+                                  "5", "--out", dir_.filePath("hw")});
+        QCOMPARE(hw.code, 2);
+        QVERIFY2(hw.err.contains("simulated rig only"), qPrintable(hw.err));
+    }
+
     void trackStopsWithTheTailCentredAndKeepsTheRows()
     {
         const QString out = dir_.filePath("stopped");
