@@ -10,6 +10,7 @@
 #include "control/fopdt_simulation.h"
 #include "control/force_reference.h"
 #include "control/smith_predictor.h"
+#include "control/thrust_estimator.h"
 #include "control/tracking_runner.h"
 #include "control/tuning.h"
 #include "rig/sim/sim_rig.h"
@@ -476,6 +477,40 @@ private slots:
         QVERIFY(!ForceReference::parse("square:a=1", &r, &e));
         QVERIFY(!ForceReference::parse("step:to=x", &r, &e));
         QVERIFY(e.contains("to = 'x'"));
+    }
+
+    void halfCycleEstimateHasHalfTheDelay()
+    {
+        // Forward force = a slow ramp (0.1 N/s) + a ripple at 2f, f = 1.4 Hz, 100 Hz samples. The
+        // full-cycle mean lags the ramp by half a cycle (T/2), the half-cycle mean by T/4; both
+        // remove the 2f ripple.
+        const double f = 1.4, T = 1.0 / f;
+        ThrustEstimator full(ThrustEstimate::FullCycle), half(ThrustEstimate::HalfCycle);
+        double e_full = 0, e_half = 0;
+        for (int k = 0; k <= 1000; ++k) {
+            const double t = k * 0.01;
+            const double x = 0.1 * t + 0.2 * std::sin(2 * kPi * 2 * f * t);
+            ProcessedSample s;
+            s.raw.t_s = t;
+            s.raw.phase_cycles = f * t;
+            s.forward_N = x;
+            s.forward_cycle_N = NAN;
+            const double h = half.add(s);
+            if (t > 2.0) {
+                e_half = std::max(e_half, std::abs(h - 0.1 * (t - T / 4)));
+            }
+        }
+        // The full-cycle estimate is the pipeline's: check it through a CycleAverager of one cycle.
+        CycleAverager one(1.0);
+        for (int k = 0; k <= 1000; ++k) {
+            const double t = k * 0.01;
+            one.add(t, f * t, 0.1 * t + 0.2 * std::sin(2 * kPi * 2 * f * t));
+            if (t > 2.0)
+                e_full = std::max(e_full, std::abs(one.mean() - 0.1 * (t - T / 2)));
+        }
+        QVERIFY2(e_half < 0.005, qPrintable(QString::number(e_half)));  // trapezoids on a 100 Hz sine
+        QVERIFY2(e_full < 0.005, qPrintable(QString::number(e_full)));
+        QVERIFY(std::isnan(full.add(ProcessedSample{})));  // the full-cycle estimate is the sample's own field
     }
 
     void trackerOnTheSimulatedRig()
