@@ -22,6 +22,7 @@ int runModulate(const QStringList& args);
 int runStep(const QStringList& args);
 int runFit(const QStringList& args);
 int runFitStep(const QStringList& args);
+int runPlot(const QStringList& args);
 int runTune(const QStringList& args);
 int runTrack(const QStringList& args);
 

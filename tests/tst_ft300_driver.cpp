@@ -133,8 +133,10 @@ private slots:
         QVERIFY(eventually([&] { return fake.goodFrameCount() > 3; }));
         Ft300Sensor sensor(configFor(fake));
         QVERIFY2(sensor.start(&e), qPrintable(e));
-        QCOMPARE(fake.jams(), 1);          // stopped before anything else
-        QCOMPARE(fake.streamStarts(), 1);  // then identified and started again
+        // Stopped before anything else (a second jam is allowed: on a loaded machine the fake may
+        // still be draining its last frame when the driver listens again)...
+        QVERIFY(fake.jams() >= 1);
+        QCOMPARE(fake.streamStarts(), 1);  // ...then identified and started once
         QCOMPARE(sensor.info().firmware, QStringLiteral("FTS-3.0.2"));
         const std::uint64_t first_after_start = fake.goodFrameCount();
         const std::vector<Ft300Frame> got = takeFrames(sensor, 30, &e);

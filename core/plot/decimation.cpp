@@ -1,0 +1,56 @@
+#include "plot/decimation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace finlab {
+
+QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector<double>& y, std::size_t first,
+                                 std::size_t last, double x0, double x1, int columns)
+{
+    QList<QPointF> out;
+    last = std::min({last, x.size(), y.size()});
+    if (first >= last)
+        return out;
+    columns = std::max(columns, 1);
+    if (last - first <= 4 * static_cast<std::size_t>(columns) || !(x1 > x0)) {
+        out.reserve(static_cast<qsizetype>(last - first));
+        for (std::size_t i = first; i < last; ++i)
+            if (!std::isnan(y[i]))
+                out.append(QPointF(x[i], y[i]));
+        return out;
+    }
+    out.reserve(4 * columns + 4);
+    const double column_width = (x1 - x0) / columns;
+    std::size_t i = first;
+    while (i < last) {
+        // The right edge of the column x[i] falls in; comparing against it avoids a floor() per row.
+        const double col = std::floor((x[i] - x0) / column_width);
+        const double edge = x0 + (col + 1.0) * column_width;
+        std::size_t i_first = last, i_min = last, i_max = last, i_last = last;
+        for (; i < last && x[i] < edge; ++i) {
+            const double v = y[i];
+            if (std::isnan(v))
+                continue;
+            if (i_first == last)
+                i_first = i_min = i_max = i;
+            else if (v < y[i_min])
+                i_min = i;
+            else if (v > y[i_max])
+                i_max = i;
+            i_last = i;
+        }
+        if (i_first == last)
+            continue;
+        const std::size_t picks[4] = {i_first, std::min(i_min, i_max), std::max(i_min, i_max), i_last};
+        std::size_t previous = last;
+        for (std::size_t p : picks)
+            if (p != previous) {
+                out.append(QPointF(x[p], y[p]));
+                previous = p;
+            }
+    }
+    return out;
+}
+
+}  // namespace finlab
