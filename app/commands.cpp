@@ -13,6 +13,8 @@ const std::vector<Command>& commands()
         {"fit", "Least-squares static model of a column on terms of a and b; --compare for the paper's baskets.", runFit},
         {"fit-step", "FOPDT model K e^(-Ls)/(tau s+1) fitted to step tests.", runFitStep},
         {"plot", "Render columns of a CSV to PNG, SVG or PDF (no display needed).", runPlot},
+        {"tune", "PID gains and robustness figures from a FOPDT model.", runTune},
+        {"track", "Track a forward-force reference in closed loop.", runTrack},
     };
     return table;
 }

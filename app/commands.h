@@ -23,5 +23,7 @@ int runStep(const QStringList& args);
 int runFit(const QStringList& args);
 int runFitStep(const QStringList& args);
 int runPlot(const QStringList& args);
+int runTune(const QStringList& args);
+int runTrack(const QStringList& args);
 
 }  // namespace finlab::cli
