@@ -61,5 +61,6 @@ std::vector<Metric> streamMetrics(const BenchOptions& o);
 std::vector<Metric> simulatorMetrics(const BenchOptions& o);
 std::vector<Metric> plotMetrics(const BenchOptions& o);
 std::vector<Metric> experimentMetrics(const BenchOptions& o);
+std::vector<Metric> controlMetrics(const BenchOptions& o);
 
 }  // namespace finlab::bench

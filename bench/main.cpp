@@ -34,7 +34,7 @@ int main(int argc, char** argv)
     }
 
     std::vector<Metric> all;
-    for (auto* group : {streamMetrics, pipelineMetrics, simulatorMetrics, plotMetrics, experimentMetrics})
+    for (auto* group : {streamMetrics, pipelineMetrics, simulatorMetrics, plotMetrics, experimentMetrics, controlMetrics})
         for (const Metric& m : group(options)) {
             all.push_back(m);
             out << QString("%1 %2 %3 ratio %4 (%5 %6) %7\n")

@@ -21,7 +21,7 @@ private slots:
         const QJsonObject metrics = QJsonDocument::fromJson(f.readAll()).object().value("metrics").toObject();
         for (const char* name : {"pipeline_realtime_factor", "pipeline_vs_naive_window", "sim_realtime_factor",
                                  "plot_decimated_vs_all", "plot_1h_vs_10s", "memory_per_sample_ratio",
-                                 "adaptive_test_share"}) {
+                                 "adaptive_test_share", "tracking_rmse_ratio", "latency_p99_share"}) {
             QVERIFY2(metrics.contains(name), name);
             const QJsonObject m = metrics.value(name).toObject();
             for (const char* key : {"value", "baseline", "ratio", "target"})
