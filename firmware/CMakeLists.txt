@@ -80,4 +80,8 @@ if(FINLAB_BUILD_TESTS)
   finlab_add_test(tst_servo_sim_pty SOURCES tests/tst_servo_sim_pty.cpp LIBS Qt6::SerialPort)
   target_compile_definitions(tst_servo_sim_pty PRIVATE FINLAB_SERVO_SIM="$<TARGET_FILE:finlab-servo-sim>")
   add_dependencies(tst_servo_sim_pty finlab-servo-sim)
+  # The host's ServoLink (core/devices) against the real firmware.
+  finlab_add_test(tst_servo_link_firmware SOURCES tests/tst_servo_link_firmware.cpp)
+  target_compile_definitions(tst_servo_link_firmware PRIVATE FINLAB_SERVO_SIM="$<TARGET_FILE:finlab-servo-sim>")
+  add_dependencies(tst_servo_link_firmware finlab-servo-sim)
 endif()
