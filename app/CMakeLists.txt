@@ -3,6 +3,7 @@ add_library(finlab_cli STATIC
   cmd_record.cpp
   cmd_probe.cpp)
   experiment_cli.cpp cmd_sweep.cpp cmd_modulate.cpp cmd_step.cpp)
+  cmd_fit.cpp cmd_fit_step.cpp)
 target_include_directories(finlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_cli PUBLIC finlab_core)
 

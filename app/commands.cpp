@@ -10,6 +10,8 @@ const std::vector<Command>& commands()
         {"sweep", "Run a resumable sweep of (a, b, f) tests (paper grid, adaptive, or a plan file).", runSweep},
         {"modulate", "Record the paper's amplitude (and offset) modulated sweeps.", runModulate},
         {"step", "Record amplitude or offset step responses at an operating point.", runStep},
+        {"fit", "Least-squares static model of a column on terms of a and b; --compare for the paper's baskets.", runFit},
+        {"fit-step", "FOPDT model K e^(-Ls)/(tau s+1) fitted to step tests.", runFitStep},
     };
     return table;
 }

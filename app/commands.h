@@ -20,5 +20,7 @@ int runProbe(const QStringList& args);
 int runSweep(const QStringList& args);
 int runModulate(const QStringList& args);
 int runStep(const QStringList& args);
+int runFit(const QStringList& args);
+int runFitStep(const QStringList& args);
 
 }  // namespace finlab::cli
