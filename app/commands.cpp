@@ -12,6 +12,8 @@ const std::vector<Command>& commands()
         {"step", "Record amplitude or offset step responses at an operating point.", runStep},
         {"fit", "Least-squares static model of a column on terms of a and b; --compare for the paper's baskets.", runFit},
         {"fit-step", "FOPDT model K e^(-Ls)/(tau s+1) fitted to step tests.", runFitStep},
+        {"tune", "PID gains and robustness figures from a FOPDT model.", runTune},
+        {"track", "Track a forward-force reference in closed loop.", runTrack},
     };
     return table;
 }
