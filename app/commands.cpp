@@ -14,6 +14,7 @@ const std::vector<Command>& commands()
         {"fit-step", "FOPDT model K e^(-Ls)/(tau s+1) fitted to step tests.", runFitStep},
         {"tune", "PID gains and robustness figures from a FOPDT model.", runTune},
         {"track", "Track a forward-force reference in closed loop.", runTrack},
+        {"plot", "Render columns of a CSV to PNG, SVG or PDF (no display needed).", runPlot},
     };
     return table;
 }

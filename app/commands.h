@@ -24,5 +24,6 @@ int runFit(const QStringList& args);
 int runFitStep(const QStringList& args);
 int runTune(const QStringList& args);
 int runTrack(const QStringList& args);
+int runPlot(const QStringList& args);
 
 }  // namespace finlab::cli
