@@ -1,11 +1,10 @@
 add_library(finlab_cli STATIC
   command_line.cpp rig_options.cpp commands.cpp
   cmd_record.cpp
-  cmd_probe.cpp)
-  experiment_cli.cpp cmd_sweep.cpp cmd_modulate.cpp cmd_step.cpp)
-  cmd_fit.cpp cmd_fit_step.cpp)
+  cmd_probe.cpp
+  experiment_cli.cpp cmd_sweep.cpp cmd_modulate.cpp cmd_step.cpp
+  cmd_fit.cpp cmd_fit_step.cpp
   cmd_tune.cpp cmd_track.cpp track_session.cpp)
-  cmd_record.cpp)
 target_sources(finlab_cli PRIVATE cmd_plot.cpp)
 target_include_directories(finlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_cli PUBLIC finlab_core)
