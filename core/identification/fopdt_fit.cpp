@@ -85,15 +85,17 @@ std::vector<StepEdge> findSteps(const StepRecord& r, QString* why)
     const auto [lo, hi] = std::minmax_element(r.u.begin(), r.u.end());
     const double range = *hi - *lo;
     double largest = 0.0;
-    for (std::size_t i = 1; i < r.u.size(); ++i) {
-        const double jump = std::abs(r.u[i] - r.u[i - 1]);
-        largest = std::max(largest, jump);
-        if (range > 0 && jump > 0.5 * range)
-            edges.push_back({i, r.u[i - 1], r.u[i]});
-    }
+    for (std::size_t i = 1; i < r.u.size(); ++i)
+        largest = std::max(largest, std::abs(r.u[i] - r.u[i - 1]));
+    // A step is a jump of at least a quarter of the range (a ramp has none); with that, every jump
+    // above half the largest counts, so a staircase 0 -> 20 -> 40 gives two steps.
+    if (range > 0 && largest >= 0.25 * range)
+        for (std::size_t i = 1; i < r.u.size(); ++i)
+            if (std::abs(r.u[i] - r.u[i - 1]) > 0.5 * largest)
+                edges.push_back({i, r.u[i - 1], r.u[i]});
     if (edges.empty())
         *why = range > 0 ? QStringLiteral("%1: the input never steps: its largest change between two samples is %2, "
-                                          "less than half its range %3")
+                                          "less than a quarter of its range %3")
                                .arg(r.source).arg(largest).arg(range)
                          : QStringLiteral("%1: the input never steps: it is constant at %2").arg(r.source).arg(*lo);
     return edges;
@@ -179,6 +181,11 @@ bool fitFopdt(const std::vector<StepRecord>& records, const FopdtFitOptions& opt
     m.K = x(0);
     m.tau_s = std::exp(x(1));
     m.L_s = std::exp(x(2));
+    if (!std::isfinite(m.K) || !std::isfinite(m.tau_s) || !std::isfinite(m.L_s)) {
+        *error = QStringLiteral("%1: the fit did not converge (K %2, tau %3 s, L %4 s from the start K %5, tau %6 s, L %7 s)")
+                     .arg(r0.source).arg(m.K).arg(m.tau_s).arg(m.L_s).arg(res.start.K).arg(res.start.tau_s).arg(res.start.L_s);
+        return false;
+    }
     Eigen::VectorXd f(functor.values());
     functor(x, f);
     Eigen::MatrixXd j(functor.values(), functor.inputs());
@@ -191,12 +198,18 @@ bool fitFopdt(const std::vector<StepRecord>& records, const FopdtFitOptions& opt
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
     const Eigen::VectorXd sv = svd.singularValues();
     Eigen::VectorXd inv2 = Eigen::VectorXd::Zero(sv.size());
-    for (Eigen::Index k = 0; k < sv.size(); ++k)
-        inv2(k) = sv(k) > sv(0) * 1e-12 ? 1.0 / (sv(k) * sv(k)) : 0.0;
+    Eigen::VectorXd unidentified = Eigen::VectorXd::Zero(sv.size());
+    for (Eigen::Index k = 0; k < sv.size(); ++k) {
+        if (sv(k) > sv(0) * 1e-10)
+            inv2(k) = 1.0 / (sv(k) * sv(k));
+        else  // a direction the data does not determine (e.g. L pressed to 0): no finite error
+            unidentified += svd.matrixV().col(k).cwiseAbs2();
+    }
     const Eigen::MatrixXd cov = s2 * svd.matrixV() * inv2.asDiagonal() * svd.matrixV().transpose();
-    m.K_se = std::sqrt(cov(0, 0));
-    m.tau_se = std::sqrt(cov(1, 1));
-    m.L_se = std::sqrt(cov(2, 2));
+    auto se = [&](int i) { return unidentified(i) > 1e-6 ? kNaN : std::sqrt(cov(i, i)); };
+    m.K_se = se(0);
+    m.tau_se = se(1);
+    m.L_se = se(2);
 
     double ss_dev = 0.0;
     Eigen::Index i = 0;
