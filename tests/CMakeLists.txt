@@ -46,3 +46,7 @@ add_dependencies(tst_sweep_cli finlab)
 finlab_add_test(tst_identification)
 finlab_add_test(tst_fit_cli)
 add_dependencies(tst_fit_cli finlab)
+
+# Reliability: limits never crossed, whatever the command path (docs/RELIABILITY.md).
+finlab_add_test(tst_reliability_limits TIMEOUT 120)
+finlab_add_test(tst_reliability_faults TIMEOUT 120)

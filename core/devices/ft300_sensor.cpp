@@ -58,11 +58,18 @@ bool drainUntilSilent(int fd, int silence_ms, int cap_ms)
 }
 }  // namespace
 
+// Built piece by piece, not with chained QString::arg(): a register byte that is '%' followed by
+// a digit would become a place marker for the next arg() and garble the rest.
 QString ft300FirmwareString(const std::uint16_t r[3])
 {
-    return QStringLiteral("%1%2%3-%4.%5.%6")
-        .arg(QChar(r[0] >> 8)).arg(QChar(r[0] & 0xFF)).arg(QChar(r[1] >> 8))
-        .arg(r[1] & 0xFF).arg(r[2] >> 8).arg(r[2] & 0xFF);
+    QString s;
+    s += QChar(r[0] >> 8);
+    s += QChar(r[0] & 0xFF);
+    s += QChar(r[1] >> 8);
+    s += QLatin1Char('-');
+    s += QString::number(r[1] & 0xFF) + QLatin1Char('.') + QString::number(r[2] >> 8) + QLatin1Char('.')
+        + QString::number(r[2] & 0xFF);
+    return s;
 }
 
 QString ft300SerialString(const std::uint16_t r[4])
@@ -70,9 +77,23 @@ QString ft300SerialString(const std::uint16_t r[4])
     const quint32 number = (static_cast<quint32>(r[3]) << 16) | r[2];
     if (number == 0)
         return {};
-    return QStringLiteral("%1%2%3-%4")
-        .arg(QChar(r[0] >> 8)).arg(QChar(r[0] & 0xFF)).arg(QChar(r[1] >> 8))
-        .arg(number, 4, 10, QLatin1Char('0'));
+    QString s;
+    s += QChar(r[0] >> 8);
+    s += QChar(r[0] & 0xFF);
+    s += QChar(r[1] >> 8);
+    s += QLatin1Char('-');
+    s += QStringLiteral("%1").arg(number, 4, 10, QLatin1Char('0'));
+    return s;
+}
+
+bool ft300InfoFromRegisters(const std::uint16_t fw[3], const std::uint16_t serial[5], Ft300Info* info)
+{
+    if ((fw[0] >> 8) != 'F')
+        return false;
+    info->firmware = ft300FirmwareString(fw);
+    info->serial = ft300SerialString(serial);
+    info->production_year = serial[4];
+    return true;
 }
 
 Ft300Sensor::Ft300Sensor(Ft300Config config) : config_(std::move(config))
@@ -143,7 +164,9 @@ bool Ft300Sensor::connectAndIdentify(Ft300Info* info, QString* error)
         closePort();
         return false;
     }
-    if ((fw[0] >> 8) != 'F') {
+    Ft300Info identity;
+    const std::uint16_t no_serial[5] = {};
+    if (!ft300InfoFromRegisters(fw, no_serial, &identity)) {
         if (error)
             *error = QStringLiteral("the device on %1 is not an FT300 (firmware id %2)").arg(config_.port, ft300FirmwareString(fw));
         closePort();
@@ -155,10 +178,7 @@ bool Ft300Sensor::connectAndIdentify(Ft300Info* info, QString* error)
         return false;
     }
     static_assert(kYearRegister == kSerialRegister + 4);
-    info->firmware = ft300FirmwareString(fw);
-    info->serial = ft300SerialString(serial);
-    info->production_year = serial[4];
-    return true;
+    return ft300InfoFromRegisters(fw, serial, info);
 }
 
 bool Ft300Sensor::startStream(QString* error)

@@ -134,6 +134,15 @@ bool checkRanges(const SweepPlan& p, QString* error)
         return outside("f_Hz.from", p.f.from, "f > 0 Hz");
     if (p.f.to > l.f_max_hz + kEps)
         return outside("f_Hz.to", p.f.to, QStringLiteral("f <= %1 Hz").arg(l.f_max_hz));
+    // Three ranges of up to 10000 values each would be 10^12 combinations: enumerating them
+    // would hang the reader, and no sweep is that long.
+    const double combinations = static_cast<double>(p.a.values().size()) * static_cast<double>(p.b.values().size())
+        * static_cast<double>(p.f.values().size());
+    if (combinations > 1e6) {
+        *error = QStringLiteral("a_deg, b_deg, f_Hz: %1 combinations of a, b and f, more than 1000000 (use larger steps)")
+                     .arg(combinations, 0, 'g', 3);
+        return false;
+    }
     if (p.gridPoints().empty()) {
         *error = QStringLiteral("a_deg, b_deg, f_Hz: no grid point satisfies a <= %1 - |b| and a * f <= %2 deg*Hz")
                      .arg(l.amplitude_sum_max_deg).arg(l.speed_limit_deg_hz);
@@ -178,8 +187,13 @@ std::vector<double> ParameterRange::values() const
     std::vector<double> v;
     if (step <= 0.0 || from > to + kEps)
         return v;
-    const long n = static_cast<long>(std::floor((to - from) / step + 1e-7));
-    for (long i = 0; i <= n && i <= 100000; ++i)
+    // A huge span or a tiny step makes the count exceed any long, and converting such a double
+    // is undefined behaviour: cap it (at most 100001 values are produced anyway).
+    const double steps = std::floor((to - from) / step + 1e-7);
+    if (!(steps >= 0.0))
+        return v;
+    const long n = steps < 100000.0 ? static_cast<long>(steps) : 100000;
+    for (long i = 0; i <= n; ++i)
         v.push_back(tidy(from + i * step));
     return v;
 }

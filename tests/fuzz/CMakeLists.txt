@@ -20,3 +20,10 @@ function(finlab_add_fuzzer name)
 endfunction()
 
 finlab_add_fuzzer(fuzz_csv_reader)
+finlab_add_fuzzer(fuzz_ft300_stream)
+finlab_add_fuzzer(fuzz_modbus_reply)
+finlab_add_fuzzer(fuzz_plan_json)
+finlab_add_fuzzer(fuzz_model_json SOURCES fuzz_model_json.cpp fuzz_model_json_control.cpp)
+# The firmware's line protocol, compiled for the host.
+finlab_add_fuzzer(fuzz_servo_line SOURCES fuzz_servo_line.cpp ${PROJECT_SOURCE_DIR}/firmware/src/line_protocol.c)
+target_include_directories(fuzz_servo_line PRIVATE ${PROJECT_SOURCE_DIR}/firmware/src)

@@ -1,0 +1,198 @@
+// Fault injection on the sensor stream: a sweep whose samples travel as FT300 stream frames
+// (the sensor's fixed-point encoding and CRC) through a byte stream that corrupts a chosen share
+// of its bytes, parsed back by the devices' frame parser, all in virtual time. A frame the
+// parser rejects is a lost 10 ms slot, as on the hardware rig (HardwareRig skips missing slots);
+// the sweep must still measure every test once, with the results of a clean run within noise.
+#include <QTest>
+#include <cmath>
+#include <random>
+
+#include "devices/ft300_frame_parser.h"
+#include "experiments/sweep_plan.h"
+#include "experiments/sweep_runner.h"
+#include "experiments/test_design.h"
+#include "rig/acquisition.h"
+#include "rig/pipeline.h"
+#include "rig/sim/sim_rig.h"
+#include "rig/wrench_encoding.h"
+
+using namespace finlab;
+
+namespace {
+
+// SimRig behind a corrupting FT300 byte stream. Commands go straight to the simulator (the servo
+// link is not under test here); each simulated sample is sent as one 16-byte frame, each byte
+// corrupted (one random bit flipped) with probability `byte_error_rate`. A sample comes out when
+// the parser completes a frame with the bytes of its slot, carrying the decoded wrench.
+class CorruptedStreamRig final : public Rig {
+public:
+    CorruptedStreamRig(SimRigConfig config, double byte_error_rate, quint64 seed)
+        : sim_(config), rate_(byte_error_rate), rng_(seed)
+    {
+    }
+
+    QString kind() const override { return sim_.kind(); }
+    QString description() const override { return sim_.description() + " behind a corrupting FT300 stream"; }
+    QJsonObject metadata() const override { return sim_.metadata(); }
+    RigLimits limits() const override { return sim_.limits(); }
+    double sampleRateHz() const override { return sim_.sampleRateHz(); }
+    bool open(QString* error) override { return sim_.open(error); }
+    void close() override { sim_.close(); }
+    bool setWaveform(const TailWaveform& w, QString* error) override { return sim_.setWaveform(w, error); }
+    void centre() override { sim_.centre(); }
+    void beginTest(quint64 index) override { sim_.beginTest(index); }
+    StreamHealth health() const override
+    {
+        StreamHealth h = sim_.health();
+        h.frames = parser_.counters().frames;
+        h.crc_errors = parser_.counters().crc_errors;
+        h.resyncs = parser_.counters().resyncs;
+        h.gaps = lost_;
+        return h;
+    }
+
+    bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override
+    {
+        sent_.clear();
+        if (!sim_.read(sent_, timeout_ms, error))
+            return false;
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::uniform_int_distribution<int> bit(0, 7);
+        for (const Sample& s : sent_) {
+            std::vector<std::uint8_t> bytes = encodeFt300Frame(encodeWrench(s.wrench));
+            for (std::uint8_t& b : bytes)
+                if (u(rng_) < rate_) {
+                    b ^= static_cast<std::uint8_t>(1u << bit(rng_));
+                    ++corrupted_bytes_;
+                }
+            frames_.clear();
+            parser_.feed(bytes.data(), bytes.size(), frames_);
+            if (frames_.empty()) {
+                ++lost_;
+                continue;
+            }
+            // Normally one frame; a corrupted header can hold back the previous slot's frame
+            // until this one's bytes arrive. The newest one is this slot's.
+            Sample r = s;
+            r.wrench = decodeWrench(frames_.back());
+            out.push_back(r);
+            ++delivered_;
+        }
+        return true;
+    }
+
+    std::uint64_t corruptedBytes() const { return corrupted_bytes_; }
+    std::uint64_t lost() const { return lost_; }
+    std::uint64_t delivered() const { return delivered_; }
+    const Ft300ParserCounters& counters() const { return parser_.counters(); }
+
+private:
+    SimRig sim_;
+    double rate_;
+    std::mt19937_64 rng_;
+    Ft300FrameParser parser_;
+    std::vector<Sample> sent_;
+    std::vector<RawWrench> frames_;
+    std::uint64_t corrupted_bytes_ = 0, lost_ = 0, delivered_ = 0;
+};
+
+// Over half an hour of tank time: 5 offsets x 9 amplitudes x 7 frequencies (less the points
+// beyond a + |b| <= 60 deg).
+SweepPlan faultPlan()
+{
+    SweepPlan plan;
+    plan.name = "faults";
+    plan.a = {10.0, 50.0, 5.0};
+    plan.b = {-20.0, 20.0, 10.0};
+    plan.f = {0.4, 1.6, 0.2};
+    plan.cycles_per_test = 5;
+    plan.settling_cycles = 2;
+    return plan;
+}
+
+struct Run {
+    std::vector<TestResult> results;
+    std::uint64_t corrupted = 0, lost = 0, delivered = 0;
+    Ft300ParserCounters counters;
+    double tank_s = 0.0;
+};
+
+Run runSweep(double byte_error_rate)
+{
+    SimRigConfig config;
+    config.seed = 7;
+    CorruptedStreamRig rig(config, byte_error_rate, 99);
+    AcquisitionPipeline pipeline;
+    AcquisitionLoop loop(rig, pipeline);
+    QString error;
+    if (!rig.open(&error) || !loop.tare(2.0, &error))
+        qFatal("open/tare: %s", qPrintable(error));
+    const SweepPlan plan = faultPlan();
+    const auto design = makeDesign(plan);
+    SweepRunner runner(rig, plan, *design);
+    if (!runner.run(loop, &error))
+        qFatal("sweep: %s", qPrintable(error));
+    Run r;
+    r.results = runner.results();
+    r.corrupted = rig.corruptedBytes();
+    r.lost = rig.lost();
+    r.delivered = rig.delivered();
+    r.counters = rig.counters();
+    for (const TestResult& t : r.results)
+        r.tank_s += t.duration_s;
+    return r;
+}
+
+}  // namespace
+
+class TestReliabilityFaults : public QObject {
+    Q_OBJECT
+
+private slots:
+    void aSweepUnderOnePercentByteCorruptionMatchesACleanRun()
+    {
+        const Run clean = runSweep(0.0);
+        const Run noisy = runSweep(0.01);
+        qInfo("clean: %zu tests, %.0f s of tank time, %llu frames, %llu CRC errors", clean.results.size(), clean.tank_s,
+              static_cast<unsigned long long>(clean.counters.frames),
+              static_cast<unsigned long long>(clean.counters.crc_errors));
+        qInfo("1 %% corruption: %llu bytes corrupted, %llu frames delivered, %llu slots lost (%.1f %%), "
+              "%llu CRC errors, %llu bytes skipped to resync",
+              static_cast<unsigned long long>(noisy.corrupted), static_cast<unsigned long long>(noisy.delivered),
+              static_cast<unsigned long long>(noisy.lost), 100.0 * noisy.lost / (noisy.lost + noisy.delivered),
+              static_cast<unsigned long long>(noisy.counters.crc_errors),
+              static_cast<unsigned long long>(noisy.counters.resyncs));
+
+        QCOMPARE(clean.lost, quint64(0));
+        QCOMPARE(clean.counters.crc_errors, quint64(0));
+        QVERIFY(clean.tank_s > 1800.0);
+        // 1 % of 16 bytes: some 15 % of the frames are hit; the CRC catches them all.
+        QVERIFY(noisy.corrupted > 0.008 * 16 * (noisy.lost + noisy.delivered));
+        QVERIFY(noisy.lost > 0.10 * (noisy.lost + noisy.delivered) && noisy.lost < 0.20 * (noisy.lost + noisy.delivered));
+        QVERIFY(noisy.counters.crc_errors > 0);
+
+        // Every test once, in the same order, none lost and none repeated.
+        QCOMPARE(noisy.results.size(), clean.results.size());
+        double worst_sigma = 0.0;
+        for (std::size_t i = 0; i < clean.results.size(); ++i) {
+            const TestResult& c = clean.results[i];
+            const TestResult& n = noisy.results[i];
+            QCOMPARE(n.index, quint64(i));
+            QCOMPARE(n.waveform, c.waveform);
+            QCOMPARE(n.cycles, c.cycles);
+            QVERIFY(n.samples < c.samples && n.samples > 0.75 * c.samples);
+            // Within noise: the standard error of a mean over the test's samples, both runs.
+            const double se = std::max(c.forward_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
+            const double sigma = std::abs(n.forward_N - c.forward_N) / se;
+            worst_sigma = std::max(worst_sigma, sigma);
+            QVERIFY2(sigma < 4.0, qPrintable(QStringLiteral("test %1: forward %2 vs clean %3 N (%4 standard errors)")
+                                                 .arg(i).arg(n.forward_N).arg(c.forward_N).arg(sigma)));
+            const double se_lat = std::max(c.lateral_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
+            QVERIFY(std::abs(n.lateral_N - c.lateral_N) < 4.0 * se_lat);
+        }
+        qInfo("largest forward difference: %.2f standard errors", worst_sigma);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReliabilityFaults)
+#include "tst_reliability_faults.moc"
