@@ -135,11 +135,11 @@ bool checkRanges(const SweepPlan& p, QString* error)
     if (p.f.to > l.f_max_hz + kEps)
         return outside("f_Hz.to", p.f.to, QStringLiteral("f <= %1 Hz").arg(l.f_max_hz));
     // Three ranges of up to 10000 values each would be 10^12 combinations: enumerating them
-    // would hang the reader, and no sweep is that long.
+    // would hang the reader. 10^5 tests of a few seconds each are already days of tank time.
     const double combinations = static_cast<double>(p.a.values().size()) * static_cast<double>(p.b.values().size())
         * static_cast<double>(p.f.values().size());
-    if (combinations > 1e6) {
-        *error = QStringLiteral("a_deg, b_deg, f_Hz: %1 combinations of a, b and f, more than 1000000 (use larger steps)")
+    if (combinations > 1e5) {
+        *error = QStringLiteral("a_deg, b_deg, f_Hz: %1 combinations of a, b and f, more than 100000 (use larger steps)")
                      .arg(combinations, 0, 'g', 3);
         return false;
     }

@@ -16,11 +16,11 @@ void require(bool ok)
         std::abort();
 }
 
-// The first word of a refusal is the field (dotted, or a comma-separated list) before ": ".
+// A refusal is "field: reason", the field dotted or a comma-separated list. (An unknown key
+// that is the empty string gives an empty field name: ": unknown key ...".)
 bool namesAField(const QString& error)
 {
-    const qsizetype colon = error.indexOf(QLatin1String(": "));
-    return colon > 0;
+    return error.indexOf(QLatin1String(": ")) >= 0;
 }
 
 }  // namespace
@@ -51,9 +51,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     require(plan.cycles_per_test >= 1 && plan.settling_cycles >= 0);
 
-    finlab::SweepPlan again;
-    QString why;
-    require(finlab::SweepPlan::fromJson(plan.toJson(), rig, &again, &why));
-    require(again.gridPoints().size() == points.size());
+    // The round trip enumerates the grid twice more: on small plans only, to keep the fuzzer fast.
+    if (points.size() <= 2000) {
+        finlab::SweepPlan again;
+        QString why;
+        require(finlab::SweepPlan::fromJson(plan.toJson(), rig, &again, &why));
+        require(again.gridPoints().size() == points.size());
+    }
     return 0;
 }
