@@ -75,6 +75,8 @@ public:
             // until this one's bytes arrive. The newest one is this slot's.
             Sample r = s;
             r.wrench = decodeWrench(frames_.back());
+            if (frames_.back() != encodeWrench(s.wrench))
+                ++wrong_;  // a corrupted frame the CRC let through, or another slot's
             out.push_back(r);
             ++delivered_;
         }
@@ -84,6 +86,7 @@ public:
     std::uint64_t corruptedBytes() const { return corrupted_bytes_; }
     std::uint64_t lost() const { return lost_; }
     std::uint64_t delivered() const { return delivered_; }
+    std::uint64_t wrong() const { return wrong_; }
     const Ft300ParserCounters& counters() const { return parser_.counters(); }
 
 private:
@@ -93,7 +96,7 @@ private:
     Ft300FrameParser parser_;
     std::vector<Sample> sent_;
     std::vector<RawWrench> frames_;
-    std::uint64_t corrupted_bytes_ = 0, lost_ = 0, delivered_ = 0;
+    std::uint64_t corrupted_bytes_ = 0, lost_ = 0, delivered_ = 0, wrong_ = 0;
 };
 
 // Over half an hour of tank time: 5 offsets x 9 amplitudes x 7 frequencies (less the points
@@ -112,7 +115,7 @@ SweepPlan faultPlan()
 
 struct Run {
     std::vector<TestResult> results;
-    std::uint64_t corrupted = 0, lost = 0, delivered = 0;
+    std::uint64_t corrupted = 0, lost = 0, delivered = 0, wrong = 0;
     Ft300ParserCounters counters;
     double tank_s = 0.0;
 };
@@ -137,6 +140,7 @@ Run runSweep(double byte_error_rate)
     r.corrupted = rig.corruptedBytes();
     r.lost = rig.lost();
     r.delivered = rig.delivered();
+    r.wrong = rig.wrong();
     r.counters = rig.counters();
     for (const TestResult& t : r.results)
         r.tank_s += t.duration_s;
@@ -170,6 +174,9 @@ private slots:
         QVERIFY(noisy.corrupted > 0.008 * 16 * (noisy.lost + noisy.delivered));
         QVERIFY(noisy.lost > 0.10 * (noisy.lost + noisy.delivered) && noisy.lost < 0.20 * (noisy.lost + noisy.delivered));
         QVERIFY(noisy.counters.crc_errors > 0);
+        // Every frame delivered carries its own slot's wrench: the CRC let no corrupted one through.
+        QCOMPARE(noisy.wrong, quint64(0));
+        QCOMPARE(clean.wrong, quint64(0));
 
         // Every test once, in the same order, none lost and none repeated.
         QCOMPARE(noisy.results.size(), clean.results.size());
