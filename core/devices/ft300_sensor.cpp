@@ -86,9 +86,11 @@ QString ft300SerialString(const std::uint16_t r[4])
     return s;
 }
 
+bool ft300FirmwareIdMatches(const std::uint16_t fw[3]) { return (fw[0] >> 8) == 'F'; }
+
 bool ft300InfoFromRegisters(const std::uint16_t fw[3], const std::uint16_t serial[5], Ft300Info* info)
 {
-    if ((fw[0] >> 8) != 'F')
+    if (!ft300FirmwareIdMatches(fw))
         return false;
     info->firmware = ft300FirmwareString(fw);
     info->serial = ft300SerialString(serial);
@@ -164,9 +166,7 @@ bool Ft300Sensor::connectAndIdentify(Ft300Info* info, QString* error)
         closePort();
         return false;
     }
-    Ft300Info identity;
-    const std::uint16_t no_serial[5] = {};
-    if (!ft300InfoFromRegisters(fw, no_serial, &identity)) {
+    if (!ft300FirmwareIdMatches(fw)) {
         if (error)
             *error = QStringLiteral("the device on %1 is not an FT300 (firmware id %2)").arg(config_.port, ft300FirmwareString(fw));
         closePort();

@@ -106,8 +106,10 @@ QString ft300FirmwareString(const std::uint16_t regs[3]);
 // Three characters (510 hi, 510 lo, 511 hi), '-', then (513 << 16 | 512) with at least 4 digits;
 // empty when the number is 0 (unknown).
 QString ft300SerialString(const std::uint16_t regs[4]);
+// Whether firmware registers 500..502 are an FT300's: the id starts with 'F'.
+bool ft300FirmwareIdMatches(const std::uint16_t fw[3]);
 // The identity from the two Modbus replies: firmware registers 500..502 and serial/year registers
-// 510..514. False (and *info untouched) when the firmware id is not an FT300's ("F.." expected).
+// 510..514. False (and *info untouched) when the firmware id is not an FT300's.
 bool ft300InfoFromRegisters(const std::uint16_t fw[3], const std::uint16_t serial[5], Ft300Info* info);
 
 }  // namespace finlab
