@@ -57,3 +57,8 @@ add_dependencies(tst_plot_cli finlab)
 finlab_add_test(tst_control)
 finlab_add_test(tst_control_cli)
 add_dependencies(tst_control_cli finlab)
+
+# Reliability: limits never crossed, whatever the command path; a sweep under FT300 byte
+# corruption (docs/RELIABILITY.md).
+finlab_add_test(tst_reliability_limits TIMEOUT 120)
+finlab_add_test(tst_reliability_faults TIMEOUT 120)

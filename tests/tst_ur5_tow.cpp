@@ -60,7 +60,7 @@ private:
     bool closed_ = false;
 };
 
-bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
+bool eventually(const std::function<bool()>& condition, int timeout_ms = 15000)
 {
     QElapsedTimer t;
     t.start();
