@@ -235,7 +235,7 @@ private slots:
             c.estimate = u(rng) < 0.5 ? ThrustEstimate::FullCycle : ThrustEstimate::HalfCycle;
             c.control_period_s = u(rng) < 0.3 ? 0.0 : 0.01 + 0.5 * u(rng);
             if (u(rng) < 0.3) {
-                FopdtModel m;
+                FopdtPlant m;
                 m.K = 0.01 + 0.5 * u(rng);
                 m.tau_s = 0.05 + 1.0 * u(rng);
                 m.L_s = 0.5 * u(rng);

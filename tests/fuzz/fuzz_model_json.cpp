@@ -11,7 +11,7 @@
 #include "identification/fopdt_model.h"
 #include "identification/static_model.h"
 
-// In fuzz_model_json_control.cpp: core/control has its own FopdtModel of the same name.
+// In fuzz_model_json_control.cpp: core/control's reader of the same files.
 void fuzzControlFopdtReader(const QString& path);
 
 namespace {
