@@ -32,8 +32,8 @@ run: build
 	@if [ -z "$$DISPLAY" ] && [ -z "$$WAYLAND_DISPLAY" ] && [ "$$QT_QPA_PLATFORM" != offscreen ]; then \
 	  echo "No display here (DISPLAY and WAYLAND_DISPLAY are unset): the GUI cannot open."; \
 	  echo "The headless equivalent, on the simulated rig:"; \
-	  echo "  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out record.csv"; \
-	  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out record.csv; \
+	  echo "  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out $(BUILD)/record.csv"; \
+	  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out $(BUILD)/record.csv; \
 	  echo "See $(BUILD)/bin/finlab --help for every command."; \
 	else \
 	  $(BUILD)/bin/finlab; \
