@@ -31,7 +31,10 @@ public:
             while (!quit_ && s->state() == QAbstractSocket::ConnectedState) {
                 s->write(state);
                 s->waitForBytesWritten(100);
-                if (s->waitForReadyRead(20)) {
+                // waitForBytesWritten() may already have buffered what the client sent, and then
+                // waitForReadyRead() waits for more: read whatever is buffered either way.
+                s->waitForReadyRead(20);
+                if (s->bytesAvailable() > 0) {
                     std::lock_guard lock(mutex_);
                     received_ += s->readAll();
                 }

@@ -11,8 +11,11 @@ QString readLine(QSerialPort& port, QByteArray& pending, int wait_ms = 5000)
 {
     QDeadlineTimer deadline(wait_ms);
     while (!pending.contains('\n') && !deadline.hasExpired()) {
-        if (port.waitForReadyRead(static_cast<int>(std::max<qint64>(1, deadline.remainingTime()))))
-            pending += port.readAll();
+        // Read what is buffered even when no new readyRead came: an earlier wait may have
+        // buffered it already.
+        if (port.bytesAvailable() == 0)
+            port.waitForReadyRead(static_cast<int>(std::max<qint64>(1, deadline.remainingTime())));
+        pending += port.readAll();
     }
     const int nl = pending.indexOf('\n');
     if (nl < 0)
