@@ -48,6 +48,7 @@ finlab_add_test(tst_fit_cli)
 add_dependencies(tst_fit_cli finlab)
 # GUI (issue 7): plot data logic, the window driven as an operator would, translations, finlab plot.
 finlab_add_test(tst_plot_core)
+finlab_add_test(tst_rig_session TIMEOUT 120)
 finlab_add_test(tst_gui LIBS finlab_ui)
 finlab_add_test(tst_gui_latency LIBS finlab_ui)
 finlab_add_test(tst_translations LIBS finlab_ui)

@@ -11,6 +11,33 @@ constexpr qint64 kBatchMs = 20;       // hand-over period: well above the GUI's 
 constexpr std::size_t kMaxBatch = 20000;  // virtual time produces samples faster than that
 }  // namespace
 
+// Collects every sample the loop produces, whoever drives it, and hands the batch over about
+// every kBatchMs.
+class AcquisitionThread::BatchTap final : public SampleConsumer {
+public:
+    BatchTap(Rig& rig, const Deliver& deliver) : rig_(rig), deliver_(deliver) { since_delivery_.start(); }
+    void consume(const ProcessedSample& s) override
+    {
+        batch_.push_back(s);
+        if (due())
+            flush();
+    }
+    bool due() const { return batch_.size() >= kMaxBatch || since_delivery_.elapsed() >= kBatchMs; }
+    void flush()
+    {
+        if (!batch_.empty())
+            deliver_(std::move(batch_), rig_.health());
+        batch_.clear();
+        since_delivery_.restart();
+    }
+
+private:
+    Rig& rig_;
+    const Deliver& deliver_;
+    std::vector<ProcessedSample> batch_;
+    QElapsedTimer since_delivery_;
+};
+
 AcquisitionThread::AcquisitionThread(Rig& rig, ForceMapping mapping, Deliver deliver, TareDone tare_done,
                                      Failed failed)
     : rig_(rig), sim_(dynamic_cast<SimRig*>(&rig)), pipeline_(mapping), loop_(rig_, pipeline_),
@@ -24,11 +51,48 @@ AcquisitionThread::~AcquisitionThread()
     wait();
 }
 
+void AcquisitionThread::requestStop()
+{
+    stop_ = true;
+    job_stop_ = true;
+}
+
+bool AcquisitionThread::requestJob(Job job, JobDone done)
+{
+    std::lock_guard<std::mutex> lock(job_mutex_);
+    if (job_active_ || stop_)
+        return false;
+    job_ = std::move(job);
+    job_done_ = std::move(done);
+    job_stop_ = false;
+    job_active_ = true;
+    return true;
+}
+
+void AcquisitionThread::runPendingJob(BatchTap& tap)
+{
+    Job job;
+    JobDone done;
+    {
+        std::lock_guard<std::mutex> lock(job_mutex_);
+        job = std::move(job_);
+        done = std::move(job_done_);
+        job_ = nullptr;
+        job_done_ = nullptr;
+    }
+    QString error;
+    const bool ok = job(loop_, job_stop_, &error);
+    rig_.centre();
+    tap.flush();
+    job_active_ = false;
+    if (done)
+        done(ok, ok ? QString() : error);
+}
+
 void AcquisitionThread::run()
 {
-    std::vector<ProcessedSample> batch;
-    QElapsedTimer since_delivery;
-    since_delivery.start();
+    BatchTap tap(rig_, deliver_);
+    loop_.addConsumer(&tap);
     QString error;
     while (!stop_) {
         const double speed = sim_speed_.exchange(-1.0);
@@ -36,9 +100,7 @@ void AcquisitionThread::run()
             sim_->setSpeed(speed);
         const double tare_s = tare_s_.exchange(0.0);
         if (tare_s > 0.0) {
-            if (!batch.empty())
-                deliver_(std::move(batch), rig_.health());
-            batch.clear();
+            tap.flush();
             const bool ok = loop_.tare(tare_s, &error);
             tare_done_(ok, pipeline_.tare(), ok ? QString() : error);
             if (!ok) {
@@ -47,26 +109,35 @@ void AcquisitionThread::run()
                 return;
             }
         }
+        if (job_active_) {
+            runPendingJob(tap);
+            continue;
+        }
         const bool ok = loop_.runUntil(
-            [&](const ProcessedSample& s) {
-                batch.push_back(s);
-                return stop_ || tare_s_ > 0.0 || sim_speed_ >= 0.0 || batch.size() >= kMaxBatch
-                       || since_delivery.elapsed() >= kBatchMs;
+            [&](const ProcessedSample&) {
+                return stop_ || tare_s_ > 0.0 || sim_speed_ >= 0.0 || job_active_;
             },
             &error);
-        if (!batch.empty() && (since_delivery.elapsed() >= kBatchMs || batch.size() >= kMaxBatch || stop_ || !ok)) {
-            deliver_(std::move(batch), rig_.health());
-            batch.clear();
-            since_delivery.restart();
-        }
         if (!ok) {
+            tap.flush();
             rig_.centre();
             failed_(error);
             return;
         }
     }
-    if (!batch.empty())
-        deliver_(std::move(batch), rig_.health());
+    tap.flush();
+    loop_.removeConsumer(&tap);
+    if (job_active_) {  // queued but never started: its owner still hears the end
+        JobDone done;
+        {
+            std::lock_guard<std::mutex> lock(job_mutex_);
+            done = std::move(job_done_);
+            job_ = nullptr;
+        }
+        job_active_ = false;
+        if (done)
+            done(false, QStringLiteral("acquisition stopped"));
+    }
 }
 
 }  // namespace finlab

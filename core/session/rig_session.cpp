@@ -125,6 +125,10 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
         *error = QStringLiteral("no rig is connected");
         return false;
     }
+    if (experiment_running_) {
+        *error = QStringLiteral("an experiment is running: abort it first");
+        return false;
+    }
     if (taring_) {
         const QString why = rig_->limits().check(w);
         if (!why.isEmpty()) {
@@ -143,6 +147,7 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
 
 void RigSession::stop()
 {
+    abortExperiment();
     after_tare_.reset();
     if (rig_)
         rig_->centre();
@@ -154,12 +159,53 @@ void RigSession::stop()
 
 void RigSession::tare(double seconds)
 {
-    if (!thread_ || seconds <= 0.0)
+    if (!thread_ || seconds <= 0.0 || experiment_running_)
         return;
     taring_ = true;
     if (flapping_)
         after_tare_ = waveform_;  // the tare stops the tail; it flaps again afterwards
     thread_->requestTare(seconds);
+}
+
+bool RigSession::startExperiment(ExperimentJob job, QString* error)
+{
+    if (!thread_) {
+        *error = QStringLiteral("no rig is connected");
+        return false;
+    }
+    if (taring_) {
+        *error = QStringLiteral("the rig is taring: wait for it to finish");
+        return false;
+    }
+    if (experiment_running_) {
+        *error = QStringLiteral("an experiment is already running");
+        return false;
+    }
+    QPointer<RigSession> self(this);
+    auto done = [self](bool ok, QString message) {
+        QMetaObject::invokeMethod(self, [self, ok, message] {
+            if (!self) return;
+            self->experiment_running_ = false;
+            emit self->experimentFinished(ok, message);
+        }, Qt::QueuedConnection);
+    };
+    if (!thread_->requestJob(std::move(job), std::move(done))) {
+        *error = QStringLiteral("an experiment is already running");
+        return false;
+    }
+    after_tare_.reset();
+    experiment_running_ = true;
+    if (flapping_) {  // the experiment commands the tail from here; it is centred at the end
+        flapping_ = false;
+        emit flappingChanged(false);
+    }
+    return true;
+}
+
+void RigSession::abortExperiment()
+{
+    if (thread_ && experiment_running_)
+        thread_->requestJobStop();
 }
 
 void RigSession::setSimSpeed(double speed)

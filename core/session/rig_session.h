@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "plot/plot_history.h"
+#include "rig/acquisition.h"
 #include "rig/rig.h"
 #include "rig/rig_spec.h"
 #include "rig/sim/sim_rig.h"
@@ -21,6 +22,10 @@ class AcquisitionThread;
 
 // Builds (does not open) a rig; nullptr with *error set when it cannot. The application injects
 // it, so hardware rigs come from the same factory the headless commands use.
+// An experiment (sweep, step test, tracking run) driving the acquisition loop on its thread until
+// it is done or `stop` becomes true; false with *error set when it failed.
+using ExperimentJob = std::function<bool(AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* error)>;
+
 using RigFactory = std::function<std::unique_ptr<Rig>(const RigSpec& spec, const SimRigConfig& sim, QString* error)>;
 
 class RigSession : public QObject {
@@ -46,8 +51,16 @@ public:
 
     // Checked against the rig's limits; during a tare it is held and sent when the tare ends.
     bool setWaveform(const TailWaveform& w, QString* error);
-    // Stop flapping and centre the tail. Safe without a rig.
+    // Stop flapping and centre the tail; aborts a running experiment. Safe without a rig.
     void stop();
+
+    // Runs `job` on the acquisition thread; its samples reach the history and a recording as
+    // usual. Refused without a rig, during a tare or while another experiment runs. The tail is
+    // centred when it ends; experimentFinished follows on this object's thread. While it runs,
+    // setWaveform and tare are refused: the experiment commands the tail.
+    bool startExperiment(ExperimentJob job, QString* error);
+    void abortExperiment();
+    bool isExperimentRunning() const { return experiment_running_; }
     bool isFlapping() const { return flapping_; }
     TailWaveform waveform() const { return waveform_; }
     // Centres the tail and averages `seconds` of still samples as the zero (on the acquisition
@@ -85,6 +98,7 @@ signals:
     void recordingChanged(bool recording);
     // A device error or a failed write: the tail has been centred; the message says what failed.
     void failed(const QString& message);
+    void experimentFinished(bool ok, const QString& message);
 
 private:
     void takeBatch(std::vector<ProcessedSample> batch, const StreamHealth& health);
@@ -101,6 +115,7 @@ private:
     TailWaveform waveform_;
     bool flapping_ = false;
     bool taring_ = false;
+    bool experiment_running_ = false;
     std::optional<TailWaveform> after_tare_;
     PlotHistory history_ = PlotHistory::forSamples();
     SessionRecorder recorder_;
