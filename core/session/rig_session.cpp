@@ -129,12 +129,13 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
         *error = QStringLiteral("an experiment is running: abort it first");
         return false;
     }
+    // Checked here as well as in the rig: a command outside the limits never leaves the session.
+    const QString why = rig_->limits().check(w);
+    if (!why.isEmpty()) {
+        *error = why;
+        return false;
+    }
     if (taring_) {
-        const QString why = rig_->limits().check(w);
-        if (!why.isEmpty()) {
-            *error = why;
-            return false;
-        }
         after_tare_ = w;
     } else if (!rig_->setWaveform(w, error)) {
         return false;
