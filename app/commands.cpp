@@ -15,6 +15,7 @@ const std::vector<Command>& commands()
         {"plot", "Render columns of a CSV to PNG, SVG or PDF (no display needed).", runPlot},
         {"tune", "PID gains and robustness figures from a FOPDT model.", runTune},
         {"track", "Track a forward-force reference in closed loop.", runTrack},
+        {"report", "PDF report of a session folder: metadata, notes, plots and tables.", runReport},
     };
     return table;
 }

@@ -25,5 +25,6 @@ int runFitStep(const QStringList& args);
 int runPlot(const QStringList& args);
 int runTune(const QStringList& args);
 int runTrack(const QStringList& args);
+int runReport(const QStringList& args);
 
 }  // namespace finlab::cli

@@ -41,7 +41,10 @@ finlab::RigFactory rigFactory()
 
 // Commands that render with widget classes (QChartView) need a QApplication; without a display
 // they get the offscreen platform.
-bool needsWidgets(const char* command) { return std::strcmp(command, "plot") == 0; }
+bool needsWidgets(const char* command)
+{
+    return std::strcmp(command, "plot") == 0 || std::strcmp(command, "report") == 0;
+}
 
 // A headless machine has no XDG_RUNTIME_DIR; Qt's note about it would break the rule of one
 // line on stderr per failure, so it is dropped and everything else passes through.

@@ -63,3 +63,10 @@ add_dependencies(tst_control_cli finlab)
 # corruption (docs/RELIABILITY.md).
 finlab_add_test(tst_reliability_limits TIMEOUT 120)
 finlab_add_test(tst_reliability_faults TIMEOUT 120)
+# Sessions browser, fin comparison, PDF reports and `finlab report` (issue 8).
+finlab_add_test(tst_session_info)
+finlab_add_test(tst_gui_sessions TIMEOUT 120 LIBS finlab_ui)
+add_dependencies(tst_gui_sessions finlab)
+# Not a test: takes docs/screenshots/sessions.png and fins.png under Xvfb (docs/GUI.md).
+add_executable(sessions_shots shots/sessions_shots.cpp)
+target_link_libraries(sessions_shots PRIVATE finlab_ui)

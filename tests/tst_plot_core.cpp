@@ -17,6 +17,25 @@ using namespace finlab;
 class TestPlotCore : public QObject {
     Q_OBJECT
 private slots:
+    void decimationEndsWhenRoundingPutsARowOnItsColumnsEdge()
+    {
+        // (x - x0) / width floors to column 14, whose right edge computes to x itself: this input
+        // used to loop for ever (a recording of that length, drawn or reported whole, hung).
+        const double x1 = 9.24017964258589;
+        std::vector<double> x, y;
+        for (int i = 0; i <= 4000; ++i) {
+            x.push_back(x1 * i / 4000.0);
+            y.push_back(std::sin(i * 0.1));
+        }
+        x[75] = 0.17325336829848542;
+        x.push_back(NAN);  // a missing time is skipped
+        y.push_back(1.0);
+        const QList<QPointF> pts = decimatePerColumn(x, y, 0, x.size(), 0.0, x1, 800);
+        QVERIFY(!pts.isEmpty());
+        QVERIFY(pts.size() <= 4 * 801);
+        QCOMPARE(pts.last().x(), x1);
+    }
+
     void decimationKeepsEveryColumnsExtremesAndEnds()
     {
         // An hour at 100 Hz of a noisy sine with a few spikes.

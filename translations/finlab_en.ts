@@ -118,237 +118,377 @@
     </message>
 </context>
 <context>
-    <name>finlab::ui::MainWindow</name>
+    <name>finlab::ui::FinComparisonView</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
-        <source>Rig error, tail centred: %1</source>
-        <translation>Rig error, tail centred: %1</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="60"/>
+        <source>no such row</source>
+        <translation>no such row</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
-        <source>Stopped: tail centred</source>
-        <translation>Stopped: tail centred</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="77"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="120"/>
+        <source>Note saved in %1</source>
+        <translation>Note saved in %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
-        <source>Saved %1</source>
-        <translation>Saved %1</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="79"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="122"/>
+        <source>Fin note</source>
+        <translation>Fin note</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
-        <source>Export</source>
-        <translation>Export</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="92"/>
+        <source>%1 (interrupted)</source>
+        <translation>%1 (interrupted)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
-        <source>About FinLab</source>
-        <translation>About FinLab</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="112"/>
+        <source>not tried</source>
+        <translation>not tried</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="277"/>
-        <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="112"/>
+        <source>yes</source>
+        <translation>yes</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
-        <source>FinLab — %1</source>
-        <translation>FinLab — %1</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="112"/>
+        <source>no</source>
+        <translation>no</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
-        <source>FinLab</source>
-        <translation>FinLab</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="113"/>
+        <source>Does the robot swim with this fin? Saved in the session&apos;s folder</source>
+        <translation>Does the robot swim with this fin? Saved in the session&apos;s folder</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="134"/>
+        <source>Mean forward force at each fin&apos;s best regime</source>
+        <translation>Mean forward force at each fin&apos;s best regime</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="135"/>
+        <source>fin</source>
+        <translation>fin</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="136"/>
+        <source>force (N)</source>
+        <translation>force (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="137"/>
+        <source>measured</source>
+        <translation>measured</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="138"/>
+        <source>paper</source>
+        <translation>paper</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="164"/>
+        <source>Select sweep sessions recorded with different fins in the Sessions tab and press Compare fins. Each row is the best regime the sweep found; the paper&apos;s value is shown for the simulated rig. Swims and Note are yours: they are saved in the session&apos;s folder (fin_note.json).</source>
+        <translation>Select sweep sessions recorded with different fins in the Sessions tab and press Compare fins. Each row is the best regime the sweep found; the paper&apos;s value is shown for the simulated rig. Swims and Note are yours: they are saved in the session&apos;s folder (fin_note.json).</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="167"/>
+        <source>Mean forward force at each fin&apos;s best regime; on the simulated rig the paper&apos;s value beside it</source>
+        <translation>Mean forward force at each fin&apos;s best regime; on the simulated rig the paper&apos;s value beside it</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>Fin</source>
+        <translation>Fin</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>Tests</source>
+        <translation>Tests</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>a (deg)</source>
+        <translation>a (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>b (deg)</source>
+        <translation>b (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Forward (N)</source>
+        <translation>Forward (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Paper (N)</source>
+        <translation>Paper (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Swims</source>
+        <translation>Swims</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Note</source>
+        <translation>Note</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/main_window.cpp" line="81"/>
+        <source>Rig error, tail centred: %1</source>
+        <translation>Rig error, tail centred: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="210"/>
+        <source>Stopped: tail centred</source>
+        <translation>Stopped: tail centred</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="253"/>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="289"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
+        <source>About FinLab</source>
+        <translation>About FinLab</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="290"/>
+        <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="348"/>
+        <source>FinLab — %1</source>
+        <translation>FinLab — %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="348"/>
+        <source>FinLab</source>
+        <translation>FinLab</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="349"/>
+        <source>Rig</source>
+        <translation>Rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="366"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="366"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="368"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="368"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="370"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="370"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="371"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="371"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="373"/>
+        <source>Sessions…</source>
+        <translation>Sessions…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="373"/>
+        <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
+        <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
@@ -941,6 +1081,259 @@
         <location filename="../ui/session_status_bar.cpp" line="46"/>
         <source>Time since the recording started, or since connecting</source>
         <translation>Time since the recording started, or since connecting</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SessionsBrowser</name>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="129"/>
+        <source>Skipped: %1</source>
+        <translation>Skipped: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="136"/>
+        <source>recording</source>
+        <translation>recording</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="137"/>
+        <source>sweep</source>
+        <translation>sweep</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="138"/>
+        <source>step test</source>
+        <translation>step test</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="139"/>
+        <source>modulated sweep</source>
+        <translation>modulated sweep</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="140"/>
+        <source>tracking run</source>
+        <translation>tracking run</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="148"/>
+        <source>%1 of %2 tests</source>
+        <translation>%1 of %2 tests</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="148"/>
+        <source>%1 tests done</source>
+        <translation>%1 tests done</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="151"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="152"/>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="168"/>
+        <source>complete</source>
+        <translation>complete</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="168"/>
+        <source>interrupted</source>
+        <translation>interrupted</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="259"/>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="265"/>
+        <source>Notes saved in %1</source>
+        <translation>Notes saved in %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="272"/>
+        <source>no session selected</source>
+        <translation>no session selected</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="287"/>
+        <source>Save the session&apos;s report</source>
+        <translation>Save the session&apos;s report</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="287"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="293"/>
+        <source>Report written to %1 (pages: %2)</source>
+        <translation>Report written to %1 (pages: %2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="295"/>
+        <source>Report</source>
+        <translation>Report</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="300"/>
+        <source>Add a sessions folder</source>
+        <translation>Add a sessions folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="321"/>
+        <source>No sessions folder: choose one in the Recording panel or add one.</source>
+        <translation>No sessions folder: choose one in the Recording panel or add one.</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="322"/>
+        <source>Sessions in: %1</source>
+        <translation>Sessions in: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Date/time</source>
+        <translation>Date/time</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Kind</source>
+        <translation>Kind</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Fin</source>
+        <translation>Fin</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Rig</source>
+        <translation>Rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Tests / duration</source>
+        <translation>Tests / duration</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Folder</source>
+        <translation>Folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="325"/>
+        <source>Add folder…</source>
+        <translation>Add folder…</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="326"/>
+        <source>List the sessions of another folder too</source>
+        <translation>List the sessions of another folder too</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="327"/>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="328"/>
+        <source>Read the sessions folders again</source>
+        <translation>Read the sessions folders again</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="329"/>
+        <source>Free text saved as notes.txt in the session&apos;s folder</source>
+        <translation>Free text saved as notes.txt in the session&apos;s folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="330"/>
+        <source>Open</source>
+        <translation>Open</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="331"/>
+        <source>Show the session&apos;s samples in the main plots (double-click does the same)</source>
+        <translation>Show the session&apos;s samples in the main plots (double-click does the same)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="332"/>
+        <source>Models…</source>
+        <translation>Models…</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="333"/>
+        <source>Fit and view the models of this session</source>
+        <translation>Fit and view the models of this session</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="334"/>
+        <source>Report…</source>
+        <translation>Report…</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="335"/>
+        <source>Write a PDF report of the session: metadata, notes, plots and tables</source>
+        <translation>Write a PDF report of the session: metadata, notes, plots and tables</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="336"/>
+        <source>Compare fins</source>
+        <translation>Compare fins</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="337"/>
+        <source>Put the selected sweeps side by side in the fin table</source>
+        <translation>Put the selected sweeps side by side in the fin table</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="338"/>
+        <source>Notes of the selected session:</source>
+        <translation>Notes of the selected session:</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="339"/>
+        <source>Save notes</source>
+        <translation>Save notes</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="340"/>
+        <source>Write the notes into the session&apos;s notes.txt</source>
+        <translation>Write the notes into the session&apos;s notes.txt</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SessionsWindow</name>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="53"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="71"/>
+        <source>Fin comparison</source>
+        <translation>Fin comparison</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="69"/>
+        <source>FinLab — Sessions</source>
+        <translation>FinLab — Sessions</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="70"/>
+        <source>Sessions</source>
+        <translation>Sessions</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="73"/>
+        <source>Show more tabs</source>
+        <translation>Show more tabs</translation>
     </message>
 </context>
 <context>

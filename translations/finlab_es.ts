@@ -118,237 +118,377 @@
     </message>
 </context>
 <context>
-    <name>finlab::ui::MainWindow</name>
+    <name>finlab::ui::FinComparisonView</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
-        <source>Rig error, tail centred: %1</source>
-        <translation>Error del banco, cola centrada: %1</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="60"/>
+        <source>no such row</source>
+        <translation>no existe esa fila</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
-        <source>Stopped: tail centred</source>
-        <translation>Detenido: cola centrada</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="77"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="120"/>
+        <source>Note saved in %1</source>
+        <translation>Nota guardada en %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
-        <source>Saved %1</source>
-        <translation>Guardado %1</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="79"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="122"/>
+        <source>Fin note</source>
+        <translation>Nota de la aleta</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
-        <source>Export</source>
-        <translation>Exportar</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="92"/>
+        <source>%1 (interrupted)</source>
+        <translation>%1 (interrumpido)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
-        <source>About FinLab</source>
-        <translation>Acerca de FinLab</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="112"/>
+        <source>not tried</source>
+        <translation>sin probar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="277"/>
-        <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="112"/>
+        <source>yes</source>
+        <translation>sí</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
-        <source>FinLab — %1</source>
-        <translation>FinLab — %1</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="112"/>
+        <source>no</source>
+        <translation>no</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
-        <source>FinLab</source>
-        <translation>FinLab</translation>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="113"/>
+        <source>Does the robot swim with this fin? Saved in the session&apos;s folder</source>
+        <translation>¿Nada el robot con esta aleta? Se guarda en la carpeta de la sesión</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="134"/>
+        <source>Mean forward force at each fin&apos;s best regime</source>
+        <translation>Fuerza de avance media en el mejor régimen de cada aleta</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="135"/>
+        <source>fin</source>
+        <translation>aleta</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="136"/>
+        <source>force (N)</source>
+        <translation>fuerza (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="137"/>
+        <source>measured</source>
+        <translation>medido</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="138"/>
+        <source>paper</source>
+        <translation>artículo</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="164"/>
+        <source>Select sweep sessions recorded with different fins in the Sessions tab and press Compare fins. Each row is the best regime the sweep found; the paper&apos;s value is shown for the simulated rig. Swims and Note are yours: they are saved in the session&apos;s folder (fin_note.json).</source>
+        <translation>Seleccione en la pestaña Sesiones barridos grabados con aletas distintas y pulse Comparar aletas. Cada fila es el mejor régimen que encontró el barrido; en el banco simulado se muestra el valor del artículo. «¿Nada?» y «Nota» son suyas: se guardan en la carpeta de la sesión (fin_note.json).</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="167"/>
+        <source>Mean forward force at each fin&apos;s best regime; on the simulated rig the paper&apos;s value beside it</source>
+        <translation>Fuerza de avance media en el mejor régimen de cada aleta; en el banco simulado, el valor del artículo al lado</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>Fin</source>
+        <translation>Aleta</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>Tests</source>
+        <translation>Pruebas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>a (deg)</source>
+        <translation>a (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>b (deg)</source>
+        <translation>b (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Forward (N)</source>
+        <translation>Avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Paper (N)</source>
+        <translation>Artículo (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Swims</source>
+        <translation>¿Nada?</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <source>Note</source>
+        <translation>Nota</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::MainWindow</name>
+    <message>
+        <location filename="../ui/main_window.cpp" line="81"/>
+        <source>Rig error, tail centred: %1</source>
+        <translation>Error del banco, cola centrada: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="210"/>
+        <source>Stopped: tail centred</source>
+        <translation>Detenido: cola centrada</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="253"/>
+        <source>Export</source>
+        <translation>Exportar</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="289"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
+        <source>About FinLab</source>
+        <translation>Acerca de FinLab</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="290"/>
+        <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="348"/>
+        <source>FinLab — %1</source>
+        <translation>FinLab — %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="348"/>
+        <source>FinLab</source>
+        <translation>FinLab</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="349"/>
+        <source>Rig</source>
+        <translation>Banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="366"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="366"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="368"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="368"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="370"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="370"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="371"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="371"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="372"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="373"/>
+        <source>Sessions…</source>
+        <translation>Sesiones…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="373"/>
+        <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
+        <translation>Sesiones anteriores: abrir, informe, comparar aletas (Ctrl+Mayús+O)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>
@@ -941,6 +1081,259 @@
         <location filename="../ui/session_status_bar.cpp" line="46"/>
         <source>Time since the recording started, or since connecting</source>
         <translation>Tiempo desde que empezó la grabación, o desde la conexión</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SessionsBrowser</name>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="129"/>
+        <source>Skipped: %1</source>
+        <translation>Omitido: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="136"/>
+        <source>recording</source>
+        <translation>grabación</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="137"/>
+        <source>sweep</source>
+        <translation>barrido</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="138"/>
+        <source>step test</source>
+        <translation>prueba de escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="139"/>
+        <source>modulated sweep</source>
+        <translation>barrido modulado</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="140"/>
+        <source>tracking run</source>
+        <translation>seguimiento</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="148"/>
+        <source>%1 of %2 tests</source>
+        <translation>%1 de %2 pruebas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="148"/>
+        <source>%1 tests done</source>
+        <translation>%1 pruebas hechas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="151"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="152"/>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="168"/>
+        <source>complete</source>
+        <translation>completa</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="168"/>
+        <source>interrupted</source>
+        <translation>interrumpida</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="259"/>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="265"/>
+        <source>Notes saved in %1</source>
+        <translation>Notas guardadas en %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="272"/>
+        <source>no session selected</source>
+        <translation>ninguna sesión seleccionada</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="287"/>
+        <source>Save the session&apos;s report</source>
+        <translation>Guardar el informe de la sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="287"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="293"/>
+        <source>Report written to %1 (pages: %2)</source>
+        <translation>Informe escrito en %1 (páginas: %2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="295"/>
+        <source>Report</source>
+        <translation>Informe</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="300"/>
+        <source>Add a sessions folder</source>
+        <translation>Añadir una carpeta de sesiones</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="321"/>
+        <source>No sessions folder: choose one in the Recording panel or add one.</source>
+        <translation>Sin carpeta de sesiones: elija una en el panel Grabación o añada una.</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="322"/>
+        <source>Sessions in: %1</source>
+        <translation>Sesiones en: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Date/time</source>
+        <translation>Fecha/hora</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Kind</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Fin</source>
+        <translation>Aleta</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Rig</source>
+        <translation>Banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Tests / duration</source>
+        <translation>Pruebas / duración</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="324"/>
+        <source>Folder</source>
+        <translation>Carpeta</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="325"/>
+        <source>Add folder…</source>
+        <translation>Añadir carpeta…</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="326"/>
+        <source>List the sessions of another folder too</source>
+        <translation>Listar también las sesiones de otra carpeta</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="327"/>
+        <source>Refresh</source>
+        <translation>Actualizar</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="328"/>
+        <source>Read the sessions folders again</source>
+        <translation>Volver a leer las carpetas de sesiones</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="329"/>
+        <source>Free text saved as notes.txt in the session&apos;s folder</source>
+        <translation>Texto libre guardado como notes.txt en la carpeta de la sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="330"/>
+        <source>Open</source>
+        <translation>Abrir</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="331"/>
+        <source>Show the session&apos;s samples in the main plots (double-click does the same)</source>
+        <translation>Mostrar las muestras de la sesión en los gráficos principales (doble clic hace lo mismo)</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="332"/>
+        <source>Models…</source>
+        <translation>Modelos…</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="333"/>
+        <source>Fit and view the models of this session</source>
+        <translation>Ajustar y ver los modelos de esta sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="334"/>
+        <source>Report…</source>
+        <translation>Informe…</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="335"/>
+        <source>Write a PDF report of the session: metadata, notes, plots and tables</source>
+        <translation>Escribir un informe PDF de la sesión: metadatos, notas, gráficos y tablas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="336"/>
+        <source>Compare fins</source>
+        <translation>Comparar aletas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="337"/>
+        <source>Put the selected sweeps side by side in the fin table</source>
+        <translation>Poner los barridos seleccionados uno junto a otro en la tabla de aletas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="338"/>
+        <source>Notes of the selected session:</source>
+        <translation>Notas de la sesión seleccionada:</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="339"/>
+        <source>Save notes</source>
+        <translation>Guardar notas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_browser.cpp" line="340"/>
+        <source>Write the notes into the session&apos;s notes.txt</source>
+        <translation>Escribir las notas en el notes.txt de la sesión</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SessionsWindow</name>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="53"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="71"/>
+        <source>Fin comparison</source>
+        <translation>Comparación de aletas</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="69"/>
+        <source>FinLab — Sessions</source>
+        <translation>FinLab — Sesiones</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="70"/>
+        <source>Sessions</source>
+        <translation>Sesiones</translation>
+    </message>
+    <message>
+        <location filename="../ui/sessions/sessions_window.cpp" line="73"/>
+        <source>Show more tabs</source>
+        <translation>Mostrar más pestañas</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,8 @@ add_library(finlab_ui STATIC
   main_window.cpp rig_panel.cpp tail_panel.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
   session_status_bar.cpp export_dialog.cpp language.cpp
   plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp
+  plot/data_chart_view.cpp
+  sessions/sessions_browser.cpp sessions/fin_comparison_view.cpp sessions/sessions_window.cpp sessions/report_pdf.cpp
   ${PROJECT_SOURCE_DIR}/resources/finlab.qrc)
 target_include_directories(finlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_ui PUBLIC finlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)

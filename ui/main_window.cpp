@@ -26,6 +26,8 @@
 #include "rig_panel.h"
 #include "session/system_info.h"
 #include "session_status_bar.h"
+#include "sessions/sessions_browser.h"
+#include "sessions/sessions_window.h"
 #include "stats_panel.h"
 #include "tail_panel.h"
 
@@ -60,11 +62,18 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
     status_ = new SessionStatusBar(session_, this);
     setStatusBar(status_);
     createDocks();
+    sessions_window_ = new SessionsWindow(settings_, this);
     createActions();
 
     connect(rig_panel_, &RigPanel::message, this, &MainWindow::showMessage);
     connect(tail_panel_, &TailPanel::message, this, &MainWindow::showMessage);
     connect(recording_panel_, &RecordingPanel::message, this, &MainWindow::showMessage);
+    connect(sessions_window_->browser(), &SessionsBrowser::message, this, &MainWindow::showMessage);
+    connect(sessions_window_->browser(), &SessionsBrowser::openRecordingRequested, this, [this](const QString& csv) {
+        if (session_->isRecording())
+            recording_panel_->stopRecording();
+        recording_panel_->openReplay(csv);
+    });
     connect(plots_, &PlotsPanel::activeViewChanged, stats_, &StatsPanel::show);
     connect(plots_, &PlotsPanel::exportImageRequested, this, &MainWindow::exportImageDialog);
     connect(plots_, &PlotsPanel::exportDataRequested, this, &MainWindow::exportDataDialog);
@@ -150,6 +159,7 @@ void MainWindow::createActions()
     follow_ = action("followAction", QKeySequence(Qt::Key_Home), [this] { plots_->resetViews(); });
     quit_ = action("quitAction", QKeySequence::Quit, [this] { close(); });
     about_ = action("aboutAction", QKeySequence(Qt::Key_F1), [this] { showAbout(); });
+    sessions_ = action("sessionsAction", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), [this] { showSessions(); });
     lang_group_ = new QActionGroup(this);
     lang_system_ = action("languageSystem", {}, [this] { setLanguage(""); });
     lang_en_ = action("languageEnglish", {}, [this] { setLanguage("en"); });
@@ -162,6 +172,7 @@ void MainWindow::createActions()
     for (QMenu*& m : menus_)
         m = menuBar()->addMenu(QString());
     menus_[0]->addActions({open_, export_image_, export_data_});
+    menus_[0]->addAction(sessions_);
     menus_[0]->addSeparator();
     menus_[0]->addAction(quit_);
     menus_[1]->addActions({connect_, tare_});
@@ -190,6 +201,8 @@ void MainWindow::createActions()
     for (QAction* a : {connect_, start_, record_, pause_})
         toolbar_->addAction(a);
 }
+
+void MainWindow::showSessions() { sessions_window_->showFor(recording_panel_->baseFolder()); }
 
 void MainWindow::stopTail()
 {
@@ -357,6 +370,7 @@ void MainWindow::retranslate()
     set(follow_, tr("Follow latest"), tr("Undo zoom and pan (Home)"));
     set(quit_, tr("Quit"), tr("Centre the tail, close the rig and quit (Ctrl+Q)"));
     set(about_, tr("About FinLab"), tr("Versions of FinLab and its libraries (F1)"));
+    set(sessions_, tr("Sessions…"), tr("Past sessions: open, report, compare fins (Ctrl+Shift+O)"));
     set(lang_system_, tr("System language"), tr("Follow the system's language"));
     set(lang_en_, QStringLiteral("English"), QStringLiteral("English"));
     set(lang_es_, QStringLiteral("Español"), QStringLiteral("Español"));

@@ -21,6 +21,7 @@ class PlotsPanel;
 class PolarView;
 class RecordingPanel;
 class RigPanel;
+class SessionsWindow;
 class SessionStatusBar;
 class StatsPanel;
 class TailPanel;
@@ -41,6 +42,10 @@ public:
     StatsPanel* statsPanel() const { return stats_; }
     SessionStatusBar* sessionStatusBar() const { return status_; }
     QToolButton* stopButton() const { return stop_button_; }
+    // File > Sessions…: the sessions browser and the fin comparison (created with the window, so
+    // that other views can connect to its browser's open…Requested signals).
+    SessionsWindow* sessionsWindow() const { return sessions_window_; }
+    void showSessions();
 
     // Stop flapping and centre the tail (the Stop button, Esc).
     void stopTail();
@@ -99,6 +104,8 @@ private:
     QAction* lang_en_;
     QAction* lang_es_;
     QActionGroup* lang_group_;
+    QAction* sessions_;
+    SessionsWindow* sessions_window_;
 };
 
 // Builds the window on the given rig factory with the application's settings and runs the

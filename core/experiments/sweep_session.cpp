@@ -67,29 +67,11 @@ bool SweepSession::resume(const QString& dir, QString* error)
     completed_.clear();
     QFile journal(filePath("journal.jsonl"));
     if (journal.exists()) {
-        if (!journal.open(QIODevice::ReadOnly)) {
-            *error = QStringLiteral("%1: cannot open (%2)").arg(journal.fileName(), journal.errorString());
+        qsizetype keep = 0;
+        if (!readJournal(journal.fileName(), &completed_, error, &keep))
             return false;
-        }
-        const QByteArray text = journal.readAll();
-        const QList<QByteArray> lines = text.split('\n');
-        // Only lines that end in a newline were completely written; a torn last line is the
-        // test that was running when the process died, and it runs again.
-        for (qsizetype i = 0; i + 1 < lines.size(); ++i) {
-            if (lines[i].trimmed().isEmpty())
-                continue;
-            TestResult r;
-            const QJsonDocument line = QJsonDocument::fromJson(lines[i]);
-            if (!line.isObject() || !TestResult::fromJson(line.object(), &r) || r.index != completed_.size()) {
-                *error = QStringLiteral("%1: line %2: not a test record of this session").arg(journal.fileName()).arg(i + 1);
-                return false;
-            }
-            completed_.push_back(r);
-        }
-        journal.close();
         // Cut the torn line so that the next record starts on a line of its own.
-        qsizetype keep = text.lastIndexOf('\n') + 1;
-        if (keep < text.size() && !journal.resize(keep)) {
+        if (keep < journal.size() && !journal.resize(keep)) {
             *error = QStringLiteral("%1: cannot truncate (%2)").arg(journal.fileName(), journal.errorString());
             return false;
         }
@@ -101,6 +83,35 @@ bool SweepSession::resume(const QString& dir, QString* error)
     resumes.append(QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
     metadata_["resumed_utc"] = resumes;
     return writeJson(filePath("metadata.json"), metadata_, error) && openFiles(error);
+}
+
+bool SweepSession::readJournal(const QString& path, std::vector<TestResult>* completed, QString* error,
+                               qsizetype* whole_bytes)
+{
+    QFile journal(path);
+    if (!journal.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot open (%2)").arg(path, journal.errorString());
+        return false;
+    }
+    const QByteArray text = journal.readAll();
+    const QList<QByteArray> lines = text.split('\n');
+    completed->clear();
+    // Only lines that end in a newline were completely written; a torn last line is the
+    // test that was running when the process died, and it runs again.
+    for (qsizetype i = 0; i + 1 < lines.size(); ++i) {
+        if (lines[i].trimmed().isEmpty())
+            continue;
+        TestResult r;
+        const QJsonDocument line = QJsonDocument::fromJson(lines[i]);
+        if (!line.isObject() || !TestResult::fromJson(line.object(), &r) || r.index != completed->size()) {
+            *error = QStringLiteral("%1: line %2: not a test record of this session").arg(path).arg(i + 1);
+            return false;
+        }
+        completed->push_back(r);
+    }
+    if (whole_bytes)
+        *whole_bytes = text.lastIndexOf('\n') + 1;
+    return true;
 }
 
 bool SweepSession::openFiles(QString* error)

@@ -36,6 +36,11 @@ public:
     bool writeSummary(const SweepSummary& summary, QString* error);
     bool close(QString* error);
 
+    // Reads the completed tests of a journal without opening the session for writing (a torn
+    // last line is skipped). *whole_bytes: the length of the complete lines.
+    static bool readJournal(const QString& path, std::vector<TestResult>* completed, QString* error,
+                            qsizetype* whole_bytes = nullptr);
+
     // Atomic JSON write (QSaveFile).
     static bool writeJson(const QString& path, const QJsonObject& o, QString* error);
 

@@ -25,8 +25,17 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
     std::size_t i = first;
     while (i < last) {
         // The right edge of the column x[i] falls in; comparing against it avoids a floor() per row.
+        if (std::isnan(x[i])) {
+            ++i;
+            continue;
+        }
         const double col = std::floor((x[i] - x0) / column_width);
-        const double edge = x0 + (col + 1.0) * column_width;
+        double edge = x0 + (col + 1.0) * column_width;
+        // Rounding can put x[i] on or past its own column's right edge (e.g. x0 = 0,
+        // x1 = 9.24017964258589, 800 columns, x = 0.17325336829848542): it then belongs to the
+        // next column, and the loop below must take at least this row.
+        if (!(x[i] < edge))
+            edge = x0 + (col + 2.0) * column_width;
         std::size_t i_first = last, i_min = last, i_max = last, i_last = last;
         for (; i < last && x[i] < edge; ++i) {
             const double v = y[i];

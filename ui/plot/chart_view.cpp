@@ -87,4 +87,24 @@ bool ChartView::exportImage(const QString& path, QSize size, QString* error) con
     return ok;
 }
 
+QImage ChartView::toImage(QSize size, qreal pixel_ratio) const
+{
+    std::unique_ptr<ChartView> copy(cloneForExport());
+    copy->setAttribute(Qt::WA_DontShowOnScreen);
+    copy->setRenderHint(QPainter::Antialiasing);
+    copy->resize(size);
+    copy->show();
+    QCoreApplication::sendPostedEvents();
+    copy->refresh();
+    QCoreApplication::sendPostedEvents();
+    QImage image(size * pixel_ratio, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(pixel_ratio);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    copy->QWidget::render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
+    painter.end();
+    return image;
+}
+
 }  // namespace finlab::ui

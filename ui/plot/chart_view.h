@@ -3,6 +3,7 @@
 // of its data to CSV. Every plot in the GUI and `finlab plot` go through this folder only, so a
 // move from Qt Charts to another plotting module touches ui/plot/ and nothing else.
 #include <QChartView>
+#include <QImage>
 #include <QSize>
 
 namespace finlab {
@@ -26,6 +27,9 @@ public:
     // PNG, SVG or PDF by the file's suffix, `size` in pixels (points for PDF).
     bool exportImage(const QString& path, QSize size, QString* error) const;
     static QStringList imageSuffixes() { return {"png", "svg", "pdf"}; }
+    // The plot laid out afresh at `size` pixels and drawn into an image (e.g. for a report);
+    // `pixel_ratio` > 1 draws it sharper for print at the same layout.
+    QImage toImage(QSize size, qreal pixel_ratio = 1.0) const;
 
     QString title() const;
     void setTitle(const QString& title);
