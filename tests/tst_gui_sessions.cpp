@@ -279,7 +279,7 @@ private slots:
             QCOMPARE(t->item(row, 5)->text(), QString::number(core.best.waveform.f_hz, 'f', 2));
             QCOMPARE(t->item(row, 6)->text(), QString::number(core.best.forward_N, 'f', 4));
             QCOMPARE(t->item(row, 7)->text(), QString::number(preset->best_force_N, 'f', 4));
-            QCOMPARE(chart.categories.at(row), preset->label);
+            QCOMPARE(chart.categories.at(row), QString(preset->label).remove("Polyester ").remove(" mm").remove(','));
             QCOMPARE(chart.series[0].y[std::size_t(row)], core.best.forward_N);
             QCOMPARE(chart.series[1].y[std::size_t(row)], preset->best_force_N);
             // The simulator is calibrated to the paper's table at the best regime (within

@@ -168,8 +168,8 @@
     </message>
     <message>
         <location filename="../ui/sessions/fin_comparison_view.cpp" line="135"/>
-        <source>fin</source>
-        <translation>fin</translation>
+        <source>fin (thickness in mm, size)</source>
+        <translation>fin (thickness in mm, size)</translation>
     </message>
     <message>
         <location filename="../ui/sessions/fin_comparison_view.cpp" line="136"/>
@@ -187,62 +187,62 @@
         <translation>paper</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="164"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="165"/>
         <source>Select sweep sessions recorded with different fins in the Sessions tab and press Compare fins. Each row is the best regime the sweep found; the paper&apos;s value is shown for the simulated rig. Swims and Note are yours: they are saved in the session&apos;s folder (fin_note.json).</source>
         <translation>Select sweep sessions recorded with different fins in the Sessions tab and press Compare fins. Each row is the best regime the sweep found; the paper&apos;s value is shown for the simulated rig. Swims and Note are yours: they are saved in the session&apos;s folder (fin_note.json).</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="167"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
         <source>Mean forward force at each fin&apos;s best regime; on the simulated rig the paper&apos;s value beside it</source>
         <translation>Mean forward force at each fin&apos;s best regime; on the simulated rig the paper&apos;s value beside it</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>Fin</source>
         <translation>Fin</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>Tests</source>
         <translation>Tests</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>a (deg)</source>
         <translation>a (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>b (deg)</source>
         <translation>b (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Forward (N)</source>
         <translation>Forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Paper (N)</source>
         <translation>Paper (N)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Swims</source>
         <translation>Swims</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Note</source>
         <translation>Note</translation>
     </message>

@@ -168,8 +168,8 @@
     </message>
     <message>
         <location filename="../ui/sessions/fin_comparison_view.cpp" line="135"/>
-        <source>fin</source>
-        <translation>aleta</translation>
+        <source>fin (thickness in mm, size)</source>
+        <translation>aleta (grosor en mm, tamaño)</translation>
     </message>
     <message>
         <location filename="../ui/sessions/fin_comparison_view.cpp" line="136"/>
@@ -187,62 +187,62 @@
         <translation>artículo</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="164"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="165"/>
         <source>Select sweep sessions recorded with different fins in the Sessions tab and press Compare fins. Each row is the best regime the sweep found; the paper&apos;s value is shown for the simulated rig. Swims and Note are yours: they are saved in the session&apos;s folder (fin_note.json).</source>
         <translation>Seleccione en la pestaña Sesiones barridos grabados con aletas distintas y pulse Comparar aletas. Cada fila es el mejor régimen que encontró el barrido; en el banco simulado se muestra el valor del artículo. «¿Nada?» y «Nota» son suyas: se guardan en la carpeta de la sesión (fin_note.json).</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="167"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
         <source>Mean forward force at each fin&apos;s best regime; on the simulated rig the paper&apos;s value beside it</source>
         <translation>Fuerza de avance media en el mejor régimen de cada aleta; en el banco simulado, el valor del artículo al lado</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>Fin</source>
         <translation>Aleta</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>Tests</source>
         <translation>Pruebas</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>a (deg)</source>
         <translation>a (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>b (deg)</source>
         <translation>b (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="168"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Forward (N)</source>
         <translation>Avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Paper (N)</source>
         <translation>Artículo (N)</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Swims</source>
         <translation>¿Nada?</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/fin_comparison_view.cpp" line="169"/>
+        <location filename="../ui/sessions/fin_comparison_view.cpp" line="170"/>
         <source>Note</source>
         <translation>Nota</translation>
     </message>

@@ -56,10 +56,6 @@ void DataChartView::setData(const ChartData& data)
         c->addAxis(x_axis, Qt::AlignBottom);
         bars->attachAxis(x_axis);
         bars->attachAxis(y_axis);
-        bars->setLabelsFormat("@value");
-        bars->setLabelsPrecision(3);
-        bars->setLabelsPosition(QAbstractBarSeries::LabelsOutsideEnd);
-        bars->setLabelsVisible(true);
         return;
     }
     auto* x_axis = new QValueAxis;

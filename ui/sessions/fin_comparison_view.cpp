@@ -132,13 +132,14 @@ void FinComparisonView::updateChart()
     ChartData data;
     data.kind = ChartData::Kind::Bars;
     data.title = tr("Mean forward force at each fin's best regime");
-    data.x_title = tr("fin");
+    data.x_title = tr("fin (thickness in mm, size)");
     data.y_title = tr("force (N)");
     ChartSeries measured{tr("measured"), {}, {}};
     ChartSeries paper{tr("paper"), {}, {}};
     bool any_paper = false;
     for (const FinComparisonRow& r : rows_) {
-        data.categories << r.fin_label;
+        // The axis has a seventh of the width per fin: "1.016 large" rather than the full label.
+        data.categories << QString(r.fin_label).remove(QStringLiteral("Polyester ")).remove(QStringLiteral(" mm")).remove(QLatin1Char(','));
         measured.y.push_back(r.best.forward_N);
         paper.y.push_back(r.paper_force_N.value_or(NAN));
         any_paper = any_paper || r.paper_force_N.has_value();
