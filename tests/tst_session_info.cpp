@@ -254,6 +254,17 @@ private slots:
         QCOMPARE(r.charts.front().series.front().label, QString("forward"));
         QCOMPARE(r.charts.front().series.front().x.size(), std::size_t(301));
         QCOMPARE(r.tables.front().rows.front().front(), QString("forward_N"));
+
+        // A tracking run: its metrics, and the reference against the measured force.
+        QVERIFY(readSessionInfo(tmp_.filePath("track"), &info, &error));
+        QVERIFY2(buildSessionReport(info, &r, &error), qPrintable(error));
+        QCOMPARE(r.tables.front().title, QString("Tracking"));
+        QVERIFY(std::find(r.tables.front().rows.begin(), r.tables.front().rows.end(), QStringList({"rmse_N", "0.05"}))
+                != r.tables.front().rows.end());
+        QCOMPARE(r.charts.front().title, QString("Reference and measured force"));
+        QCOMPARE(int(r.charts.front().series.size()), 2);
+        QCOMPARE(r.charts.front().series[0].y, std::vector<double>({0.1, 0.2, 0.3}));
+        QVERIFY(std::find(r.facts.begin(), r.facts.end(), std::pair<QString, QString>("Status", "interrupted")) != r.facts.end());
     }
 };
 
