@@ -9,11 +9,10 @@
 #include "command_line.h"
 #include "commands.h"
 #include "experiment_cli.h"
+#include "experiments/session_metadata.h"
+#include "experiments/sweep_job.h"
 #include "experiments/sweep_plan.h"
-#include "experiments/sweep_runner.h"
 #include "experiments/sweep_session.h"
-#include "experiments/test_design.h"
-#include "finlab_version.h"
 #include "rig/pipeline.h"
 
 namespace finlab::cli {
@@ -124,15 +123,8 @@ int runSweep(const QStringList& args)
     std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
     if (!rig)
         return fail(cmd, message, kRuntimeFailure);
-    const std::unique_ptr<TestDesign> design = makeDesign(plan);
     if (!resume) {
-        const QJsonObject metadata{{"software", QStringLiteral("FinLab %1").arg(FINLAB_VERSION)},
-                                   {"rig", rig->metadata()},
-                                   {"fin", rig_options.fin},
-                                   {"seed", QString::number(rig_options.seed)},
-                                   {"rig_options", rigOptionsJson(rig_options)},
-                                   {"plan", plan.toJson()},
-                                   {"tare_s", tare_s}};
+        const QJsonObject metadata = sweepSessionMetadata(rig->metadata(), rigOptionsJson(rig_options), plan, tare_s);
         if (!session.create(dir, metadata, &message))
             return fail(cmd, message, kRuntimeFailure);
     } else {
@@ -144,74 +136,38 @@ int runSweep(const QStringList& args)
         return fail(cmd, message, kRuntimeFailure);
     AcquisitionPipeline pipeline(rig_options.mapping);
     AcquisitionLoop loop(*rig, pipeline);
-    auto runtimeFailure = [&](const QString& why) {
-        rig->close();  // centres the tail
-        QString ignored;
-        session.close(&ignored);
-        return fail(cmd, why, kRuntimeFailure);
+    SweepJob job(session, plan, {tare_s, !p.isSet("no-samples"), resume});
+    std::size_t every = 1;
+    SweepJob::Callbacks callbacks;
+    callbacks.started = [&](const SweepProgress& start) {
+        out() << (resume ? "resuming " : "starting ") << "plan " << plan.name << " (" << strategyName(plan.strategy)
+              << ") in " << dir << ": " << start.completed << " tests done, " << (start.planned - start.completed)
+              << (plan.strategy == SweepPlan::Strategy::Adaptive ? " at most" : "") << " to go, estimated tank time "
+              << formatDuration(start.remaining_s) << Qt::endl;
+        every = std::max<std::size_t>(1, start.planned / 20);
     };
-    if (tare_s > 0.0 && !loop.tare(tare_s, &message))
-        return runtimeFailure(message);
-
-    SampleCsvWriter samples;
-    std::unique_ptr<SampleRecorder> recorder;
-    if (!p.isSet("no-samples")) {
-        SampleCsvHeader header{rig->metadata(), pipeline.mapping(), pipeline.tare(),
-                               QJsonObject{{"plan", plan.name}, {"session", QDir(dir).absolutePath()},
-                                           {"resumed", resume}}};
-        const QStringList extra{"test", "measured"};
-        if (!samples.open(session.samplesPath(), header, extra, &message))
-            return runtimeFailure(message);
-        recorder = std::make_unique<SampleRecorder>(samples, rig->sampleRateHz(), extra);
-    }
-
-    SweepRunner runner(*rig, plan, *design, session.completed());
-    const SweepProgress start = runner.progress();
-    out() << (resume ? "resuming " : "starting ") << "plan " << plan.name << " (" << strategyName(plan.strategy)
-          << ") in " << dir << ": " << start.completed << " tests done, " << (start.planned - start.completed)
-          << (plan.strategy == SweepPlan::Strategy::Adaptive ? " at most" : "") << " to go, estimated tank time "
-          << formatDuration(start.remaining_s) << Qt::endl;
-
-    const std::size_t every = std::max<std::size_t>(1, start.planned / 20);
-    runner.setCallbacks({[&](const TestResult& r, QString* error) {
-                             // The samples of a completed test reach the disk before its journal line.
-                             return (!recorder || recorder->flush(error)) && session.append(r, error);
-                         },
-                         [&](const SweepProgress& pr) {
-                             if (pr.completed % every != 0 && pr.completed != pr.planned)
-                                 return;
-                             const TestResult& r = pr.last;
-                             out() << "test " << pr.completed << "/" << pr.planned << ": a " << r.waveform.a_deg
-                                   << " b " << r.waveform.b_deg << " f " << r.waveform.f_hz << " -> forward "
-                                   << QString::number(r.forward_N, 'f', 4) << " N, lateral "
-                                   << QString::number(r.lateral_N, 'f', 4) << " N; tank time "
-                                   << formatDuration(pr.elapsed_s) << ", about " << formatDuration(pr.remaining_s)
-                                   << " left" << Qt::endl;
-                         },
-                         [&](const ProcessedSample& s, const SampleRole& role) {
-                             if (recorder)
-                                 recorder->record(s, {role.test < 0 ? NAN : static_cast<double>(role.test),
-                                                      role.measured ? 1.0 : 0.0});
-                         }});
+    callbacks.progress = [&](const SweepProgress& pr) {
+        if (pr.completed % every != 0 && pr.completed != pr.planned)
+            return;
+        const TestResult& r = pr.last;
+        out() << "test " << pr.completed << "/" << pr.planned << ": a " << r.waveform.a_deg << " b " << r.waveform.b_deg
+              << " f " << r.waveform.f_hz << " -> forward " << QString::number(r.forward_N, 'f', 4) << " N, lateral "
+              << QString::number(r.lateral_N, 'f', 4) << " N; tank time " << formatDuration(pr.elapsed_s) << ", about "
+              << formatDuration(pr.remaining_s) << " left" << Qt::endl;
+    };
+    job.setCallbacks(callbacks);
     QElapsedTimer wall;
     wall.start();
-    const bool ok = runner.run(loop, &message, &stopRequested());
-    rig->close();
-    QString io_error;
-    const bool samples_ok = !recorder || samples.close(&io_error);
+    const bool ok = job.run(loop, &stopRequested(), &message);
+    rig->close();  // centres the tail
     if (!ok)
-        return runtimeFailure(message + QStringLiteral(" (%1 tests kept in %2)").arg(session.completed().size()).arg(dir));
-    if (!samples_ok)
-        return runtimeFailure(io_error);
-    if (runner.state() == SweepRunner::State::Aborted) {
-        session.close(&io_error);
+        return fail(cmd, message, kRuntimeFailure);
+    if (job.outcome() == SweepJob::Outcome::Interrupted) {
         err() << "finlab sweep: interrupted after " << session.completed().size() << " tests; the tail is centred; "
               << "continue with: finlab sweep --out " << dir << " --resume" << Qt::endl;
         return kRuntimeFailure;
     }
-    const SweepSummary summary = analyseSweep(session.completed());
-    if (!session.writeSummary(summary, &message) || !session.close(&message))
-        return fail(cmd, message, kRuntimeFailure);
+    const SweepSummary& summary = job.summary();
     out() << "completed in " << wall.elapsed() << " ms of wall time; results in " << session.filePath("results.csv")
           << Qt::endl;
     printSummary(summary);

@@ -6,53 +6,15 @@
 #include <cmath>
 
 #include "command_line.h"
-#include "experiments/profile_runner.h"
-#include "experiments/sweep_session.h"
-#include "finlab_version.h"
+#include "experiments/profile_job.h"
+#include "experiments/session_metadata.h"
 #include "rig/pipeline.h"
 
 namespace finlab::cli {
 
-SampleRecorder::SampleRecorder(SampleCsvWriter& writer, double rate_hz, QStringList extra_columns)
-    : writer_(writer), flush_every_(static_cast<quint64>(std::max(1.0, rate_hz))), extras_(!extra_columns.isEmpty())
-{
-}
-
-void SampleRecorder::consume(const ProcessedSample& s) { record(s, extras_ ? forceVectorColumns(s) : std::vector<double>{}); }
-
-void SampleRecorder::record(const ProcessedSample& s, const std::vector<double>& extra)
-{
-    if (failed_)
-        return;
-    ProcessedSample row = s;
-    row.raw.t_s = std::round(s.raw.t_s * 1e6) / 1e6;  // to the microsecond: no float dust in the CSV
-    writer_.write(row, extra);
-    if (writer_.rows() % flush_every_ == 0 && !writer_.flush(&error_))
-        failed_ = true;
-}
-
-bool SampleRecorder::flush(QString* error)
-{
-    if (failed_) {
-        *error = error_;
-        return false;
-    }
-    if (!writer_.flush(&error_)) {
-        failed_ = true;
-        *error = error_;
-        return false;
-    }
-    return true;
-}
-
 QJsonObject rigOptionsJson(const RigOptions& o)
 {
-    return {{"rig", o.spec.toString()},
-            {"fin", o.fin},
-            {"seed", QString::number(o.seed)},
-            {"bar_length_m", o.mapping.bar_length_m},
-            {"force_source", ForceMapping::sourceName(o.mapping.source)},
-            {"speed_limit_deg_Hz", o.speed_limit}};
+    return rigOptionsRecord(o.spec.toString(), o.fin, o.seed, o.mapping, o.speed_limit);
 }
 
 QString rigOptionsFromJson(const QJsonObject& stored, const QCommandLineParser& p, RigOptions* o)
@@ -89,59 +51,25 @@ int runProfileSession(const ProfileSession& s)
     std::unique_ptr<Rig> rig = s.rig_options.makeRig(&message);
     if (!rig)
         return fail(cmd, message, kRuntimeFailure);
-    if (!QDir().mkpath(s.dir))
-        return fail(cmd, s.dir + ": cannot create the folder", kRuntimeFailure);
     installStopSignals();
     if (!rig->open(&message))
         return fail(cmd, message, kRuntimeFailure);
     AcquisitionPipeline pipeline(s.rig_options.mapping);
     AcquisitionLoop loop(*rig, pipeline);
-    auto runtimeFailure = [&](const QString& why) {
-        rig->close();  // centres the tail
-        return fail(cmd, why, kRuntimeFailure);
-    };
-    if (s.tare_s > 0.0 && !loop.tare(s.tare_s, &message))
-        return runtimeFailure(message);
-
-    const QJsonObject metadata{{"software", QStringLiteral("FinLab %1").arg(FINLAB_VERSION)},
-                               {"command", cmd},
-                               {"rig", rig->metadata()},
-                               {"fin", s.rig_options.fin},
-                               {"seed", QString::number(s.rig_options.seed)},
-                               {"rig_options", rigOptionsJson(s.rig_options)},
-                               {"parameters", s.parameters},
-                               {"tare_s", s.tare_s},
-                               {"started_utc", QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
-    const QString dir(QDir(s.dir).absolutePath());
-    if (!SweepSession::writeJson(QDir(dir).filePath("metadata.json"), metadata, &message))
-        return runtimeFailure(message);
-    SampleCsvWriter samples;
-    const QString samples_path = QDir(dir).filePath("samples.csv");
-    if (!samples.open(samples_path, {rig->metadata(), pipeline.mapping(), pipeline.tare(), s.parameters},
-                      forceVectorColumnNames(), &message))
-        return runtimeFailure(message);
-    SampleRecorder recorder(samples, rig->sampleRateHz(), forceVectorColumnNames());
-    loop.addConsumer(&recorder);
+    ProfileJob job({cmd, s.dir, rigOptionsJson(s.rig_options), s.parameters, s.profile, s.duration_s, s.tare_s});
     for (SampleConsumer* m : s.meters)
-        loop.addConsumer(m);
-
-    ProfileRunner runner(*rig, s.profile, s.duration_s);
+        job.addConsumer(m);
     QElapsedTimer wall;
     wall.start();
-    const bool ok = runner.run(loop, &message, &stopRequested());
-    rig->close();
-    QString io_error;
-    const bool closed = samples.close(&io_error) && !recorder.failed();
+    const bool ok = job.run(loop, &stopRequested(), &message);
+    rig->close();  // centres the tail
     if (!ok)
-        return fail(cmd, message + QStringLiteral(" (%1 samples kept in %2)").arg(samples.rows()).arg(samples_path),
-                    kRuntimeFailure);
-    if (!closed)
-        return fail(cmd, recorder.failed() ? recorder.error() : io_error, kRuntimeFailure);
-    out() << "recorded " << samples.rows() << " samples (" << formatDuration(samples.rows() / rig->sampleRateHz()) << ") to "
-          << samples_path << " in " << wall.elapsed() << " ms" << Qt::endl;
-    if (runner.aborted()) {
-        err() << "finlab " << cmd << ": interrupted; the tail is centred and the samples so far are in " << samples_path
-              << Qt::endl;
+        return fail(cmd, message, kRuntimeFailure);
+    out() << "recorded " << job.rows() << " samples (" << formatDuration(job.rows() / rig->sampleRateHz()) << ") to "
+          << job.samplesPath() << " in " << wall.elapsed() << " ms" << Qt::endl;
+    if (job.aborted()) {
+        err() << "finlab " << cmd << ": interrupted; the tail is centred and the samples so far are in "
+              << job.samplesPath() << Qt::endl;
         return kRuntimeFailure;
     }
     return kOk;

@@ -3,6 +3,9 @@ add_library(finlab_ui STATIC
   main_window.cpp rig_panel.cpp tail_panel.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
   session_status_bar.cpp export_dialog.cpp language.cpp
   plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp
+  plot/scatter_view.cpp wizards/heatmap_view.cpp wizards/experiments_menu.cpp wizards/sweep_wizard.cpp
+  wizards/sweep_plan_page.cpp wizards/sweep_preview_page.cpp wizards/sweep_run_page.cpp wizards/sweep_results_page.cpp
+  wizards/profile_wizard.cpp wizards/profile_params_page.cpp wizards/profile_run_page.cpp wizards/profile_result_page.cpp
   ${PROJECT_SOURCE_DIR}/resources/finlab.qrc)
 target_include_directories(finlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_ui PUBLIC finlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)

@@ -28,6 +28,7 @@
 #include "session_status_bar.h"
 #include "stats_panel.h"
 #include "tail_panel.h"
+#include "wizards/experiments_menu.h"
 
 // resources/finlab.qrc is compiled into this static library: its initialiser must be called
 // explicitly, and outside any namespace.
@@ -172,6 +173,9 @@ void MainWindow::createActions()
         menus_[3]->addAction(d->toggleViewAction());
     menus_[4]->addActions({lang_system_, lang_en_, lang_es_});
     menus_[5]->addAction(about_);
+    // Experiments (the wizards), before Help.
+    experiments_menu_ = new ExperimentsMenu(session_, settings_, this);
+    menuBar()->insertMenu(menus_[5]->menuAction(), experiments_menu_);
 
     // Stop stays in sight: its tool bar can be neither closed nor moved away.
     toolbar_ = addToolBar(QString());

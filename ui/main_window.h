@@ -24,6 +24,7 @@ class RigPanel;
 class SessionStatusBar;
 class StatsPanel;
 class TailPanel;
+class ExperimentsMenu;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -41,6 +42,7 @@ public:
     StatsPanel* statsPanel() const { return stats_; }
     SessionStatusBar* sessionStatusBar() const { return status_; }
     QToolButton* stopButton() const { return stop_button_; }
+    ExperimentsMenu* experimentsMenu() const { return experiments_menu_; }
 
     // Stop flapping and centre the tail (the Stop button, Esc).
     void stopTail();
@@ -99,6 +101,7 @@ private:
     QAction* lang_en_;
     QAction* lang_es_;
     QActionGroup* lang_group_;
+    ExperimentsMenu* experiments_menu_ = nullptr;
 };
 
 // Builds the window on the given rig factory with the application's settings and runs the

@@ -8,4 +8,5 @@ configure_file(builtin_plans.h.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_plans.h @O
 
 target_sources(finlab_core PRIVATE
   sweep_plan.cpp sweep_result.cpp test_design.cpp adaptive_design.cpp sweep_runner.cpp
-  sweep_session.cpp profile_runner.cpp)
+  sweep_session.cpp profile_runner.cpp
+  sample_recorder.cpp session_metadata.cpp sweep_job.cpp profile_job.cpp)

@@ -26,7 +26,11 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
     while (i < last) {
         // The right edge of the column x[i] falls in; comparing against it avoids a floor() per row.
         const double col = std::floor((x[i] - x0) / column_width);
-        const double edge = x0 + (col + 1.0) * column_width;
+        double edge = x0 + (col + 1.0) * column_width;
+        // When x[i] sits on a column edge, rounding can put the edge at or below it: move on a
+        // column, or the loop below would never advance.
+        while (!(x[i] < edge) && std::isfinite(x[i]))
+            edge += column_width;
         std::size_t i_first = last, i_min = last, i_max = last, i_last = last;
         for (; i < last && x[i] < edge; ++i) {
             const double v = y[i];

@@ -34,6 +34,9 @@ public:
     bool tare(double seconds, QString* error);
 
     const ProcessedSample& last() const { return last_; }
+    // For experiment jobs that receive only the loop (RigSession::startExperiment).
+    Rig& rig() { return rig_; }
+    const AcquisitionPipeline& pipeline() const { return pipeline_; }
 
 private:
     Rig& rig_;

@@ -1,0 +1,497 @@
+// The experiment wizards walked end to end on the simulated rig in virtual time: the numbers they
+// show (test count, heatmap cells, table, best regime, step levels, follow correlations) equal
+// the core's for the same plan and seed, the session folders are the ones the commands write
+// (and resume each other), abort centres the tail, a resumed GUI sweep equals an uninterrupted
+// one, and a bad plan is refused with the field and the reason.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "experiments/session_metadata.h"
+#include "experiments/sweep_job.h"
+#include "experiments/sweep_session.h"
+#include "io/csv_table.h"
+#include "plot/plot_view.h"
+#include "plot/scatter_view.h"
+#include "rig/pipeline.h"
+#include "rig/sim/sim_rig.h"
+#include "session/rig_session.h"
+#include "wizards/heatmap_view.h"
+#include "wizards/profile_params_page.h"
+#include "wizards/profile_result_page.h"
+#include "wizards/profile_run_page.h"
+#include "wizards/profile_wizard.h"
+#include "wizards/sweep_plan_page.h"
+#include "wizards/sweep_preview_page.h"
+#include "wizards/sweep_results_page.h"
+#include "wizards/sweep_run_page.h"
+#include "wizards/sweep_wizard.h"
+
+using namespace finlab;
+using namespace finlab::ui;
+
+namespace {
+constexpr int kRunTimeoutMs = 60000;
+
+RigFactory simFactory()
+{
+    return [](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+        return std::make_unique<SimRig>(sim);
+    };
+}
+
+// 2 amplitudes x 2 offsets x 3 frequencies, all inside the limits, a few cycles each: a quick
+// sweep with a best regime.
+void enterSmallPlan(SweepPlanPage* page)
+{
+    const double values[3][3] = {{30, 50, 20}, {0, 10, 10}, {1.0, 1.6, 0.3}};
+    page->presetBox()->setCurrentIndex(0);
+    page->strategyBox()->setCurrentIndex(0);
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            page->rangeBox(r, c)->setValue(values[r][c]);
+    page->cyclesBox()->setValue(3);
+    page->settlingBox()->setValue(2);
+    page->minSettlingBox()->setValue(1.0);
+    page->tareBox()->setValue(1.0);
+}
+
+SweepPlan smallPlan(const RigLimits& limits)
+{
+    SweepPlan plan;
+    plan.a = {30, 50, 20};
+    plan.b = {0, 10, 10};
+    plan.f = {1.0, 1.6, 0.3};
+    plan.cycles_per_test = 3;
+    plan.settling_cycles = 2;
+    plan.min_settling_s = 1.0;
+    plan.limits = limits;
+    return plan;
+}
+
+std::vector<TestResult> readResults(const QString& dir)
+{
+    SweepSession s;
+    QString error;
+    if (!s.resume(dir, &error))
+        qWarning() << error;
+    s.close(&error);
+    return s.completed();
+}
+
+// The tare a run used, from its samples CSV's header (8 significant digits).
+TareOffsets readTare(const QString& csv_path)
+{
+    CsvTable t;
+    QString error;
+    if (!CsvTable::read(csv_path, &t, &error))
+        qWarning() << error;
+    const QStringList parts = t.meta.value("tare_offsets").split(' ');
+    TareOffsets tare;
+    for (int i = 0; i < 6 && i < parts.size(); ++i)
+        tare.offset[i] = parts[i].toDouble();
+    tare.valid = true;
+    return tare;
+}
+
+// The same plan headless: a fresh simulated rig with the same seed, the core's SweepJob, with the
+// given tare (the noise of a tare depends on what the rig did before; the tests' noise does not:
+// the simulator reseeds it from the seed and the test's index).
+std::vector<TestResult> runHeadless(const SweepPlan& plan, const SimRigConfig& sim, const QString& dir, const TareOffsets& tare)
+{
+    SimRig rig(sim);
+    QString error;
+    rig.open(&error);
+    ForceMapping mapping;
+    mapping.bar_length_m = sim.sensor.bar_length_m;
+    AcquisitionPipeline pipeline(mapping, tare);
+    AcquisitionLoop loop(rig, pipeline);
+    SweepSession session;
+    session.create(dir, sweepSessionMetadata(rig.metadata(), rigOptionsRecord(RigSpec{}, rig.metadata(), mapping, rig.limits()),
+                                             plan, 0.0), &error);
+    SweepJob job(session, plan, {0.0, false, false});
+    if (!job.run(loop, nullptr, &error))
+        qWarning() << error;
+    rig.close();
+    return session.completed();
+}
+
+void compareResults(const std::vector<TestResult>& a, const std::vector<TestResult>& b, double tolerance)
+{
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        QCOMPARE(a[i].waveform.a_deg, b[i].waveform.a_deg);
+        QCOMPARE(a[i].waveform.b_deg, b[i].waveform.b_deg);
+        QCOMPARE(a[i].waveform.f_hz, b[i].waveform.f_hz);
+        QVERIFY2(std::abs(a[i].forward_N - b[i].forward_N) <= tolerance,
+                 qPrintable(QStringLiteral("test %1: forward %2 vs %3").arg(i).arg(a[i].forward_N, 0, 'g', 12).arg(b[i].forward_N, 0, 'g', 12)));
+        QVERIFY2(std::abs(a[i].lateral_N - b[i].lateral_N) <= tolerance,
+                 qPrintable(QStringLiteral("test %1: lateral %2 vs %3").arg(i).arg(a[i].lateral_N, 0, 'g', 12).arg(b[i].lateral_N, 0, 'g', 12)));
+    }
+}
+
+// The samples of a run folder as the meters saw them (the columns the recorder wrote).
+std::vector<ProcessedSample> readSamples(const QString& csv_path)
+{
+    CsvTable t;
+    QString error;
+    if (!CsvTable::read(csv_path, &t, &error))
+        qWarning() << error;
+    const auto& c_t = t.values("t_s");
+    const auto& c_a = t.values("a_deg");
+    const auto& c_b = t.values("b_deg");
+    const auto& c_f = t.values("f_Hz");
+    const auto& c_fc = t.values("forward_cycle_N");
+    const auto& c_lc = t.values("lateral_cycle_N");
+    std::vector<ProcessedSample> out(t.rows());
+    for (std::size_t i = 0; i < t.rows(); ++i) {
+        out[i].raw.t_s = c_t[i];
+        out[i].raw.waveform = TailWaveform{c_a[i], c_b[i], c_f[i]};
+        out[i].forward_cycle_N = c_fc[i];
+        out[i].lateral_cycle_N = c_lc[i];
+    }
+    return out;
+}
+
+// Next until the run page, waiting for the run to end.
+bool runWizardSweep(SweepWizard& wizard)
+{
+    wizard.next();  // plan -> preview
+    if (wizard.currentId() != SweepWizard::Preview)
+        return false;
+    QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+    wizard.next();  // preview -> run (starts)
+    if (wizard.currentId() != SweepWizard::Run)
+        return false;
+    return ended.wait(kRunTimeoutMs) || ended.count() > 0;
+}
+}  // namespace
+
+class TestGuiWizards : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir tmp_;
+    SimRigConfig sim_;  // virtual time, seed 1
+
+    bool connect(RigSession& session)
+    {
+        QString error;
+        const bool ok = session.connectRig(RigSpec{}, sim_, &error, 0.5);
+        if (!ok)
+            qWarning() << error;
+        return ok && QTest::qWaitFor([&] { return !session.isTaring(); }, 10000);
+    }
+
+private slots:
+    void sweepWizardShowsWhatTheCoreMeasures()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const QString dir = tmp_.filePath("gui_sweep");
+        SweepWizard wizard(&session, dir);
+        wizard.show();
+        enterSmallPlan(wizard.planPage());
+        wizard.planPage()->folderEdit()->setText(dir);
+        const SweepPlan plan = smallPlan(session.limits());
+
+        // Preview: the core's grid and estimate; a chart per offset with its planned tests.
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Preview));
+        QCOMPARE(wizard.previewPage()->plannedTests(), plan.gridPoints().size());
+        QCOMPARE(plan.gridPoints().size(), std::size_t(12));
+        QCOMPARE(wizard.previewPage()->estimatedS(), estimatedTimeLeftS(plan, makeDesign(plan)->outlook({})));
+        QCOMPARE(wizard.previewPage()->charts()->count(), 2);
+        auto* chart = qobject_cast<ScatterView*>(wizard.previewPage()->charts()->widget(0));
+        QVERIFY(chart);
+        QCOMPARE(chart->pointCount(), qsizetype(6));
+
+        QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
+        QVERIFY(ended.wait(kRunTimeoutMs));
+        QCOMPARE(ended.at(0).at(0).toBool(), true);
+        QVERIFY(wizard.runPage()->isComplete());
+        QCOMPARE(wizard.runPage()->progressBar()->value(), 12);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Results));
+
+        // The session on disk is the core's record; what the page shows equals it.
+        const std::vector<TestResult> results = readResults(dir);
+        QCOMPARE(results.size(), std::size_t(12));
+        QVERIFY(QFile::exists(dir + "/summary.json"));
+        QVERIFY(QFile::exists(dir + "/samples.csv"));
+        CsvTable csv;
+        QString error;
+        QVERIFY2(CsvTable::read(dir + "/results.csv", &csv, &error), qPrintable(error));
+        SweepResultsPage* page = wizard.resultsPage();
+        QCOMPARE(page->table()->rowCount(), 12);
+        const int fwd = csv.column("forward_N");
+        QVERIFY(fwd >= 0);
+        for (int row = 0; row < 12; ++row) {
+            QCOMPARE(page->table()->item(row, fwd)->data(Qt::UserRole).toDouble(), results[row].forward_N);
+            QCOMPARE(csv.values("forward_N")[row], results[row].forward_N);
+        }
+        const SweepSummary core = analyseSweep(results);
+        QCOMPARE(wizard.state().summary.best.index, core.best.index);
+        QCOMPARE(wizard.state().summary.best.forward_N, core.best.forward_N);
+        QVERIFY(page->summaryLabel()->text().contains(QString::number(core.best.forward_N, 'f', 4)));
+        // The map shows the best regime's offset, marks it, and every cell is its test's mean.
+        QCOMPARE(page->offsetBox()->currentData().toDouble(), core.best.waveform.b_deg);
+        QCOMPARE(page->forwardMap()->marker().value(), QPointF(core.best.waveform.f_hz, core.best.waveform.a_deg));
+        for (double b : {0.0, 10.0}) {
+            page->showOffset(b);
+            int cells = 0;
+            for (const TestResult& r : results)
+                if (r.waveform.b_deg == b) {
+                    QCOMPARE(page->forwardMap()->valueAt(r.waveform.f_hz, r.waveform.a_deg).value(), r.forward_N);
+                    QCOMPARE(page->lateralMap()->valueAt(r.waveform.f_hz, r.waveform.a_deg).value(), r.lateral_N);
+                    ++cells;
+                }
+            QCOMPARE(page->forwardMap()->cells().size(), std::size_t(cells));
+        }
+        // Exports: the results CSV has every test, the heatmaps are images.
+        QVERIFY2(page->exportResultsCsv(tmp_.filePath("export.csv"), &error), qPrintable(error));
+        CsvTable exported;
+        QVERIFY(CsvTable::read(tmp_.filePath("export.csv"), &exported, &error));
+        QCOMPARE(exported.rows(), std::size_t(12));
+        QVERIFY2(page->exportHeatmaps(tmp_.filePath("map.png"), QSize(800, 600), &error), qPrintable(error));
+        QVERIFY(QImage(tmp_.filePath("map_forward.png")).width() == 800);
+        QVERIFY2(page->exportHeatmaps(tmp_.filePath("map.svg"), QSize(800, 600), &error), qPrintable(error));
+        QVERIFY(QFileInfo(tmp_.filePath("map_lateral.svg")).size() > 1000);
+
+        // The same plan and seed headless, through the core alone.
+        const std::vector<TestResult> headless = runHeadless(plan, sim_, tmp_.filePath("headless_sweep"), readTare(dir + "/samples.csv"));
+        compareResults(results, headless, 1e-6);  // the tare travels with 8 significant digits
+        session.disconnectRig();
+    }
+
+    void badPlanInputIsRefusedWithTheReason()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const QString dir = tmp_.filePath("refused");
+        SweepWizard wizard(&session, dir);
+        wizard.show();
+        enterSmallPlan(wizard.planPage());
+        wizard.planPage()->rangeBox(0, 1)->setValue(70.0);  // a up to 70 deg: beyond a <= 60
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Plan));
+        QString text = wizard.planPage()->errorLabel()->text();
+        QVERIFY2(text.contains("a_deg.to") && text.contains("70") && text.contains("60"), qPrintable(text));
+        wizard.planPage()->rangeBox(0, 1)->setValue(60.0);
+        wizard.planPage()->rangeBox(2, 2)->setValue(0.0);  // f step 0
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Plan));
+        text = wizard.planPage()->errorLabel()->text();
+        QVERIFY2(text.contains("f_Hz.step") && text.contains("greater than 0"), qPrintable(text));
+        wizard.planPage()->rangeBox(2, 2)->setValue(0.4);
+        wizard.planPage()->cyclesBox()->setValue(0);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Plan));
+        QVERIFY2(wizard.planPage()->errorLabel()->text().contains("cycles_per_test"),
+                 qPrintable(wizard.planPage()->errorLabel()->text()));
+        QVERIFY(!QFileInfo::exists(dir));  // nothing was created
+        // Fixed, it goes on.
+        wizard.planPage()->cyclesBox()->setValue(3);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Preview));
+        session.disconnectRig();
+    }
+
+    void abortCentresTheTailAndResumeCompletesTheSweepAsIfUninterrupted()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const QString dir = tmp_.filePath("interrupted");
+        {
+            SweepWizard wizard(&session, dir);
+            wizard.show();
+            enterSmallPlan(wizard.planPage());
+            wizard.planPage()->folderEdit()->setText(dir);
+            QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+            // Twenty times real time until the abort, so that it lands mid-sweep (in virtual time
+            // the whole sweep is over before the window sees its first progress).
+            session.setSimSpeed(20.0);
+            wizard.next();
+            wizard.next();
+            QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
+            QVERIFY(QTest::qWaitFor([&] { return wizard.runPage()->completedTests() >= 4 || ended.count() > 0; }, kRunTimeoutMs));
+            QTest::mouseClick(wizard.runPage()->abortButton(), Qt::LeftButton);
+            QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
+            session.setSimSpeed(0.0);
+            QCOMPARE(ended.at(0).at(0).toBool(), false);
+            QVERIFY(!wizard.runPage()->isComplete());
+            QVERIFY2(wizard.runPage()->statusLabel()->text().contains("Interrupted"),
+                     qPrintable(wizard.runPage()->statusLabel()->text()));
+            // The tail is centred: the samples after the run command theta = 0 with no stroke.
+            const std::size_t rows = session.history().rows();
+            QVERIFY(QTest::qWaitFor([&] { return session.history().rows() > rows + 50; }, 5000));
+            const PlotHistory& h = session.history();
+            QCOMPARE(h.values(h.column("theta_deg")).back(), 0.0);
+            QCOMPARE(h.values(h.column("a_deg")).back(), 0.0);
+        }
+        const std::size_t kept = readResults(dir).size();
+        QVERIFY2(kept >= 4 && kept < 12, qPrintable(QString::number(kept)));
+
+        // Resume it from the folder, as Experiments > Resume a session… does.
+        SweepWizard wizard(&session, dir);
+        QString error;
+        QVERIFY2(wizard.openForResume(dir, &error), qPrintable(error));
+        wizard.show();
+        QCOMPARE(wizard.state().done.size(), kept);
+        QVERIFY(runWizardSweep(wizard));
+        QVERIFY(wizard.runPage()->isComplete());
+        QCOMPARE(wizard.previewPage()->plannedTests(), std::size_t(12));
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Results));
+        QCOMPARE(wizard.resultsPage()->table()->rowCount(), 12);
+        const std::vector<TestResult> resumed = readResults(dir);
+        QVERIFY(QFile::exists(dir + "/samples.2.csv"));
+
+        // An uninterrupted run of the same plan and seed, in virtual time, with the resumed part's
+        // tare (a resume tares again, as `finlab sweep --resume` does). The resumed tests equal it
+        // (the warm-up replays leave no trace of what ran before); the ones before the abort ran
+        // in real time, where a command lands a few samples later: they agree statistically.
+        const std::vector<TestResult> whole = runHeadless(smallPlan(session.limits()), sim_, tmp_.filePath("whole"),
+                                                          readTare(dir + "/samples.2.csv"));
+        QCOMPARE(resumed.size(), whole.size());
+        compareResults({resumed.begin() + kept, resumed.end()}, {whole.begin() + kept, whole.end()}, 1e-6);
+        const std::vector<TestResult> before = runHeadless(smallPlan(session.limits()), sim_, tmp_.filePath("before"),
+                                                           readTare(dir + "/samples.csv"));
+        for (std::size_t i = 0; i < kept; ++i)
+            QVERIFY2(std::abs(resumed[i].forward_N - before[i].forward_N) < 0.1 * std::abs(before[i].forward_N) + 0.01,
+                     qPrintable(QStringLiteral("test %1: %2 vs %3").arg(i).arg(resumed[i].forward_N).arg(before[i].forward_N)));
+        QCOMPARE(wizard.state().summary.best.index, analyseSweep(whole).best.index);
+
+        // A session from another rig (seed) is refused with the reason.
+        session.disconnectRig();
+        SimRigConfig other = sim_;
+        other.seed = 2;
+        QVERIFY(session.connectRig(RigSpec{}, other, &error, 0.0));
+        SweepWizard refused(&session, dir);
+        QVERIFY(!refused.openForResume(dir, &error));
+        QVERIFY2(error.contains("seed"), qPrintable(error));
+        session.disconnectRig();
+    }
+
+    void stepWizardRecordsWhatFitStepReads()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const QString dir = tmp_.filePath("step");
+        ProfileWizard wizard(ProfileWizard::Kind::Step, &session, dir);
+        wizard.show();
+        ProfileParamsPage* params = wizard.paramsPage();
+        params->stepKindBox()->setCurrentIndex(0);  // amplitude steps
+        params->stepBox(ProfileParamsPage::StepFrom)->setValue(20.0);
+        params->stepBox(ProfileParamsPage::StepTo)->setValue(50.0);
+        params->stepBox(ProfileParamsPage::StepPre)->setValue(4.0);
+        params->stepBox(ProfileParamsPage::StepPost)->setValue(6.0);
+        params->repeatsBox()->setValue(2);
+        params->tareBox()->setValue(1.0);
+        // Out of the limits first: refused with the rig's reason.
+        params->stepBox(ProfileParamsPage::StepTo)->setValue(70.0);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Params));
+        QVERIFY2(params->errorLabel()->text().contains("--to"), qPrintable(params->errorLabel()->text()));
+        params->stepBox(ProfileParamsPage::StepTo)->setValue(50.0);
+
+        QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
+        QVERIFY(ended.wait(kRunTimeoutMs));
+        QCOMPARE(ended.at(0).at(0).toBool(), true);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Result));
+
+        // The folder `finlab step` writes: metadata with the parameters, samples with magnitude and angle.
+        CsvTable csv;
+        QString error;
+        QVERIFY2(CsvTable::read(dir + "/samples.csv", &csv, &error), qPrintable(error));
+        QVERIFY(csv.column("magnitude_cycle_N") >= 0 && csv.column("angle_cycle_deg") >= 0);
+        QCOMPARE(csv.rows(), std::size_t(2000));  // 2 x (4 + 6) s at 100 Hz
+        QCOMPARE(wizard.resultPage()->data().rows(), csv.rows());
+        QCOMPARE(wizard.resultPage()->levelsTable()->rowCount(), 2);
+
+        // The core's levels from the samples the run recorded (the CSV holds forces to the micronewton).
+        StepLevelMeter meter(wizard.state().step);
+        for (const ProcessedSample& x : readSamples(dir + "/samples.csv"))
+            meter.consume(x);
+        const std::vector<StepLevels> core = meter.levels();
+        QCOMPARE(core.size(), std::size_t(2));
+        for (int k = 0; k < 2; ++k) {
+            const double shown_before = wizard.resultPage()->levelsTable()->item(k, 2)->data(Qt::UserRole).toDouble();
+            const double shown_after = wizard.resultPage()->levelsTable()->item(k, 3)->data(Qt::UserRole).toDouble();
+            QVERIFY2(std::abs(shown_before - core[k].magnitude_before_N) < 2e-6,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(shown_before).arg(core[k].magnitude_before_N)));
+            QVERIFY2(std::abs(shown_after - core[k].magnitude_after_N) < 2e-6,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(shown_after).arg(core[k].magnitude_after_N)));
+            QVERIFY(core[k].magnitude_after_N > core[k].magnitude_before_N);  // a larger stroke pushes harder
+        }
+
+        // `finlab fit-step --in` reads the wizard's folder.
+        QProcess fit;
+        fit.start(FINLAB_BIN, {"fit-step", "--in", dir + "/samples.csv", "--input", "a_deg", "--output",
+                               "magnitude_cycle_N", "--json", tmp_.filePath("step_model.json")});
+        QVERIFY(fit.waitForFinished(30000));
+        QVERIFY2(fit.exitCode() == 0, fit.readAllStandardError().constData());
+        QVERIFY(QFileInfo(tmp_.filePath("step_model.json")).size() > 0);
+        session.disconnectRig();
+    }
+
+    void modulationWizardShowsMagnitudeAndAngle()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const QString dir = tmp_.filePath("modulate");
+        ProfileWizard wizard(ProfileWizard::Kind::Modulation, &session, dir);
+        wizard.show();
+        ProfileParamsPage* params = wizard.paramsPage();
+        params->modulationKindBox()->setCurrentIndex(1);
+        QMetaObject::invokeMethod(params->modulationKindBox(), "activated", Q_ARG(int, 1));
+        params->modulationBox(ProfileParamsPage::ModDuration)->setValue(30.0);
+        params->modulationBox(ProfileParamsPage::ModAMod)->setValue(0.05);
+        params->modulationBox(ProfileParamsPage::ModBMod)->setValue(0.03);
+        params->tareBox()->setValue(1.0);
+        QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
+        QVERIFY(ended.wait(kRunTimeoutMs));
+        QCOMPARE(ended.at(0).at(0).toBool(), true);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Result));
+        const ModulationProfile profile = wizard.state().modulation;
+        QCOMPARE(profile.kind, ModulationProfile::Kind::AmplitudeOffset);
+        QCOMPARE(profile.duration_s, 30.0);
+
+        // The plots show the recorded magnitude and angle columns.
+        QCOMPARE(wizard.resultPage()->magnitudePlot()->series().at(0).column, QString("magnitude_cycle_N"));
+        QCOMPARE(wizard.resultPage()->anglePlot()->series().at(0).column, QString("angle_cycle_deg"));
+        QCOMPARE(wizard.resultPage()->data().rows(), std::size_t(3000));
+
+        // The core's follow correlations over the samples the run recorded.
+        FollowMeter follow;
+        for (const ProcessedSample& x : readSamples(dir + "/samples.csv"))
+            follow.consume(x);
+        QVERIFY2(std::abs(wizard.state().lateral_vs_b - follow.lateralVsB()) < 1e-5,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(wizard.state().lateral_vs_b).arg(follow.lateralVsB())));
+        QVERIFY2(std::abs(wizard.state().forward_vs_a - follow.forwardVsA()) < 1e-5,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(wizard.state().forward_vs_a).arg(follow.forwardVsA())));
+        QVERIFY(wizard.resultPage()->summaryLabel()->text().contains(QString::number(follow.lateralVsB(), 'f', 3)));
+        session.disconnectRig();
+    }
+};
+
+QTEST_MAIN(TestGuiWizards)
+#include "tst_gui_wizards.moc"

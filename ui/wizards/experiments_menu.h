@@ -1,0 +1,47 @@
+#pragma once
+// The window's Experiments menu: Sweep…, Resume a session…, Modulated sweep…, Step test…. Each
+// opens its wizard on the window's rig session; the wizards run their experiment through
+// RigSession::startExperiment.
+#include <QMenu>
+
+class QSettings;
+
+namespace finlab {
+class RigSession;
+}
+
+namespace finlab::ui {
+
+class ExperimentsMenu : public QMenu {
+    Q_OBJECT
+public:
+    ExperimentsMenu(RigSession* session, QSettings* settings, QWidget* parent);
+
+    QAction* sweepAction() const { return sweep_; }
+    QAction* resumeAction() const { return resume_; }
+    QAction* modulationAction() const { return modulation_; }
+    QAction* stepAction() const { return step_; }
+
+    void openSweep();
+    // Asks for the folder and opens the sweep wizard on it; says why when it cannot be resumed.
+    void openResume();
+    void openModulation();
+    void openStep();
+
+protected:
+    void changeEvent(QEvent* e) override;
+
+private:
+    void retranslate();
+    // A new folder under the sessions folder, named after `kind` and the time.
+    QString newFolder(const QString& kind) const;
+
+    RigSession* session_;
+    QSettings* settings_;
+    QAction* sweep_;
+    QAction* resume_;
+    QAction* modulation_;
+    QAction* step_;
+};
+
+}  // namespace finlab::ui

@@ -1,0 +1,148 @@
+#include "wizards/profile_run_page.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "experiments/profile_job.h"
+#include "experiments/session_metadata.h"
+#include "plot/plot_view.h"
+#include "session/rig_session.h"
+#include "wizards/profile_wizard.h"
+
+namespace finlab::ui {
+
+ProfileRunPage::ProfileRunPage(ProfileWizard* wizard) : QWizardPage(wizard), wizard_(wizard)
+{
+    setTitle(tr("Run"));
+    status_ = new QLabel;
+    status_->setWordWrap(true);
+    progress_ = new QProgressBar;
+    progress_->setFormat(tr("%p %"));
+    abort_ = new QPushButton(tr("Abort"));
+    abort_->setStyleSheet(QStringLiteral("QPushButton { color: #b00020; font-weight: bold }"));
+    live_ = new PlotView;
+    live_->setTitle(tr("Cycle-averaged force"));
+    live_->setSource(&wizard_->rigSession()->history(), QStringLiteral("t_s"),
+                     {{QStringLiteral("forward_cycle_N"), tr("forward (N)")},
+                      {QStringLiteral("lateral_cycle_N"), tr("lateral (N)")}});
+    live_->setAxisTitles(tr("t (s)"), tr("N"));
+    live_->setWindowSeconds(60.0);
+    auto* bar = new QHBoxLayout;
+    bar->addWidget(progress_, 1);
+    bar->addWidget(abort_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(bar);
+    layout->addWidget(status_);
+    layout->addWidget(live_, 1);
+    timer_ = new QTimer(this);
+    timer_->setInterval(100);
+    connect(timer_, &QTimer::timeout, this, &ProfileRunPage::tick);
+    connect(abort_, &QPushButton::clicked, this, &ProfileRunPage::abortRun);
+    setCommitPage(true);
+}
+
+ProfileRunPage::~ProfileRunPage() { abortRun(); }
+
+void ProfileRunPage::initializePage()
+{
+    completed_ = false;
+    RigSession* rig = wizard_->rigSession();
+    ProfileWizardState& state = wizard_->state();
+    ForceMapping mapping;
+    mapping.bar_length_m = rig->rigMetadata().value("bar_length_m").toDouble(mapping.bar_length_m);
+    ProfileJobSpec spec;
+    spec.command = wizard_->command();
+    spec.dir = state.dir;
+    spec.rig_options = rigOptionsRecord(rig->spec(), rig->rigMetadata(), mapping, rig->limits());
+    spec.parameters = wizard_->parameters();
+    if (wizard_->kind() == ProfileWizard::Kind::Step) {
+        const StepProfile p = state.step;
+        spec.profile = [p](double t) { return p.at(t); };
+    } else {
+        const ModulationProfile p = state.modulation;
+        spec.profile = [p](double t) { return p.at(t); };
+    }
+    spec.duration_s = wizard_->durationS();
+    spec.tare_s = state.tare_s;
+    auto job = std::make_shared<ProfileJob>(spec);
+    auto levels = std::make_shared<StepLevelMeter>(state.step);
+    auto follow = std::make_shared<FollowMeter>();
+    job->addConsumer(wizard_->kind() == ProfileWizard::Kind::Step ? static_cast<SampleConsumer*>(levels.get())
+                                                                  : static_cast<SampleConsumer*>(follow.get()));
+    ExperimentJob run = [job, levels, follow](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* why) {
+        return job->run(loop, &stop, why);
+    };
+    finished_connection_ = connect(rig, &RigSession::experimentFinished, this, &ProfileRunPage::finished);
+    QString error;
+    if (!rig->startExperiment(std::move(run), &error)) {
+        disconnect(finished_connection_);
+        status_->setText(tr("Cannot start: %1").arg(error));
+        abort_->setEnabled(false);
+        return;
+    }
+    job_ = job;
+    levels_ = levels;
+    follow_ = follow;
+    running_ = true;
+    abort_->setEnabled(true);
+    const PlotHistory& h = rig->history();
+    const int t = h.column(QStringLiteral("t_s"));
+    t_start_ = h.rows() > 0 && t >= 0 ? h.values(t).back() + state.tare_s : state.tare_s;
+    status_->setText(tr("Taring, then %1 s of %2 into %3.")
+                         .arg(spec.duration_s)
+                         .arg(wizard_->kind() == ProfileWizard::Kind::Step ? tr("step test") : tr("modulated sweep"))
+                         .arg(state.dir));
+    progress_->setRange(0, 1000);
+    progress_->setValue(0);
+    timer_->start();
+}
+
+void ProfileRunPage::tick()
+{
+    live_->refresh();
+    const PlotHistory& h = wizard_->rigSession()->history();
+    const int t = h.column(QStringLiteral("t_s"));
+    if (running_ && h.rows() > 0 && t >= 0) {
+        const double fraction = (h.values(t).back() - t_start_) / std::max(1e-9, wizard_->durationS());
+        progress_->setValue(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000));
+    }
+}
+
+void ProfileRunPage::abortRun()
+{
+    if (running_)
+        wizard_->rigSession()->abortExperiment();
+}
+
+void ProfileRunPage::finished(bool ok, const QString& message)
+{
+    disconnect(finished_connection_);
+    running_ = false;
+    timer_->stop();
+    live_->refresh();
+    abort_->setEnabled(false);
+    ProfileWizardState& state = wizard_->state();
+    state.samples_path = job_->samplesPath();
+    state.rows = job_->rows();
+    if (!ok) {
+        status_->setText(tr("The run failed: %1. The tail is centred.").arg(message));
+    } else if (job_->aborted()) {
+        status_->setText(tr("Aborted; the tail is centred and the %1 samples so far are in %2.")
+                             .arg(state.rows).arg(state.samples_path));
+    } else {
+        state.levels = levels_->levels();
+        state.forward_vs_a = follow_->forwardVsA();
+        state.lateral_vs_b = follow_->lateralVsB();
+        completed_ = true;
+        progress_->setValue(progress_->maximum());
+        status_->setText(tr("Recorded %1 samples to %2.").arg(state.rows).arg(state.samples_path));
+    }
+    emit completeChanged();
+    emit runEnded(completed_);
+}
+
+}  // namespace finlab::ui

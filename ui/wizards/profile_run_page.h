@@ -1,0 +1,60 @@
+#pragma once
+// Runs a modulated sweep or step test as a ProfileJob on the rig session's acquisition thread,
+// with the live cycle-averaged force magnitude, a progress bar and Abort (the tail is centred;
+// the samples so far stay in the folder).
+#include <QWizardPage>
+#include <memory>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace finlab {
+class ProfileJob;
+class StepLevelMeter;
+class FollowMeter;
+}
+
+namespace finlab::ui {
+
+class PlotView;
+class ProfileWizard;
+
+class ProfileRunPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit ProfileRunPage(ProfileWizard* wizard);
+    ~ProfileRunPage() override;
+    void initializePage() override;
+    bool isComplete() const override { return completed_; }
+
+    bool isRunning() const { return running_; }
+    void abortRun();
+    QLabel* statusLabel() const { return status_; }
+    QPushButton* abortButton() const { return abort_; }
+    PlotView* livePlot() const { return live_; }
+
+signals:
+    void runEnded(bool completed);
+
+private:
+    void finished(bool ok, const QString& message);
+    void tick();
+
+    ProfileWizard* wizard_;
+    QLabel* status_;
+    QProgressBar* progress_;
+    QPushButton* abort_;
+    PlotView* live_;
+    QTimer* timer_;
+    std::shared_ptr<ProfileJob> job_;
+    std::shared_ptr<StepLevelMeter> levels_;
+    std::shared_ptr<FollowMeter> follow_;
+    double t_start_ = 0.0;
+    bool running_ = false;
+    bool completed_ = false;
+    QMetaObject::Connection finished_connection_;
+};
+
+}  // namespace finlab::ui

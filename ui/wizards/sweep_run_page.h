@@ -1,0 +1,70 @@
+#pragma once
+// Runs the sweep: a SweepJob on the rig session's acquisition thread, writing the session folder
+// exactly as `finlab sweep` does. Progress with the tank time left, the live forward force of the
+// test in progress, Pause / Resume and Abort (the tail is centred; the session can be resumed).
+#include <QWizardPage>
+#include <memory>
+
+#include "experiments/sweep_runner.h"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace finlab {
+class SweepJob;
+class SweepSession;
+}
+
+namespace finlab::ui {
+
+class PlotView;
+class SweepWizard;
+
+class SweepRunPage : public QWizardPage {
+    Q_OBJECT
+public:
+    explicit SweepRunPage(SweepWizard* wizard);
+    ~SweepRunPage() override;
+
+    void initializePage() override;
+    bool isComplete() const override { return completed_; }
+
+    bool isRunning() const { return running_; }
+    void abortRun();
+    void togglePause();
+
+    QProgressBar* progressBar() const { return progress_; }
+    QLabel* statusLabel() const { return status_; }
+    QPushButton* pauseButton() const { return pause_; }
+    QPushButton* abortButton() const { return abort_; }
+    PlotView* livePlot() const { return live_; }
+    std::size_t completedTests() const { return completed_tests_; }
+
+signals:
+    void runEnded(bool completed);
+
+private:
+    void start();
+    void showProgress(const SweepProgress& p);
+    void finished(bool ok, const QString& message);
+    void tick();
+
+    SweepWizard* wizard_;
+    QLabel* status_;
+    QLabel* current_;
+    QProgressBar* progress_;
+    QPushButton* pause_;
+    QPushButton* abort_;
+    PlotView* live_;
+    QTimer* timer_;
+    std::shared_ptr<SweepSession> sweep_session_;
+    std::shared_ptr<SweepJob> job_;
+    bool running_ = false;
+    bool completed_ = false;
+    std::size_t completed_tests_ = 0;
+    QMetaObject::Connection finished_connection_;
+};
+
+}  // namespace finlab::ui

@@ -1,0 +1,81 @@
+#include "wizards/sweep_wizard.h"
+
+#include <QDir>
+
+#include "experiments/session_metadata.h"
+#include "experiments/sweep_session.h"
+#include "session/rig_session.h"
+#include "wizards/sweep_plan_page.h"
+#include "wizards/sweep_preview_page.h"
+#include "wizards/sweep_results_page.h"
+#include "wizards/sweep_run_page.h"
+
+namespace finlab::ui {
+
+SweepWizard::SweepWizard(RigSession* session, const QString& default_dir, QWidget* parent)
+    : QWizard(parent), session_(session)
+{
+    setWindowTitle(tr("Sweep"));
+    setWizardStyle(QWizard::ClassicStyle);
+    setOption(QWizard::NoBackButtonOnLastPage);
+    setOption(QWizard::NoCancelButtonOnLastPage);
+    plan_page_ = new SweepPlanPage(this, default_dir);
+    preview_page_ = new SweepPreviewPage(this);
+    run_page_ = new SweepRunPage(this);
+    results_page_ = new SweepResultsPage(this);
+    setPage(Plan, plan_page_);
+    setPage(Preview, preview_page_);
+    setPage(Run, run_page_);
+    setPage(Results, results_page_);
+    resize(1100, 760);
+}
+
+SweepWizard::~SweepWizard() = default;
+
+bool SweepWizard::openForResume(const QString& dir, QString* error)
+{
+    if (!session_->isConnected()) {
+        *error = tr("Connect the rig the session was recorded on first.");
+        return false;
+    }
+    // Read without keeping it open: the run page opens it again when the run starts.
+    SweepSession probe;
+    QString message;
+    if (!probe.resume(dir, &message)) {
+        *error = message;
+        return false;
+    }
+    QString ignored;
+    probe.close(&ignored);
+    const QJsonObject stored = probe.metadata().value("rig_options").toObject();
+    const QJsonObject now = rigOptionsRecord(session_->spec(), session_->rigMetadata(), ForceMapping{}, session_->limits());
+    for (const char* key : {"rig", "fin", "seed", "speed_limit_deg_Hz"})
+        if (stored.value(key) != now.value(key)) {
+            const auto text = [](const QJsonValue& v) { return v.isDouble() ? QString::number(v.toDouble()) : v.toString(); };
+            *error = tr("%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; "
+                        "connect the same rig to resume it.")
+                         .arg(dir, QString::fromLatin1(key), text(stored.value(key)), text(now.value(key)));
+            return false;
+        }
+    SweepPlan plan;
+    if (!SweepPlan::fromJson(probe.metadata().value("plan").toObject(), session_->limits(), &plan, &message)) {
+        *error = dir + "/metadata.json: plan: " + message;
+        return false;
+    }
+    state_.plan = plan;
+    state_.dir = dir;
+    state_.resume = true;
+    state_.tare_s = probe.metadata().value("tare_s").toDouble(2.0);
+    state_.done = probe.completed();
+    plan_page_->showPlan(plan, dir, state_.tare_s);
+    return true;
+}
+
+void SweepWizard::reject()
+{
+    // Closing during a run aborts it: the tail is centred and the tests done stay in the session.
+    run_page_->abortRun();
+    QWizard::reject();
+}
+
+}  // namespace finlab::ui
