@@ -491,6 +491,69 @@ private slots:
         QVERIFY(wizard.resultPage()->summaryLabel()->text().contains(QString::number(follow.lateralVsB(), 'f', 3)));
         session.disconnectRig();
     }
+
+    // Not a check: with FINLAB_SHOTS_DIR set (under Xvfb), the documentation's screenshots of
+    // each wizard on a real run, at 1600 x 1000.
+    void screenshots()
+    {
+        const QString out = qEnvironmentVariable("FINLAB_SHOTS_DIR");
+        if (out.isEmpty())
+            QSKIP("set FINLAB_SHOTS_DIR to take the screenshots");
+        auto shoot = [&](QWidget& w, const QString& name) {
+            QCoreApplication::processEvents();
+            QTest::qWait(300);
+            QVERIFY(w.grab().save(out + "/" + name));
+        };
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        {
+            const QString dir = tmp_.filePath("shot_sweep");
+            SweepWizard wizard(&session, dir);
+            wizard.resize(1600, 1000);
+            wizard.show();
+            SweepPlanPage* plan = wizard.planPage();
+            const double values[3][3] = {{20, 60, 5}, {-10, 10, 10}, {0.6, 2.4, 0.2}};
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    plan->rangeBox(r, c)->setValue(values[r][c]);
+            plan->folderEdit()->setText(dir);
+            shoot(wizard, "sweep_plan.png");
+            wizard.next();
+            wizard.previewPage()->charts()->setCurrentIndex(1);
+            shoot(wizard, "sweep_preview.png");
+            QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+            wizard.next();
+            QVERIFY(ended.wait(120000));
+            wizard.next();
+            shoot(wizard, "sweep_results.png");
+        }
+        {
+            ProfileWizard wizard(ProfileWizard::Kind::Step, &session, tmp_.filePath("shot_step"));
+            wizard.resize(1600, 1000);
+            wizard.show();
+            wizard.paramsPage()->stepBox(ProfileParamsPage::StepFrom)->setValue(20.0);
+            wizard.paramsPage()->stepBox(ProfileParamsPage::StepTo)->setValue(50.0);
+            wizard.paramsPage()->repeatsBox()->setValue(3);
+            QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+            wizard.next();
+            QVERIFY(ended.wait(60000));
+            wizard.next();
+            shoot(wizard, "step_result.png");
+        }
+        {
+            ProfileWizard wizard(ProfileWizard::Kind::Modulation, &session, tmp_.filePath("shot_modulate"));
+            wizard.resize(1600, 1000);
+            wizard.show();
+            wizard.paramsPage()->modulationKindBox()->setCurrentIndex(1);
+            QMetaObject::invokeMethod(wizard.paramsPage()->modulationKindBox(), "activated", Q_ARG(int, 1));
+            QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+            wizard.next();
+            QVERIFY(ended.wait(120000));
+            wizard.next();
+            shoot(wizard, "modulated_result.png");
+        }
+        session.disconnectRig();
+    }
 };
 
 QTEST_MAIN(TestGuiWizards)

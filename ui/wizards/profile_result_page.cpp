@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "io/csv_table.h"
@@ -34,6 +35,14 @@ ProfileResultPage::ProfileResultPage(ProfileWizard* wizard) : QWizardPage(wizard
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(summary_);
     layout->addWidget(split, 1);
+    // The plots decimate to their width: redraw once they are laid out and whenever they resize
+    // (a refresh that would draw the same is skipped).
+    refresh_ = new QTimer(this);
+    refresh_->setInterval(200);
+    connect(refresh_, &QTimer::timeout, this, [this] {
+        magnitude_->refresh();
+        angle_->refresh();
+    });
 }
 
 void ProfileResultPage::initializePage()
@@ -45,22 +54,30 @@ void ProfileResultPage::initializePage()
         summary_->setText(tr("Cannot read the samples: %1").arg(error));
         return;
     }
+    // Times from the start of the run, so the steps sit at the times the parameters gave.
+    const int t_col = table.column(QStringLiteral("t_s"));
+    if (t_col >= 0 && table.rows() > 0) {
+        const double t0 = table.data[t_col].front();
+        for (double& t : table.data[t_col])
+            t -= t0;
+    }
     data_ = PlotHistory::fromTable(table);
     const bool step = wizard_->kind() == ProfileWizard::Kind::Step;
     magnitude_->setTitle(tr("Force magnitude |(forward, lateral)| of the cycle means"));
     magnitude_->setSource(&data_, QStringLiteral("t_s"), {{QStringLiteral("magnitude_cycle_N"), tr("magnitude (N)")}});
-    magnitude_->setAxisTitles(tr("t (s)"), tr("N"));
+    magnitude_->setAxisTitles(tr("t from the start (s)"), tr("N"));
     angle_->setTitle(tr("Force angle atan2(lateral, forward) and the commanded tail"));
     angle_->setSource(&data_, QStringLiteral("t_s"),
                       {{QStringLiteral("angle_cycle_deg"), tr("angle (deg)")},
                        {QStringLiteral("a_deg"), tr("a (deg)")},
                        {QStringLiteral("b_deg"), tr("b (deg)")}});
-    angle_->setAxisTitles(tr("t (s)"), tr("deg"));
+    angle_->setAxisTitles(tr("t from the start (s)"), tr("deg"));
     for (PlotView* v : {magnitude_, angle_}) {
         v->setWindowSeconds(0.0);
         v->invalidate();
         v->refresh();
     }
+    refresh_->start();
     QString text = tr("%1 samples in %2.").arg(state.rows).arg(state.samples_path.toHtmlEscaped());
     if (step) {
         text += QLatin1Char(' ') + tr("Fit the first-order-plus-dead-time model with: finlab fit-step --in %1 --input %2 "

@@ -9,6 +9,7 @@
 
 class QLabel;
 class QTableWidget;
+class QTimer;
 
 namespace finlab::ui {
 
@@ -34,6 +35,7 @@ private:
     PlotView* magnitude_;
     PlotView* angle_;
     QTableWidget* levels_;
+    QTimer* refresh_;
 };
 
 }  // namespace finlab::ui

@@ -16,6 +16,7 @@
 
 #include "io/csv_writer.h"
 #include "wizards/heatmap_view.h"
+#include "wizards/sweep_preview_page.h"
 #include "wizards/sweep_wizard.h"
 
 namespace finlab::ui {
@@ -70,7 +71,7 @@ void SweepResultsPage::initializePage()
     QString text = tr("<b>%1 tests</b>, tank time %2. <b>Best regime</b> (★): a = %3 deg, b = %4 deg, f = %5 Hz, "
                       "forward %6 N. Negative forward force in %7 % of the tests.")
                        .arg(s.tests)
-                       .arg(s.experiment_time_s, 0, 'f', 1)
+                       .arg(formatTankTime(s.experiment_time_s))
                        .arg(best.waveform.a_deg)
                        .arg(best.waveform.b_deg)
                        .arg(best.waveform.f_hz)
