@@ -20,6 +20,44 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::ExperimentsMenu</name>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="36"/>
+        <source>E&amp;xperiments</source>
+        <translation>E&amp;xperiments</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="37"/>
+        <source>&amp;Sweep…</source>
+        <translation>&amp;Sweep…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="38"/>
+        <source>&amp;Resume a session…</source>
+        <translation>&amp;Resume a session…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="39"/>
+        <source>&amp;Modulated sweep…</source>
+        <translation>&amp;Modulated sweep…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="40"/>
+        <source>S&amp;tep test…</source>
+        <translation>S&amp;tep test…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="60"/>
+        <source>Resume a sweep session</source>
+        <translation>Resume a sweep session</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="69"/>
+        <source>Resume a session</source>
+        <translation>Resume a session</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::ExportDialog</name>
     <message>
         <location filename="../ui/export_dialog.cpp" line="16"/>
@@ -118,237 +156,250 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::HeatmapView</name>
+    <message>
+        <location filename="../ui/wizards/heatmap_view.cpp" line="190"/>
+        <source>%1: the file name must end in .png or .svg</source>
+        <translation>%1: the file name must end in .png or .svg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/heatmap_view.cpp" line="217"/>
+        <source>%1: cannot write the image</source>
+        <translation>%1: cannot write the image</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="73"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
+        <location filename="../ui/main_window.cpp" line="244"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="277"/>
+        <location filename="../ui/main_window.cpp" line="281"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
@@ -546,6 +597,390 @@
         <location filename="../ui/plot/polar_view.cpp" line="119"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileParamsPage</name>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="37"/>
+        <source>Parameters</source>
+        <translation>Parameters</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="40"/>
+        <source> deg</source>
+        <translation> deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="40"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="40"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="42"/>
+        <source>At a fixed frequency the amplitude (and the offset) follow slow sines: the data for the least-squares model of the forces.</source>
+        <translation>At a fixed frequency the amplitude (and the offset) follow slow sines: the data for the least-squares model of the forces.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="45"/>
+        <source>Amplitude: b = 0, a = base + |swing · sin(2π a_mod t)|</source>
+        <translation>Amplitude: b = 0, a = base + |swing · sin(2π a_mod t)|</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="46"/>
+        <source>Amplitude and offset: b = b_amp · sin(2π b_mod t), a = base + |(swing − |b|) · sin(2π a_mod t)|</source>
+        <translation>Amplitude and offset: b = b_amp · sin(2π b_mod t), a = base + |(swing − |b|) · sin(2π a_mod t)|</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="55"/>
+        <source>Profile:</source>
+        <translation>Profile:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
+        <source>Frequency f (--f):</source>
+        <translation>Frequency f (--f):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
+        <source>Smallest amplitude (--a-base):</source>
+        <translation>Smallest amplitude (--a-base):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
+        <source>Amplitude swing (--a-swing):</source>
+        <translation>Amplitude swing (--a-swing):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
+        <source>Amplitude modulation (--a-mod):</source>
+        <translation>Amplitude modulation (--a-mod):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
+        <source>Offset amplitude (--b-amp):</source>
+        <translation>Offset amplitude (--b-amp):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
+        <source>Offset modulation (--b-mod):</source>
+        <translation>Offset modulation (--b-mod):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="59"/>
+        <source>Duration (--duration):</source>
+        <translation>Duration (--duration):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="65"/>
+        <source>Step the amplitude or the offset at an operating point; each repeat holds the first value, then the second: the data for the FOPDT fits of the force magnitude and angle.</source>
+        <translation>Step the amplitude or the offset at an operating point; each repeat holds the first value, then the second: the data for the FOPDT fits of the force magnitude and angle.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="68"/>
+        <source>Amplitude steps (a)</source>
+        <translation>Amplitude steps (a)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="69"/>
+        <source>Offset steps (b)</source>
+        <translation>Offset steps (b)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="79"/>
+        <source>Kind (--kind):</source>
+        <translation>Kind (--kind):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>Before the step (--from):</source>
+        <translation>Before the step (--from):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>After the step (--to):</source>
+        <translation>After the step (--to):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Amplitude a (--a):</source>
+        <translation>Amplitude a (--a):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Offset b (--b):</source>
+        <translation>Offset b (--b):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
+        <source>Seconds before (--pre):</source>
+        <translation>Seconds before (--pre):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="83"/>
+        <source>Seconds after (--post):</source>
+        <translation>Seconds after (--post):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="86"/>
+        <source>Repeats (--repeats):</source>
+        <translation>Repeats (--repeats):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="101"/>
+        <source>Tare first (--tare):</source>
+        <translation>Tare first (--tare):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="103"/>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="108"/>
+        <source>Folder (--out):</source>
+        <translation>Folder (--out):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="116"/>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="140"/>
+        <source>Output folder</source>
+        <translation>Output folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="154"/>
+        <source>No rig is connected: connect one in the Rig panel first.</source>
+        <translation>No rig is connected: connect one in the Rig panel first.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="185"/>
+        <source>Refused: %1</source>
+        <translation>Refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="188"/>
+        <source>Folder: give the output folder.</source>
+        <translation>Folder: give the output folder.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
+        <source>Folder: %1 already holds a recording; choose another folder.</source>
+        <translation>Folder: %1 already holds a recording; choose another folder.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileResultPage</name>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="18"/>
+        <source>Result</source>
+        <translation>Result</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="54"/>
+        <source>Cannot read the samples: %1</source>
+        <translation>Cannot read the samples: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="66"/>
+        <source>Force magnitude |(forward, lateral)| of the cycle means</source>
+        <translation>Force magnitude |(forward, lateral)| of the cycle means</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="67"/>
+        <source>magnitude (N)</source>
+        <translation>magnitude (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="68"/>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="74"/>
+        <source>t from the start (s)</source>
+        <translation>t from the start (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="68"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="69"/>
+        <source>Force angle atan2(lateral, forward) and the commanded tail</source>
+        <translation>Force angle atan2(lateral, forward) and the commanded tail</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="71"/>
+        <source>angle (deg)</source>
+        <translation>angle (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="72"/>
+        <source>a (deg)</source>
+        <translation>a (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="73"/>
+        <source>b (deg)</source>
+        <translation>b (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="74"/>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="81"/>
+        <source>%1 samples in %2.</source>
+        <translation>%1 samples in %2.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="83"/>
+        <source>Fit the first-order-plus-dead-time model with: finlab fit-step --in %1 --input %2 --output magnitude_cycle_N --json model.json</source>
+        <translation>Fit the first-order-plus-dead-time model with: finlab fit-step --in %1 --input %2 --output magnitude_cycle_N --json model.json</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>step</source>
+        <translation>step</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>at t (s)</source>
+        <translation>at t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>magnitude before (N)</source>
+        <translation>magnitude before (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>magnitude after (N)</source>
+        <translation>magnitude after (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="90"/>
+        <source>angle before (deg)</source>
+        <translation>angle before (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="90"/>
+        <source>angle after (deg)</source>
+        <translation>angle after (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="103"/>
+        <source>Cycle-averaged forward force against a: r = %1.</source>
+        <translation>Cycle-averaged forward force against a: r = %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="105"/>
+        <source>Lateral force against b: r = %1.</source>
+        <translation>Lateral force against b: r = %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="106"/>
+        <source>Fit the static models with: finlab fit --in %1/samples.csv</source>
+        <translation>Fit the static models with: finlab fit --in %1/samples.csv</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileRunPage</name>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="20"/>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="24"/>
+        <source>%p %</source>
+        <translation>%p %</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
+        <source>Abort</source>
+        <translation>Abort</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
+        <source>Cycle-averaged force</source>
+        <translation>Cycle-averaged force</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="30"/>
+        <source>forward (N)</source>
+        <translation>forward (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <source>lateral (N)</source>
+        <translation>lateral (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="83"/>
+        <source>Cannot start: %1</source>
+        <translation>Cannot start: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="95"/>
+        <source>Taring, then %1 s of %2 into %3.</source>
+        <translation>Taring, then %1 s of %2 into %3.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <source>step test</source>
+        <translation>step test</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <source>modulated sweep</source>
+        <translation>modulated sweep</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="132"/>
+        <source>The run failed: %1. The tail is centred.</source>
+        <translation>The run failed: %1. The tail is centred.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="134"/>
+        <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
+        <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="142"/>
+        <source>Recorded %1 samples to %2.</source>
+        <translation>Recorded %1 samples to %2.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileWizard</name>
+    <message>
+        <location filename="../ui/wizards/profile_wizard.cpp" line="12"/>
+        <source>Step test</source>
+        <translation>Step test</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_wizard.cpp" line="12"/>
+        <source>Modulated sweep</source>
+        <translation>Modulated sweep</translation>
     </message>
 </context>
 <context>
@@ -1009,6 +1444,560 @@
         <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>The active plot</source>
         <translation>The active plot</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepPlanPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="37"/>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="38"/>
+        <source>Choose a built-in plan or set the ranges; the rig&apos;s limits leave out the points they forbid.</source>
+        <translation>Choose a built-in plan or set the ranges; the rig&apos;s limits leave out the points they forbid.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="41"/>
+        <source>Custom</source>
+        <translation>Custom</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="45"/>
+        <source>Grid: every allowed point</source>
+        <translation>Grid: every allowed point</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="46"/>
+        <source>Adaptive: coarse scan, then refine</source>
+        <translation>Adaptive: coarse scan, then refine</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="48"/>
+        <source>Serpentine</source>
+        <translation>Serpentine</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="49"/>
+        <source>Raster</source>
+        <translation>Raster</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="51"/>
+        <source>Ranges</source>
+        <translation>Ranges</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="53"/>
+        <source>from</source>
+        <translation>from</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="53"/>
+        <source>to</source>
+        <translation>to</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="53"/>
+        <source>step</source>
+        <translation>step</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="56"/>
+        <source>Amplitude a</source>
+        <translation>Amplitude a</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="56"/>
+        <source>Offset b</source>
+        <translation>Offset b</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="56"/>
+        <source>Frequency f</source>
+        <translation>Frequency f</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="62"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="82"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="90"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="91"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="62"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="79"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="80"/>
+        <source> deg</source>
+        <translation> deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="71"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="97"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="72"/>
+        <source>Each test</source>
+        <translation>Each test</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="74"/>
+        <source>Measured cycles:</source>
+        <translation>Measured cycles:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="75"/>
+        <source>Settling cycles:</source>
+        <translation>Settling cycles:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="76"/>
+        <source>Settle at least:</source>
+        <translation>Settle at least:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="77"/>
+        <source>Order:</source>
+        <translation>Order:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="81"/>
+        <source> deg·Hz</source>
+        <translation> deg·Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="83"/>
+        <source>Limits (the plan may be stricter than the rig, never looser)</source>
+        <translation>Limits (the plan may be stricter than the rig, never looser)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="85"/>
+        <source>|b| at most:</source>
+        <translation>|b| at most:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="86"/>
+        <source>a + |b| at most:</source>
+        <translation>a + |b| at most:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="87"/>
+        <source>a · f at most:</source>
+        <translation>a · f at most:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="88"/>
+        <source>f at most:</source>
+        <translation>f at most:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="92"/>
+        <source>Adaptive design</source>
+        <translation>Adaptive design</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="94"/>
+        <source>Coarse frequency step:</source>
+        <translation>Coarse frequency step:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="95"/>
+        <source>Refine around the best f by ±:</source>
+        <translation>Refine around the best f by ±:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="98"/>
+        <source>Write every sample (samples.csv)</source>
+        <translation>Write every sample (samples.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="101"/>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="106"/>
+        <source>Session</source>
+        <translation>Session</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="108"/>
+        <source>Folder:</source>
+        <translation>Folder:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="109"/>
+        <source>Tare before the first test:</source>
+        <translation>Tare before the first test:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="117"/>
+        <source>Preset:</source>
+        <translation>Preset:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="118"/>
+        <source>Strategy:</source>
+        <translation>Strategy:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="192"/>
+        <source>Resuming the session in %1 (tests done: %2). The plan is the session&apos;s own.</source>
+        <translation>Resuming the session in %1 (tests done: %2). The plan is the session&apos;s own.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="212"/>
+        <source>The preset %1 does not fit this rig: %2</source>
+        <translation>The preset %1 does not fit this rig: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="221"/>
+        <source>Session folder</source>
+        <translation>Session folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="258"/>
+        <source>No rig is connected: connect one in the Rig panel first.</source>
+        <translation>No rig is connected: connect one in the Rig panel first.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="264"/>
+        <source>The plan is refused: %1</source>
+        <translation>The plan is refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="267"/>
+        <source>Folder: give the session folder.</source>
+        <translation>Folder: give the session folder.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
+        <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
+        <translation>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepPreviewPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="19"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="26"/>
+        <source>Preview</source>
+        <translation>Preview</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="27"/>
+        <source>The tests the plan asks for, over the a–f plane for each offset b.</source>
+        <translation>The tests the plan asks for, over the a–f plane for each offset b.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="38"/>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="50"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; (adaptive): at most &lt;b&gt;%2&lt;/b&gt; tests, %3 known now and up to %4 chosen from the results.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (adaptive): at most &lt;b&gt;%2&lt;/b&gt; tests, %3 known now and up to %4 chosen from the results.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="52"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; (grid): &lt;b&gt;%2&lt;/b&gt; tests.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (grid): &lt;b&gt;%2&lt;/b&gt; tests.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="54"/>
+        <source>%1 already done in the session.</source>
+        <translation>%1 already done in the session.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="56"/>
+        <source>Estimated tank time: &lt;b&gt;%1&lt;/b&gt; (%2 measured cycles, at least %3 settling cycles or %4 s per test).</source>
+        <translation>Estimated tank time: &lt;b&gt;%1&lt;/b&gt; (%2 measured cycles, at least %3 settling cycles or %4 s per test).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="61"/>
+        <source>Session folder: %1</source>
+        <translation>Session folder: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="82"/>
+        <source>b = %1 deg</source>
+        <translation>b = %1 deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="83"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="83"/>
+        <source>a (deg)</source>
+        <translation>a (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="85"/>
+        <source>planned (%1)</source>
+        <translation>planned (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="85"/>
+        <source>done (%1)</source>
+        <translation>done (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="87"/>
+        <source>b = %1°</source>
+        <translation>b = %1°</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="90"/>
+        <source>The adaptive design chooses its later tests from the results; only the known ones are drawn.</source>
+        <translation>The adaptive design chooses its later tests from the results; only the known ones are drawn.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepResultsPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="26"/>
+        <source>Results</source>
+        <translation>Results</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="38"/>
+        <source>Export results CSV…</source>
+        <translation>Export results CSV…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="39"/>
+        <source>Export heatmaps…</source>
+        <translation>Export heatmaps…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="45"/>
+        <source>Offset b:</source>
+        <translation>Offset b:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="71"/>
+        <source>&lt;b&gt;%1 tests&lt;/b&gt;, tank time %2. &lt;b&gt;Best regime&lt;/b&gt; (★): a = %3 deg, b = %4 deg, f = %5 Hz, forward %6 N. Negative forward force in %7 % of the tests.</source>
+        <translation>&lt;b&gt;%1 tests&lt;/b&gt;, tank time %2. &lt;b&gt;Best regime&lt;/b&gt; (★): a = %3 deg, b = %4 deg, f = %5 Hz, forward %6 N. Negative forward force in %7 % of the tests.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="82"/>
+        <source>not tested</source>
+        <translation>not tested</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="83"/>
+        <source>yes (r = %1)</source>
+        <translation>yes (r = %1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="84"/>
+        <source>no (r = %1)</source>
+        <translation>no (r = %1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="86"/>
+        <source>&lt;b&gt;Controllable&lt;/b&gt; (dashed outline): f = %1 Hz (band %2–%3 Hz), a from %4 to %5 deg, slope %6 N/deg; side force follows b: %7.</source>
+        <translation>&lt;b&gt;Controllable&lt;/b&gt; (dashed outline): f = %1 Hz (band %2–%3 Hz), a from %4 to %5 deg, slope %6 N/deg; side force follows b: %7.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="91"/>
+        <source>&lt;b&gt;Controllable&lt;/b&gt;: no frequency qualifies.</source>
+        <translation>&lt;b&gt;Controllable&lt;/b&gt;: no frequency qualifies.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="100"/>
+        <source>%1 deg</source>
+        <translation>%1 deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <source>Mean forward force, b = %1 deg</source>
+        <translation>Mean forward force, b = %1 deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>a (deg)</source>
+        <translation>a (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <source>forward (N)</source>
+        <translation>forward (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>Mean side force, b = %1 deg</source>
+        <translation>Mean side force, b = %1 deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>lateral (N)</source>
+        <translation>lateral (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="189"/>
+        <source>Export results CSV</source>
+        <translation>Export results CSV</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="186"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
+        <source>Export heatmaps</source>
+        <translation>Export heatmaps</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
+        <source>Images (*.png *.svg)</source>
+        <translation>Images (*.png *.svg)</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepRunPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="23"/>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
+        <source>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</source>
+        <translation>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="29"/>
+        <source>%v of %m tests</source>
+        <translation>%v of %m tests</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="114"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
+        <source>Abort</source>
+        <translation>Abort</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="34"/>
+        <source>Forward force of the test in progress</source>
+        <translation>Forward force of the test in progress</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="36"/>
+        <source>forward (N)</source>
+        <translation>forward (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
+        <source>cycle mean (N)</source>
+        <translation>cycle mean (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="81"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="106"/>
+        <source>Cannot start: %1</source>
+        <translation>Cannot start: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="116"/>
+        <source>Taring and starting in %1…</source>
+        <translation>Taring and starting in %1…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="126"/>
+        <source>%1 of %2 tests; tank time %3, about %4 left.</source>
+        <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
+        <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
+        <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
+        <source>Paused: the tail is centred.</source>
+        <translation>Paused: the tail is centred.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="150"/>
+        <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
+        <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="165"/>
+        <source>Resume</source>
+        <translation>Resume</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
+        <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
+        <translation>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
+        <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
+        <translation>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="197"/>
+        <source>Completed: %1 tests in %2.</source>
+        <translation>Completed: %1 tests in %2.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepWizard</name>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="18"/>
+        <source>Sweep</source>
+        <translation>Sweep</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="38"/>
+        <source>Connect the rig the session was recorded on first.</source>
+        <translation>Connect the rig the session was recorded on first.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="55"/>
+        <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
+        <translation>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</translation>
     </message>
 </context>
 <context>

@@ -20,6 +20,44 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::ExperimentsMenu</name>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="36"/>
+        <source>E&amp;xperiments</source>
+        <translation>E&amp;xperimentos</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="37"/>
+        <source>&amp;Sweep…</source>
+        <translation>&amp;Barrido…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="38"/>
+        <source>&amp;Resume a session…</source>
+        <translation>&amp;Reanudar una sesión…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="39"/>
+        <source>&amp;Modulated sweep…</source>
+        <translation>Barrido &amp;modulado…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="40"/>
+        <source>S&amp;tep test…</source>
+        <translation>Ensayo de &amp;escalón…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="60"/>
+        <source>Resume a sweep session</source>
+        <translation>Reanudar una sesión de barrido</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="69"/>
+        <source>Resume a session</source>
+        <translation>Reanudar una sesión</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::ExportDialog</name>
     <message>
         <location filename="../ui/export_dialog.cpp" line="16"/>
@@ -118,237 +156,250 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::HeatmapView</name>
+    <message>
+        <location filename="../ui/wizards/heatmap_view.cpp" line="190"/>
+        <source>%1: the file name must end in .png or .svg</source>
+        <translation>%1: el nombre del archivo debe terminar en .png o .svg</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/heatmap_view.cpp" line="217"/>
+        <source>%1: cannot write the image</source>
+        <translation>%1: no se puede escribir la imagen</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="73"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>Stopped: tail centred</source>
         <translation>Detenido: cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
+        <location filename="../ui/main_window.cpp" line="244"/>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="277"/>
+        <location filename="../ui/main_window.cpp" line="281"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="339"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="343"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>
@@ -546,6 +597,390 @@
         <location filename="../ui/plot/polar_view.cpp" line="119"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileParamsPage</name>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="37"/>
+        <source>Parameters</source>
+        <translation>Parámetros</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="40"/>
+        <source> deg</source>
+        <translation> grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="40"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="40"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="42"/>
+        <source>At a fixed frequency the amplitude (and the offset) follow slow sines: the data for the least-squares model of the forces.</source>
+        <translation>A frecuencia fija, la amplitud (y el desplazamiento) siguen senos lentos: los datos para el modelo de mínimos cuadrados de las fuerzas.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="45"/>
+        <source>Amplitude: b = 0, a = base + |swing · sin(2π a_mod t)|</source>
+        <translation>Amplitud: b = 0, a = base + |excursión · sin(2π a_mod t)|</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="46"/>
+        <source>Amplitude and offset: b = b_amp · sin(2π b_mod t), a = base + |(swing − |b|) · sin(2π a_mod t)|</source>
+        <translation>Amplitud y desplazamiento: b = b_amp · sin(2π b_mod t), a = base + |(excursión − |b|) · sin(2π a_mod t)|</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="55"/>
+        <source>Profile:</source>
+        <translation>Perfil:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
+        <source>Frequency f (--f):</source>
+        <translation>Frecuencia f (--f):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
+        <source>Smallest amplitude (--a-base):</source>
+        <translation>Amplitud mínima (--a-base):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
+        <source>Amplitude swing (--a-swing):</source>
+        <translation>Excursión de la amplitud (--a-swing):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
+        <source>Amplitude modulation (--a-mod):</source>
+        <translation>Modulación de la amplitud (--a-mod):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
+        <source>Offset amplitude (--b-amp):</source>
+        <translation>Amplitud del desplazamiento (--b-amp):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
+        <source>Offset modulation (--b-mod):</source>
+        <translation>Modulación del desplazamiento (--b-mod):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="59"/>
+        <source>Duration (--duration):</source>
+        <translation>Duración (--duration):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="65"/>
+        <source>Step the amplitude or the offset at an operating point; each repeat holds the first value, then the second: the data for the FOPDT fits of the force magnitude and angle.</source>
+        <translation>Escalón de la amplitud o del desplazamiento en un punto de operación; cada repetición mantiene el primer valor y luego el segundo: los datos para los ajustes FOPDT de la magnitud y el ángulo de la fuerza.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="68"/>
+        <source>Amplitude steps (a)</source>
+        <translation>Escalones de amplitud (a)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="69"/>
+        <source>Offset steps (b)</source>
+        <translation>Escalones de desplazamiento (b)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="79"/>
+        <source>Kind (--kind):</source>
+        <translation>Tipo (--kind):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>Before the step (--from):</source>
+        <translation>Antes del escalón (--from):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>After the step (--to):</source>
+        <translation>Después del escalón (--to):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Amplitude a (--a):</source>
+        <translation>Amplitud a (--a):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Offset b (--b):</source>
+        <translation>Desplazamiento b (--b):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
+        <source>Seconds before (--pre):</source>
+        <translation>Segundos antes (--pre):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="83"/>
+        <source>Seconds after (--post):</source>
+        <translation>Segundos después (--post):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="86"/>
+        <source>Repeats (--repeats):</source>
+        <translation>Repeticiones (--repeats):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="101"/>
+        <source>Tare first (--tare):</source>
+        <translation>Tara previa (--tare):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="103"/>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="108"/>
+        <source>Folder (--out):</source>
+        <translation>Carpeta (--out):</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="116"/>
+        <source>Run</source>
+        <translation>Ejecutar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="140"/>
+        <source>Output folder</source>
+        <translation>Carpeta de salida</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="154"/>
+        <source>No rig is connected: connect one in the Rig panel first.</source>
+        <translation>No hay ningún banco conectado: conecte uno primero en el panel Banco.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="185"/>
+        <source>Refused: %1</source>
+        <translation>Rechazado: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="188"/>
+        <source>Folder: give the output folder.</source>
+        <translation>Carpeta: indique la carpeta de salida.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
+        <source>Folder: %1 already holds a recording; choose another folder.</source>
+        <translation>Carpeta: %1 ya contiene una grabación; elija otra carpeta.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileResultPage</name>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="18"/>
+        <source>Result</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="54"/>
+        <source>Cannot read the samples: %1</source>
+        <translation>No se pueden leer las muestras: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="66"/>
+        <source>Force magnitude |(forward, lateral)| of the cycle means</source>
+        <translation>Magnitud de la fuerza |(avance, lateral)| de las medias por ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="67"/>
+        <source>magnitude (N)</source>
+        <translation>magnitud (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="68"/>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="74"/>
+        <source>t from the start (s)</source>
+        <translation>t desde el inicio (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="68"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="69"/>
+        <source>Force angle atan2(lateral, forward) and the commanded tail</source>
+        <translation>Ángulo de la fuerza atan2(lateral, avance) y la cola comandada</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="71"/>
+        <source>angle (deg)</source>
+        <translation>ángulo (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="72"/>
+        <source>a (deg)</source>
+        <translation>a (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="73"/>
+        <source>b (deg)</source>
+        <translation>b (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="74"/>
+        <source>deg</source>
+        <translation>grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="81"/>
+        <source>%1 samples in %2.</source>
+        <translation>%1 muestras en %2.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="83"/>
+        <source>Fit the first-order-plus-dead-time model with: finlab fit-step --in %1 --input %2 --output magnitude_cycle_N --json model.json</source>
+        <translation>Ajuste el modelo de primer orden con tiempo muerto con: finlab fit-step --in %1 --input %2 --output magnitude_cycle_N --json model.json</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>step</source>
+        <translation>escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>at t (s)</source>
+        <translation>en t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>magnitude before (N)</source>
+        <translation>magnitud antes (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
+        <source>magnitude after (N)</source>
+        <translation>magnitud después (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="90"/>
+        <source>angle before (deg)</source>
+        <translation>ángulo antes (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="90"/>
+        <source>angle after (deg)</source>
+        <translation>ángulo después (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="103"/>
+        <source>Cycle-averaged forward force against a: r = %1.</source>
+        <translation>Fuerza de avance promediada por ciclo frente a a: r = %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="105"/>
+        <source>Lateral force against b: r = %1.</source>
+        <translation>Fuerza lateral frente a b: r = %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="106"/>
+        <source>Fit the static models with: finlab fit --in %1/samples.csv</source>
+        <translation>Ajuste los modelos estáticos con: finlab fit --in %1/samples.csv</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileRunPage</name>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="20"/>
+        <source>Run</source>
+        <translation>Ejecutar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="24"/>
+        <source>%p %</source>
+        <translation>%p %</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
+        <source>Abort</source>
+        <translation>Abortar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
+        <source>Cycle-averaged force</source>
+        <translation>Fuerza promediada por ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="30"/>
+        <source>forward (N)</source>
+        <translation>avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <source>lateral (N)</source>
+        <translation>lateral (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="83"/>
+        <source>Cannot start: %1</source>
+        <translation>No se puede iniciar: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="95"/>
+        <source>Taring, then %1 s of %2 into %3.</source>
+        <translation>Tarando; después %1 s de %2 en %3.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <source>step test</source>
+        <translation>ensayo de escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <source>modulated sweep</source>
+        <translation>barrido modulado</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="132"/>
+        <source>The run failed: %1. The tail is centred.</source>
+        <translation>La ejecución falló: %1. La cola está centrada.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="134"/>
+        <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
+        <translation>Abortado; la cola está centrada y las %1 muestras tomadas están en %2.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="142"/>
+        <source>Recorded %1 samples to %2.</source>
+        <translation>%1 muestras grabadas en %2.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ProfileWizard</name>
+    <message>
+        <location filename="../ui/wizards/profile_wizard.cpp" line="12"/>
+        <source>Step test</source>
+        <translation>Ensayo de escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_wizard.cpp" line="12"/>
+        <source>Modulated sweep</source>
+        <translation>Barrido modulado</translation>
     </message>
 </context>
 <context>
@@ -1009,6 +1444,560 @@
         <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>The active plot</source>
         <translation>El gráfico activo</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepPlanPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="37"/>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="38"/>
+        <source>Choose a built-in plan or set the ranges; the rig&apos;s limits leave out the points they forbid.</source>
+        <translation>Elija un plan incorporado o fije los rangos; los límites del banco excluyen los puntos que prohíben.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="41"/>
+        <source>Custom</source>
+        <translation>Personalizado</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="45"/>
+        <source>Grid: every allowed point</source>
+        <translation>Rejilla: todos los puntos permitidos</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="46"/>
+        <source>Adaptive: coarse scan, then refine</source>
+        <translation>Adaptativo: barrido grueso y luego refinamiento</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="48"/>
+        <source>Serpentine</source>
+        <translation>Serpentina</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="49"/>
+        <source>Raster</source>
+        <translation>Por filas</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="51"/>
+        <source>Ranges</source>
+        <translation>Rangos</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="53"/>
+        <source>from</source>
+        <translation>desde</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="53"/>
+        <source>to</source>
+        <translation>hasta</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="53"/>
+        <source>step</source>
+        <translation>paso</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="56"/>
+        <source>Amplitude a</source>
+        <translation>Amplitud a</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="56"/>
+        <source>Offset b</source>
+        <translation>Desplazamiento b</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="56"/>
+        <source>Frequency f</source>
+        <translation>Frecuencia f</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="62"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="82"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="90"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="91"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="62"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="79"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="80"/>
+        <source> deg</source>
+        <translation> grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="71"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="97"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="72"/>
+        <source>Each test</source>
+        <translation>Cada ensayo</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="74"/>
+        <source>Measured cycles:</source>
+        <translation>Ciclos medidos:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="75"/>
+        <source>Settling cycles:</source>
+        <translation>Ciclos de asentamiento:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="76"/>
+        <source>Settle at least:</source>
+        <translation>Asentar al menos:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="77"/>
+        <source>Order:</source>
+        <translation>Orden:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="81"/>
+        <source> deg·Hz</source>
+        <translation> grados·Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="83"/>
+        <source>Limits (the plan may be stricter than the rig, never looser)</source>
+        <translation>Límites (el plan puede ser más estricto que el banco, nunca más laxo)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="85"/>
+        <source>|b| at most:</source>
+        <translation>|b| como máximo:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="86"/>
+        <source>a + |b| at most:</source>
+        <translation>a + |b| como máximo:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="87"/>
+        <source>a · f at most:</source>
+        <translation>a · f como máximo:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="88"/>
+        <source>f at most:</source>
+        <translation>f como máximo:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="92"/>
+        <source>Adaptive design</source>
+        <translation>Diseño adaptativo</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="94"/>
+        <source>Coarse frequency step:</source>
+        <translation>Paso grueso de frecuencia:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="95"/>
+        <source>Refine around the best f by ±:</source>
+        <translation>Refinar alrededor de la mejor f en ±:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="98"/>
+        <source>Write every sample (samples.csv)</source>
+        <translation>Escribir todas las muestras (samples.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="101"/>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="106"/>
+        <source>Session</source>
+        <translation>Sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="108"/>
+        <source>Folder:</source>
+        <translation>Carpeta:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="109"/>
+        <source>Tare before the first test:</source>
+        <translation>Tara antes del primer ensayo:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="117"/>
+        <source>Preset:</source>
+        <translation>Plan predefinido:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="118"/>
+        <source>Strategy:</source>
+        <translation>Estrategia:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="192"/>
+        <source>Resuming the session in %1 (tests done: %2). The plan is the session&apos;s own.</source>
+        <translation>Reanudando la sesión en %1 (ensayos hechos: %2). El plan es el de la sesión.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="212"/>
+        <source>The preset %1 does not fit this rig: %2</source>
+        <translation>El plan predefinido %1 no cabe en este banco: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="221"/>
+        <source>Session folder</source>
+        <translation>Carpeta de la sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="258"/>
+        <source>No rig is connected: connect one in the Rig panel first.</source>
+        <translation>No hay ningún banco conectado: conecte uno primero en el panel Banco.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="264"/>
+        <source>The plan is refused: %1</source>
+        <translation>El plan se rechaza: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="267"/>
+        <source>Folder: give the session folder.</source>
+        <translation>Carpeta: indique la carpeta de la sesión.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
+        <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
+        <translation>Carpeta: %1 ya contiene una sesión (continúela con Experimentos &gt; Reanudar una sesión…).</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepPreviewPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="19"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="26"/>
+        <source>Preview</source>
+        <translation>Vista previa</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="27"/>
+        <source>The tests the plan asks for, over the a–f plane for each offset b.</source>
+        <translation>Los ensayos que pide el plan, sobre el plano a–f para cada desplazamiento b.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="38"/>
+        <source>Run</source>
+        <translation>Ejecutar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="50"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; (adaptive): at most &lt;b&gt;%2&lt;/b&gt; tests, %3 known now and up to %4 chosen from the results.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (adaptativo): como máximo &lt;b&gt;%2&lt;/b&gt; ensayos, %3 conocidos ahora y hasta %4 elegidos a partir de los resultados.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="52"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; (grid): &lt;b&gt;%2&lt;/b&gt; tests.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (rejilla): &lt;b&gt;%2&lt;/b&gt; ensayos.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="54"/>
+        <source>%1 already done in the session.</source>
+        <translation>%1 ya hechos en la sesión.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="56"/>
+        <source>Estimated tank time: &lt;b&gt;%1&lt;/b&gt; (%2 measured cycles, at least %3 settling cycles or %4 s per test).</source>
+        <translation>Tiempo de tanque estimado: &lt;b&gt;%1&lt;/b&gt; (%2 ciclos medidos, al menos %3 ciclos de asentamiento o %4 s por ensayo).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="61"/>
+        <source>Session folder: %1</source>
+        <translation>Carpeta de la sesión: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="82"/>
+        <source>b = %1 deg</source>
+        <translation>b = %1 grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="83"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="83"/>
+        <source>a (deg)</source>
+        <translation>a (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="85"/>
+        <source>planned (%1)</source>
+        <translation>planificados (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="85"/>
+        <source>done (%1)</source>
+        <translation>hechos (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="87"/>
+        <source>b = %1°</source>
+        <translation>b = %1°</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_preview_page.cpp" line="90"/>
+        <source>The adaptive design chooses its later tests from the results; only the known ones are drawn.</source>
+        <translation>El diseño adaptativo elige sus ensayos posteriores a partir de los resultados; solo se dibujan los conocidos.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepResultsPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="26"/>
+        <source>Results</source>
+        <translation>Resultados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="38"/>
+        <source>Export results CSV…</source>
+        <translation>Exportar resultados CSV…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="39"/>
+        <source>Export heatmaps…</source>
+        <translation>Exportar mapas de calor…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="45"/>
+        <source>Offset b:</source>
+        <translation>Desplazamiento b:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="71"/>
+        <source>&lt;b&gt;%1 tests&lt;/b&gt;, tank time %2. &lt;b&gt;Best regime&lt;/b&gt; (★): a = %3 deg, b = %4 deg, f = %5 Hz, forward %6 N. Negative forward force in %7 % of the tests.</source>
+        <translation>&lt;b&gt;%1 ensayos&lt;/b&gt;, tiempo de tanque %2. &lt;b&gt;Mejor régimen&lt;/b&gt; (★): a = %3 grados, b = %4 grados, f = %5 Hz, avance %6 N. Fuerza de avance negativa en el %7 % de los ensayos.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="82"/>
+        <source>not tested</source>
+        <translation>no ensayado</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="83"/>
+        <source>yes (r = %1)</source>
+        <translation>sí (r = %1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="84"/>
+        <source>no (r = %1)</source>
+        <translation>no (r = %1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="86"/>
+        <source>&lt;b&gt;Controllable&lt;/b&gt; (dashed outline): f = %1 Hz (band %2–%3 Hz), a from %4 to %5 deg, slope %6 N/deg; side force follows b: %7.</source>
+        <translation>&lt;b&gt;Controlable&lt;/b&gt; (contorno discontinuo): f = %1 Hz (banda %2–%3 Hz), a de %4 a %5 grados, pendiente %6 N/grado; la fuerza lateral sigue a b: %7.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="91"/>
+        <source>&lt;b&gt;Controllable&lt;/b&gt;: no frequency qualifies.</source>
+        <translation>&lt;b&gt;Controlable&lt;/b&gt;: ninguna frecuencia cumple.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="100"/>
+        <source>%1 deg</source>
+        <translation>%1 grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <source>Mean forward force, b = %1 deg</source>
+        <translation>Fuerza de avance media, b = %1 grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>a (deg)</source>
+        <translation>a (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <source>forward (N)</source>
+        <translation>avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>Mean side force, b = %1 deg</source>
+        <translation>Fuerza lateral media, b = %1 grados</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <source>lateral (N)</source>
+        <translation>lateral (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="189"/>
+        <source>Export results CSV</source>
+        <translation>Exportar resultados CSV</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="186"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
+        <source>Export heatmaps</source>
+        <translation>Exportar mapas de calor</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
+        <source>Images (*.png *.svg)</source>
+        <translation>Imágenes (*.png *.svg)</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepRunPage</name>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="23"/>
+        <source>Run</source>
+        <translation>Ejecutar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
+        <source>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</source>
+        <translation>Cada ensayo se asienta; luego su fuerza de avance y lateral se promedian sobre ciclos completos y se registran en el diario.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="29"/>
+        <source>%v of %m tests</source>
+        <translation>%v de %m ensayos</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="114"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
+        <source>Abort</source>
+        <translation>Abortar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="34"/>
+        <source>Forward force of the test in progress</source>
+        <translation>Fuerza de avance del ensayo en curso</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="36"/>
+        <source>forward (N)</source>
+        <translation>avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
+        <source>cycle mean (N)</source>
+        <translation>media del ciclo (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="81"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="106"/>
+        <source>Cannot start: %1</source>
+        <translation>No se puede iniciar: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="116"/>
+        <source>Taring and starting in %1…</source>
+        <translation>Tarando e iniciando en %1…</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="126"/>
+        <source>%1 of %2 tests; tank time %3, about %4 left.</source>
+        <translation>%1 de %2 ensayos; tiempo de tanque %3, quedan unos %4.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
+        <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
+        <translation>Último: a %1, b %2, f %3 → avance %4 N, lateral %5 N.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
+        <source>Paused: the tail is centred.</source>
+        <translation>En pausa: la cola está centrada.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="150"/>
+        <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
+        <translation>Comandado ahora: a = %1 grados, b = %2 grados, f = %3 Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="165"/>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
+        <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
+        <translation>El barrido falló: %1. La cola está centrada; se conservan %2 ensayos en %3.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
+        <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
+        <translation>Interrumpido tras %1 ensayos; la cola está centrada. Continúe con Experimentos &gt; Reanudar una sesión… o: finlab sweep --out %2 --resume</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="197"/>
+        <source>Completed: %1 tests in %2.</source>
+        <translation>Completado: %1 ensayos en %2.</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::SweepWizard</name>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="18"/>
+        <source>Sweep</source>
+        <translation>Barrido</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="38"/>
+        <source>Connect the rig the session was recorded on first.</source>
+        <translation>Conecte primero el banco en el que se grabó la sesión.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="55"/>
+        <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
+        <translation>%1/metadata.json: la sesión se inició con %2 = %3, el banco conectado tiene %4; conecte el mismo banco para reanudarla.</translation>
     </message>
 </context>
 <context>

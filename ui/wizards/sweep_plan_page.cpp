@@ -189,9 +189,9 @@ void SweepPlanPage::showPlan(const SweepPlan& plan, const QString& dir, double t
     plan_name_ = plan.name;
     resumed_ = wizard_->state().resume;
     if (resumed_) {
-        setSubTitle(tr("Resuming the session in %1: %n test(s) done. The plan is the session's own.", nullptr,
-                       static_cast<int>(wizard_->state().done.size()))
-                        .arg(dir));
+        setSubTitle(tr("Resuming the session in %1 (tests done: %2). The plan is the session's own.")
+                        .arg(dir)
+                        .arg(wizard_->state().done.size()));
         for (QWidget* w : findChildren<QWidget*>())
             if (qobject_cast<QDoubleSpinBox*>(w) || qobject_cast<QSpinBox*>(w) || qobject_cast<QComboBox*>(w)
                 || qobject_cast<QLineEdit*>(w) || qobject_cast<QPushButton*>(w))
