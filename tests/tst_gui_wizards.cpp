@@ -385,6 +385,78 @@ private slots:
         session.disconnectRig();
     }
 
+    void theWindowAndTheCommandResumeEachOthersSweeps()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const SweepPlan plan = smallPlan(session.limits());
+        QString error;
+
+        // A sweep the window started and the operator aborted, finished by `finlab sweep --resume`.
+        const QString gui_dir = tmp_.filePath("gui_then_cli");
+        {
+            SweepWizard wizard(&session, gui_dir);
+            wizard.show();
+            enterSmallPlan(wizard.planPage());
+            wizard.planPage()->folderEdit()->setText(gui_dir);
+            QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+            session.setSimSpeed(20.0);
+            wizard.next();
+            wizard.next();
+            QVERIFY(QTest::qWaitFor([&] { return wizard.runPage()->completedTests() >= 2 || ended.count() > 0; }, kRunTimeoutMs));
+            wizard.runPage()->abortRun();
+            QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
+            session.setSimSpeed(0.0);
+        }
+        const std::size_t kept = readResults(gui_dir).size();
+        QVERIFY(kept >= 2 && kept < 12);
+        QProcess cli;
+        cli.start(FINLAB_BIN, {"sweep", "--out", gui_dir, "--resume"});
+        QVERIFY(cli.waitForFinished(60000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        QVERIFY2(cli.readAllStandardOutput().contains(QStringLiteral("resuming plan custom (grid) in %1: %2 tests done").arg(gui_dir).arg(kept).toUtf8()),
+                 "the command did not resume the window's session");
+        QCOMPARE(readResults(gui_dir).size(), std::size_t(12));
+        QVERIFY(QFile::exists(gui_dir + "/summary.json"));
+
+        // A sweep `finlab sweep` started and that stopped after 5 tests (its journal cut there, as
+        // a killed run leaves it), finished by the window.
+        const QString cli_dir = tmp_.filePath("cli_then_gui");
+        QVERIFY2(plan.save(tmp_.filePath("small.json"), &error), qPrintable(error));
+        cli.start(FINLAB_BIN, {"sweep", "--plan", tmp_.filePath("small.json"), "--out", cli_dir, "--seed", "1"});
+        QVERIFY(cli.waitForFinished(60000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        const std::vector<TestResult> cli_whole = readResults(cli_dir);
+        QCOMPARE(cli_whole.size(), std::size_t(12));
+        QFile journal(cli_dir + "/journal.jsonl");
+        QVERIFY(journal.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = journal.readAll().split('\n');
+        journal.close();
+        QVERIFY(journal.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        for (int i = 0; i < 5; ++i)
+            journal.write(lines[i] + '\n');
+        journal.close();
+        QFile::remove(cli_dir + "/summary.json");
+
+        SweepWizard wizard(&session, cli_dir);
+        QVERIFY2(wizard.openForResume(cli_dir, &error), qPrintable(error));
+        wizard.show();
+        QCOMPARE(wizard.state().done.size(), std::size_t(5));
+        QVERIFY(runWizardSweep(wizard));
+        QVERIFY(wizard.runPage()->isComplete());
+        const std::vector<TestResult> finished = readResults(cli_dir);
+        QCOMPARE(finished.size(), std::size_t(12));
+        // The window's tests (after its own tare) against the command's whole run: the same
+        // regimes; the forces differ by the two tares' offsets only.
+        for (std::size_t i = 0; i < 12; ++i) {
+            QCOMPARE(finished[i].waveform.a_deg, cli_whole[i].waveform.a_deg);
+            QCOMPARE(finished[i].waveform.f_hz, cli_whole[i].waveform.f_hz);
+            QVERIFY(std::abs(finished[i].forward_N - cli_whole[i].forward_N) < 0.05);
+        }
+        QVERIFY(QFile::exists(cli_dir + "/summary.json"));
+        session.disconnectRig();
+    }
+
     void stepWizardRecordsWhatFitStepReads()
     {
         RigSession session(simFactory());
