@@ -385,6 +385,42 @@ private slots:
         session.disconnectRig();
     }
 
+    void pauseCentresTheTailAndResumeFinishesTheSweep()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const QString dir = tmp_.filePath("paused");
+        SweepWizard wizard(&session, dir);
+        wizard.show();
+        enterSmallPlan(wizard.planPage());
+        wizard.planPage()->folderEdit()->setText(dir);
+        QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+        session.setSimSpeed(20.0);
+        wizard.next();
+        wizard.next();
+        QVERIFY(QTest::qWaitFor([&] { return wizard.runPage()->completedTests() >= 2 || ended.count() > 0; }, kRunTimeoutMs));
+        QVERIFY(ended.isEmpty());
+        QTest::mouseClick(wizard.runPage()->pauseButton(), Qt::LeftButton);
+        QCOMPARE(wizard.runPage()->pauseButton()->text(), QString("Resume"));
+        // Paused: the tail is centred (theta 0, no stroke commanded) while the samples go on.
+        const PlotHistory& h = session.history();
+        QVERIFY(QTest::qWaitFor([&] { return h.rows() > 0 && h.values(h.column("a_deg")).back() == 0.0; }, 10000));
+        const std::size_t rows = h.rows();
+        QVERIFY(QTest::qWaitFor([&] { return h.rows() > rows + 30; }, 10000));
+        QCOMPARE(h.values(h.column("theta_deg")).back(), 0.0);
+        const std::size_t done_paused = readResults(dir).size();
+        QTest::qWait(300);
+        QCOMPARE(readResults(dir).size(), done_paused);  // no test completes while paused
+        session.setSimSpeed(0.0);
+        QTest::mouseClick(wizard.runPage()->pauseButton(), Qt::LeftButton);
+        QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
+        QCOMPARE(ended.at(0).at(0).toBool(), true);
+        wizard.next();
+        QCOMPARE(wizard.resultsPage()->table()->rowCount(), 12);
+        QCOMPARE(readResults(dir).size(), std::size_t(12));
+        session.disconnectRig();
+    }
+
     void theWindowAndTheCommandResumeEachOthersSweeps()
     {
         RigSession session(simFactory());
