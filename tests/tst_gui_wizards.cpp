@@ -408,6 +408,18 @@ private slots:
         const std::size_t rows = h.rows();
         QVERIFY(QTest::qWaitFor([&] { return h.rows() > rows + 30; }, 10000));
         QCOMPARE(h.values(h.column("theta_deg")).back(), 0.0);
+        {
+            // One experiment at a time: a second wizard is refused before it creates anything.
+            SweepWizard second(&session, tmp_.filePath("second"));
+            second.show();
+            enterSmallPlan(second.planPage());
+            second.planPage()->folderEdit()->setText(tmp_.filePath("second"));
+            second.next();
+            QCOMPARE(second.currentId(), int(SweepWizard::Plan));
+            QVERIFY2(second.planPage()->errorLabel()->text().contains("Another experiment is running"),
+                     qPrintable(second.planPage()->errorLabel()->text()));
+            QVERIFY(!QFileInfo::exists(tmp_.filePath("second")));
+        }
         const std::size_t done_paused = readResults(dir).size();
         QTest::qWait(300);
         QCOMPARE(readResults(dir).size(), done_paused);  // no test completes while paused

@@ -763,17 +763,22 @@
         <translation>No rig is connected: connect one in the Rig panel first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="185"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="156"/>
+        <source>Another experiment is running: wait for it to end or abort it first.</source>
+        <translation>Another experiment is running: wait for it to end or abort it first.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="187"/>
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="188"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
         <source>Folder: give the output folder.</source>
         <translation>Folder: give the output folder.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="192"/>
         <source>Folder: %1 already holds a recording; choose another folder.</source>
         <translation>Folder: %1 already holds a recording; choose another folder.</translation>
     </message>
@@ -1665,17 +1670,22 @@
         <translation>No rig is connected: connect one in the Rig panel first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="264"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="260"/>
+        <source>Another experiment is running: wait for it to end or abort it first.</source>
+        <translation>Another experiment is running: wait for it to end or abort it first.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="266"/>
         <source>The plan is refused: %1</source>
         <translation>The plan is refused: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="267"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
         <source>Folder: give the session folder.</source>
         <translation>Folder: give the session folder.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="271"/>
         <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
         <translation>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</translation>
     </message>

@@ -763,17 +763,22 @@
         <translation>No hay ningún banco conectado: conecte uno primero en el panel Banco.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="185"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="156"/>
+        <source>Another experiment is running: wait for it to end or abort it first.</source>
+        <translation>Hay otro experimento en marcha: espere a que termine o abórtelo primero.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="187"/>
         <source>Refused: %1</source>
         <translation>Rechazado: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="188"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
         <source>Folder: give the output folder.</source>
         <translation>Carpeta: indique la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="192"/>
         <source>Folder: %1 already holds a recording; choose another folder.</source>
         <translation>Carpeta: %1 ya contiene una grabación; elija otra carpeta.</translation>
     </message>
@@ -1665,17 +1670,22 @@
         <translation>No hay ningún banco conectado: conecte uno primero en el panel Banco.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="264"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="260"/>
+        <source>Another experiment is running: wait for it to end or abort it first.</source>
+        <translation>Hay otro experimento en marcha: espere a que termine o abórtelo primero.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="266"/>
         <source>The plan is refused: %1</source>
         <translation>El plan se rechaza: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="267"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
         <source>Folder: give the session folder.</source>
         <translation>Carpeta: indique la carpeta de la sesión.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="271"/>
         <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
         <translation>Carpeta: %1 ya contiene una sesión (continúela con Experimentos &gt; Reanudar una sesión…).</translation>
     </message>

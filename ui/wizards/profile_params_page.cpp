@@ -152,6 +152,8 @@ bool ProfileParamsPage::validatePage()
     };
     if (!rig->isConnected())
         return refuse(tr("No rig is connected: connect one in the Rig panel first."));
+    if (rig->isExperimentRunning())
+        return refuse(tr("Another experiment is running: wait for it to end or abort it first."));
     QString why;
     if (mod_kind_) {
         ModulationProfile p;

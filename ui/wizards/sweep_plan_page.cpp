@@ -256,6 +256,8 @@ bool SweepPlanPage::validatePage()
     };
     if (!wizard_->rigSession()->isConnected())
         return refuse(tr("No rig is connected: connect one in the Rig panel first."));
+    if (wizard_->rigSession()->isExperimentRunning())
+        return refuse(tr("Another experiment is running: wait for it to end or abort it first."));
     if (state.resume)
         return true;  // the session's own plan, checked when it was opened
     SweepPlan plan;
