@@ -7,6 +7,8 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenuBar>
+#include <QSettings>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
@@ -27,6 +29,9 @@
 #include "rig/pipeline.h"
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
+#include "language.h"
+#include "main_window.h"
+#include "wizards/experiments_menu.h"
 #include "wizards/heatmap_view.h"
 #include "wizards/profile_params_page.h"
 #include "wizards/profile_result_page.h"
@@ -610,6 +615,31 @@ private slots:
                  qPrintable(QStringLiteral("%1 vs %2").arg(wizard.state().forward_vs_a).arg(follow.forwardVsA())));
         QVERIFY(wizard.resultPage()->summaryLabel()->text().contains(QString::number(follow.lateralVsB(), 'f', 3)));
         session.disconnectRig();
+    }
+
+    void theWindowsExperimentsMenuOpensTheWizards()
+    {
+        QSettings settings(tmp_.filePath("finlab.ini"), QSettings::IniFormat);
+        settings.setValue("record/folder", tmp_.filePath("sessions"));
+        Language language;
+        MainWindow window(simFactory(), &settings, &language);
+        window.show();
+        ExperimentsMenu* menu = window.experimentsMenu();
+        QVERIFY(menu);
+        QVERIFY(window.menuBar()->actions().contains(menu->menuAction()));
+        QCOMPARE(menu->title(), QString("E&xperiments"));
+        menu->sweepAction()->trigger();
+        menu->stepAction()->trigger();
+        menu->modulationAction()->trigger();
+        auto* sweep = window.findChild<SweepWizard*>();
+        QVERIFY(sweep && sweep->isVisible());
+        // The new session goes under the sessions folder.
+        QVERIFY(sweep->planPage()->folderEdit()->text().startsWith(tmp_.filePath("sessions") + "/sweep-"));
+        QCOMPARE(window.findChildren<ProfileWizard*>().size(), 2);
+        language.apply("es");
+        QCOMPARE(menu->title(), QString("E&xperimentos"));
+        QCOMPARE(menu->stepAction()->text(), QString("Ensayo de &escalón…"));
+        language.apply("en");
     }
 
     // Not a check: with FINLAB_SHOTS_DIR set (under Xvfb), the documentation's screenshots of
