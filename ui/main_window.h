@@ -25,6 +25,7 @@ class SessionsWindow;
 class SessionStatusBar;
 class StatsPanel;
 class TailPanel;
+class ExperimentsMenu;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -46,6 +47,7 @@ public:
     // that other views can connect to its browser's open…Requested signals).
     SessionsWindow* sessionsWindow() const { return sessions_window_; }
     void showSessions();
+    ExperimentsMenu* experimentsMenu() const { return experiments_menu_; }
 
     // Stop flapping and centre the tail (the Stop button, Esc).
     void stopTail();
@@ -106,6 +108,7 @@ private:
     QActionGroup* lang_group_;
     QAction* sessions_;
     SessionsWindow* sessions_window_;
+    ExperimentsMenu* experiments_menu_ = nullptr;
 };
 
 // Builds the window on the given rig factory with the application's settings and runs the
