@@ -7,8 +7,7 @@
 #include "commands.h"
 #include "identification/model_files.h"
 #include "identification/static_fit.h"
-#include "identification/table_columns.h"
-#include "io/csv_table.h"
+#include "identification/static_fit_input.h"
 
 namespace finlab::cli {
 
@@ -117,78 +116,49 @@ int runFit(const QStringList& args)
             return fail(cmd, "--basket: " + message, kBadInput);
         baskets.push_back(b);
     }
-    bool derivatives = false, uses_b = false;
-    for (const NamedBasket& b : baskets)
-        for (const RegressorTerm& t : b.terms) {
-            derivatives = derivatives || t.usesDerivatives();
-            for (const RegressorFactor& f : t.factors)
-                uses_b = uses_b || f.signal == 1;
-        }
-
     const QString path = p.value("in");
     if (!QFileInfo::exists(path))
         return fail(cmd, path + ": no such file", kBadInput);
-    CsvTable table;
-    if (!CsvTable::read(path, &table, &message))
+    StaticFitColumns columns;
+    columns.target = p.value("target");
+    columns.a_column = p.value("a-column");
+    columns.b_column = p.value("b-column");
+    columns.time_column = p.value("time");
+    StaticFitInput input;
+    if (!loadStaticFitInput(path, columns, baskets, &input, &message))
         return fail(cmd, message, kBadInput);
-    auto pick = [&](const QString& option, const QString& preferred, const QString& fallback) {
-        if (p.isSet(option))
-            return p.value(option);
-        return table.column(preferred) < 0 && table.column(fallback) >= 0 ? fallback : preferred;
-    };
-    const QString a_col = pick("a-column", "a_deg", "a"), b_col = pick("b-column", "b_deg", "b");
-    const QString t_col = p.value("time"), target = p.value("target");
-    QStringList used{target, a_col};
-    if (uses_b) used << b_col;
-    if (derivatives) used << t_col;
-    UsedColumns cols;
-    if (!selectColumns(table, used, &cols, &message))
-        return fail(cmd, message, kBadInput);
-    const std::size_t n = cols[target].size();
-    std::vector<double> t(n), b(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) t[i] = double(i);
-    if (derivatives) {
-        t = cols[t_col];
-        if (!checkIncreasing(path, t_col, t, &message))
-            return fail(cmd, message, kBadInput);
-    }
-    if (uses_b)
-        b = cols[b_col];
-    StaticFitData data{InputSeries::fromSamples(t, cols[a_col], b), cols[target]};
+    const QString target = columns.target;
+    const std::size_t n = input.data.y.size();
 
     out() << "fit " << target << " on " << n << " rows of " << path;
-    if (cols.skipped_rows > 0)
-        out() << " (" << cols.skipped_rows << " of " << cols.total_rows << " skipped: an empty cell in "
-              << used.join(", ") << ")";
+    if (input.skipped_rows > 0)
+        out() << " (" << input.skipped_rows << " of " << input.total_rows << " skipped: an empty cell in "
+              << input.used.join(", ") << ")";
     out() << Qt::endl;
 
     QJsonObject json;
     if (p.isSet("compare")) {
         BasketComparison c;
-        if (!compareBaskets(data, target, baskets, int(folds), &c, &message))
+        if (!compareBasketsOn(input, baskets, int(folds), &c, &message))
             return fail(cmd, path + ": " + message, kBadInput);
-        for (StaticFitResult& r : c.fits) {
-            r.model.a_column = a_col;
-            r.model.b_column = b_col;
-        }
         printTable(c);
-        json = c.toJson();
+        json = comparisonFileJson(c, input);
     } else {
         StaticFitOptions o;
         o.target = target;
         o.terms = baskets.front().terms;
         o.cv_folds = int(folds);
         StaticFitResult r;
-        if (!fitStaticModel(data, o, &r, &message))
+        if (!fitStaticModel(input.data, o, &r, &message))
             return fail(cmd, path + ": " + message, kBadInput);
-        r.model.a_column = a_col;
-        r.model.b_column = b_col;
+        r.model.a_column = input.columns.a_column;
+        r.model.b_column = input.columns.b_column;
         out() << target << " = 1 + " << termNames(o.terms).join(" + ") << Qt::endl;
         printFit(r);
         json = r.toJson();
+        json["input"] = path;
+        json["skipped_rows"] = double(input.skipped_rows);
     }
-    json["input"] = path;
-    json["skipped_rows"] = double(cols.skipped_rows);
     if (!saveJsonFile(p.value("json"), json, &message))
         return fail(cmd, message, kRuntimeFailure);
     out() << "wrote " << p.value("json") << Qt::endl;

@@ -7,8 +7,7 @@
 #include "commands.h"
 #include "identification/fopdt_fit.h"
 #include "identification/model_files.h"
-#include "identification/table_columns.h"
-#include "io/csv_table.h"
+#include "identification/step_records.h"
 #include "io/csv_writer.h"
 
 namespace finlab::cli {
@@ -65,25 +64,16 @@ int runFitStep(const QStringList& args)
     std::vector<StepRecord> records;
     std::size_t rows = 0, skipped = 0;
     QString message;
+    StepColumns columns{t_col, in_col, out_parts};
     for (const QString& path : p.values("in")) {
         if (!QFileInfo::exists(path))
             return fail(cmd, path + ": no such file", kBadInput);
-        CsvTable table;
-        UsedColumns cols;
-        if (!CsvTable::read(path, &table, &message) || !selectColumns(table, QStringList{t_col, in_col} + out_parts, &cols, &message))
+        StepRecord r;
+        std::size_t record_skipped = 0;
+        if (!loadStepRecord(path, columns, &r, &record_skipped, &message))
             return fail(cmd, message, kBadInput);
-        StepRecord r{path, cols[t_col], cols[in_col], cols[out_parts[0]]};
-        if (out_parts.size() == 2)
-            for (std::size_t i = 0; i < r.y.size(); ++i)
-                r.y[i] = std::hypot(r.y[i], cols[out_parts[1]][i]);
-        if (!checkIncreasing(path, t_col, r.t, &message))
-            return fail(cmd, message, kBadInput);
-        if (r.t.size() < 10)
-            return fail(cmd, QStringLiteral("%1: %2 usable rows (%3 skipped for empty cells); a step fit needs at least 10")
-                                 .arg(path).arg(r.t.size()).arg(cols.skipped_rows),
-                        kBadInput);
         rows += r.t.size();
-        skipped += cols.skipped_rows;
+        skipped += record_skipped;
         records.push_back(r);
     }
 
@@ -111,17 +101,7 @@ int runFitStep(const QStringList& args)
         out() << " (correlated: the standard errors assume white residuals and are optimistic)";
     out() << Qt::endl;
 
-    QJsonObject json = m.toJson();
-    json["start"] = QJsonObject{{"K", r.start.K}, {"tau_s", r.start.tau_s}, {"L_s", r.start.L_s}};
-    json["steps"] = double(r.steps);
-    json["records"] = QJsonArray::fromStringList(p.values("in"));
-    json["rows"] = double(rows);
-    json["skipped_rows"] = double(skipped);
-    QJsonArray offsets;
-    for (double o : r.offsets) offsets.append(o);
-    json["offsets"] = offsets;
-    json["residuals"] = QJsonObject{{"rmse", r.rmse}, {"lag1_autocorrelation", r.residual_lag1}};
-    json["evaluations"] = r.evaluations;
+    const QJsonObject json = fopdtFitFileJson(r, p.values("in"), rows, skipped);
     if (!saveJsonFile(p.value("json"), json, &message))
         return fail(cmd, message, kRuntimeFailure);
     if (p.isSet("residuals") && !writeResiduals(p.value("residuals"), records, r, &message))

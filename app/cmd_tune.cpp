@@ -7,8 +7,8 @@
 #include "command_line.h"
 #include "commands.h"
 #include "control/controller_spec.h"
-#include "control/fopdt_simulation.h"
 #include "control/tuning.h"
+#include "control/tuning_responses.h"
 #include "io/csv_writer.h"
 
 namespace finlab::cli {
@@ -95,23 +95,14 @@ int runTune(const QStringList& args)
     PidSettings settings;
     settings.gains = r.gains;
     settings.Tf_s = r.Tf_s;
-    settings.u_max = a_max;
-    const double reach = model.K * a_max;
-    const double step_to = 0.5 * reach;
-    const double hs_min = 0.2 * reach, hs_max = 0.8 * reach, hs_period = 10.0;
-    const auto step = simulateClosedLoop(model, settings, [&](double t) { return t < 1.0 ? 0.0 : step_to; }, duration);
-    const auto half_sine = simulateClosedLoop(
-        model, settings, [&](double t) { return hs_min + (hs_max - hs_min) * std::abs(std::sin(M_PI * t / hs_period)); },
-        duration);
-    // Step figures from the step time on: shift the series so the step is at t = 0.
-    SimulatedResponse step_after = step;
-    {
-        const std::size_t k0 = static_cast<std::size_t>(std::llround(1.0 / 1e-3));
-        for (auto* v : {&step_after.t_s, &step_after.reference, &step_after.output, &step_after.command})
-            v->erase(v->begin(), v->begin() + std::min(k0, v->size()));
-    }
-    const ResponseMetrics sm = responseMetrics(step_after, 0.0, step_to);
-    const ResponseMetrics hm = responseMetrics(half_sine, hs_period);
+    const TuningResponses responses = simulateTuningResponses(model, settings, a_max, duration);
+    const SimulatedResponse& step = responses.step;
+    const SimulatedResponse& half_sine = responses.half_sine;
+    const ResponseMetrics& sm = responses.step_metrics;
+    const ResponseMetrics& hm = responses.half_sine_metrics;
+    const double step_to = responses.step_to_N;
+    const double hs_min = responses.half_sine_min_N, hs_max = responses.half_sine_max_N;
+    const double hs_period = responses.half_sine_period_s;
 
     const QString form = "parallel: u = Kp e + Ki integral(e) dt + Kd s/(Tf s + 1) e, seconds, e in N, u in deg";
     QJsonObject json{{"rule", tuningRuleName(rule)},

@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 
 #include "command_line.h"
+#include "control/tracking_job.h"
 #include "io/csv_writer.h"
 #include "rig/acquisition.h"
 #include "rig/pipeline.h"
@@ -133,38 +134,19 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     if (c.smith)
         csv.writeMeta("smith_predictor", QStringLiteral("K %1, tau %2 s, L %3 s").arg(c.smith->K).arg(c.smith->tau_s).arg(c.smith->L_s));
 
-    if (req.pre_roll_s > 0.0 && c.feedforward) {
-        const double a0 = c.feedforward->amplitudeFor(c.reference.at(0.0), c.b_deg, c.f_hz);
-        if (!rig->setWaveform({a0, c.b_deg, c.f_hz}, &message))
-            return abort(message);
-        double t_end = -1.0;
-        if (!loop.runUntil(
-                [&](const ProcessedSample& s) {
-                    if (t_end < 0.0)
-                        t_end = s.raw.t_s + req.pre_roll_s;
-                    return stopRequested().load() || s.raw.t_s >= t_end - 1e-9;
-                },
-                &message))
-            return abort(message);
-        csv.writeMeta("pre_roll", QStringLiteral("%1 s at a = %2 deg before t = 0").arg(req.pre_roll_s).arg(a0));
-    }
-    TrackingRunner runner(*rig, c);
-    runner.setCsv(&csv);
-    loop.addConsumer(&runner);
     QElapsedTimer wall;
     wall.start();
-    bool interrupted = false;
-    const bool ok = loop.runUntil(
-        [&](const ProcessedSample&) {
-            interrupted = stopRequested().load();
-            return interrupted || runner.finished();
-        },
-        &message);
-    runner.stop();
+    TrackingJobResult run;
+    runTracking(*rig, loop, c, req.pre_roll_s, &csv, [] { return stopRequested().load(); }, &run);
+    if (req.pre_roll_s > 0.0 && c.feedforward && !run.pre_roll_done && !run.interrupted)
+        return abort(run.error);
+    const bool ok = run.device_ok;
+    const bool interrupted = run.interrupted;
+    message = run.error;
     rig->close();
     QString csv_error;
     const bool csv_ok = csv.close(&csv_error);
-    const TrackingMetrics m = runner.metrics();
+    const TrackingMetrics m = run.metrics;
     outcome->metrics = m;
 
     QJsonObject json = metricsJson(m);
@@ -181,15 +163,15 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     json.insert("ff_lag_s", c.ff_lag_s);
     json.insert("pre_roll_s", req.pre_roll_s);
     json.insert("rig", rig_meta);
-    json.insert("completed", ok && !interrupted && !runner.failed() && runner.finished());
+    json.insert("completed", run.completed);
     if (!writeJsonFile(QDir(dir).filePath("metrics.json"), json, &message))
         return fail(cmd, message, kRuntimeFailure);
     if (!csv_ok)
         return fail(cmd, csv_error, kRuntimeFailure);
     if (!ok)
         return fail(cmd, message + QStringLiteral(" (the samples so far are in %1)").arg(csv_path), kRuntimeFailure);
-    if (runner.failed())
-        return fail(cmd, runner.error(), kRuntimeFailure);
+    if (run.runner_failed)
+        return fail(cmd, run.error, kRuntimeFailure);
     if (interrupted)
         return fail(cmd, QStringLiteral("interrupted; the tail is centred and the samples so far are in %1").arg(csv_path),
                     kRuntimeFailure);

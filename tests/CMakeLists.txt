@@ -63,3 +63,12 @@ add_dependencies(tst_control_cli finlab)
 # corruption (docs/RELIABILITY.md).
 finlab_add_test(tst_reliability_limits TIMEOUT 120)
 finlab_add_test(tst_reliability_faults TIMEOUT 120)
+# GUI part 2: the fitted-model view and the controller tuning panel against the real binary.
+finlab_add_test(tst_gui_models LIBS finlab_ui TIMEOUT 120)
+add_dependencies(tst_gui_models finlab)
+finlab_add_test(tst_gui_tuning LIBS finlab_ui TIMEOUT 120)
+add_dependencies(tst_gui_tuning finlab)
+# Not a test: takes the model view's and tuning panel's screenshots for docs/GUI.md.
+add_executable(gui_shots_models gui_shots_models.cpp)
+target_link_libraries(gui_shots_models PRIVATE finlab_ui)
+target_compile_definitions(gui_shots_models PRIVATE FINLAB_BIN="$<TARGET_FILE:finlab>")

@@ -120,237 +120,335 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="73"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="198"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="226"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="277"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="277"/>
+        <location filename="../ui/main_window.cpp" line="278"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Stop</source>
         <translation>Stop</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="47"/>
+        <source>&amp;Analysis</source>
+        <translation>&amp;Analysis</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="48"/>
+        <source>Models…</source>
+        <translation>Models…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="49"/>
+        <source>Fitted static and FOPDT models of a session folder</source>
+        <translation>Fitted static and FOPDT models of a session folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="50"/>
+        <source>Controller tuning…</source>
+        <translation>Controller tuning…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="51"/>
+        <source>Tune a controller on a FOPDT model and run it on the rig</source>
+        <translation>Tune a controller on a FOPDT model and run it on the rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="52"/>
+        <source>FinLab — Models</source>
+        <translation>FinLab — Models</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="53"/>
+        <source>FinLab — Controller tuning</source>
+        <translation>FinLab — Controller tuning</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ModelView</name>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="57"/>
+        <source>%1: not a folder</source>
+        <translation>%1: not a folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="98"/>
+        <source>Open a session folder</source>
+        <translation>Open a session folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="115"/>
+        <source>Open session…</source>
+        <translation>Open session…</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="117"/>
+        <source>No session: open a folder written by finlab sweep, modulate or step</source>
+        <translation>No session: open a folder written by finlab sweep, modulate or step</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="118"/>
+        <source>Target</source>
+        <translation>Target</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="119"/>
+        <source>forward force</source>
+        <translation>forward force</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="120"/>
+        <source>lateral force</source>
+        <translation>lateral force</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="121"/>
+        <source>Static model (baskets)</source>
+        <translation>Static model (baskets)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="122"/>
+        <source>Step response (FOPDT)</source>
+        <translation>Step response (FOPDT)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="123"/>
+        <source>Choose a session folder: a sweep (results.csv) or a step test or modulated run (samples.csv)</source>
+        <translation>Choose a session folder: a sweep (results.csv) or a step test or modulated run (samples.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="124"/>
+        <source>The force the models describe: forward (thrust) or lateral (side) force</source>
+        <translation>The force the models describe: forward (thrust) or lateral (side) force</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="126"/>
+        <source>Show more tabs</source>
+        <translation>Show more tabs</translation>
     </message>
 </context>
 <context>
@@ -856,6 +954,104 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::RunComparison</name>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="74"/>
+        <source>%1 (stopped)</source>
+        <translation>%1 (stopped)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="124"/>
+        <source>reference (%1)</source>
+        <translation>reference (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <source>forward cycle mean (N)</source>
+        <translation>forward cycle mean (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>run</source>
+        <translation>run</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>controller</source>
+        <translation>controller</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>reference</source>
+        <translation>reference</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <source>RMSE (N)</source>
+        <translation>RMSE (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <source>IAE (N s)</source>
+        <translation>IAE (N s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <source>max |e| after 1st cycle</source>
+        <translation>max |e| after 1st cycle</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <source>RMSE after 1st cycle</source>
+        <translation>RMSE after 1st cycle</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <source>saturated (s)</source>
+        <translation>saturated (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="155"/>
+        <source>Remove run</source>
+        <translation>Remove run</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="156"/>
+        <source>Remove the selected run from the comparison</source>
+        <translation>Remove the selected run from the comparison</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="157"/>
+        <source>The reference and the measured cycle-mean forward force of every ticked run</source>
+        <translation>The reference and the measured cycle-mean forward force of every ticked run</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="158"/>
+        <source>Runs on the rig: reference and measured force</source>
+        <translation>Runs on the rig: reference and measured force</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::SessionStatusBar</name>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="31"/>
@@ -944,6 +1140,204 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::StaticModelPage</name>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="118"/>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="138"/>
+        <source>%1: no results.csv or samples.csv to fit</source>
+        <translation>%1: no results.csv or samples.csv to fit</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="184"/>
+        <source>Tick at least one basket to fit</source>
+        <translation>Tick at least one basket to fit</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="197"/>
+        <source>%1 on %2 rows of %3</source>
+        <translation>%1 on %2 rows of %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="199"/>
+        <source> (%1 of %2 skipped: an empty cell)</source>
+        <translation> (%1 of %2 skipped: an empty cell)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="201"/>
+        <source>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</source>
+        <translation>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="220"/>
+        <source>★ recommended</source>
+        <translation>★ recommended</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="220"/>
+        <source>lowest CV MAE</source>
+        <translation>lowest CV MAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="259"/>
+        <source>data</source>
+        <translation>data</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="259"/>
+        <source>model %1</source>
+        <translation>model %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="260"/>
+        <source>residual</source>
+        <translation>residual</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="261"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="261"/>
+        <source>row</source>
+        <translation>row</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="263"/>
+        <source>residual (N)</source>
+        <translation>residual (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <source>%1: data and model %2</source>
+        <translation>%1: data and model %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="265"/>
+        <source>Residuals of %1</source>
+        <translation>Residuals of %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="280"/>
+        <source>Fit the baskets first</source>
+        <translation>Fit the baskets first</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="296"/>
+        <source>Data</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="297"/>
+        <source>Baskets</source>
+        <translation>Baskets</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="298"/>
+        <source>CV folds</source>
+        <translation>CV folds</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="299"/>
+        <source>Fit baskets</source>
+        <translation>Fit baskets</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="300"/>
+        <source>Save model</source>
+        <translation>Save model</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="301"/>
+        <source>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</source>
+        <translation>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="302"/>
+        <source>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</source>
+        <translation>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="303"/>
+        <source>Contiguous blocks of rows held out in turn for the cross-validated MAE</source>
+        <translation>Contiguous blocks of rows held out in turn for the cross-validated MAE</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="304"/>
+        <source>Fit the ticked baskets and compare them, as finlab fit --compare</source>
+        <translation>Fit the ticked baskets and compare them, as finlab fit --compare</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="305"/>
+        <source>The target column and the selected basket&apos;s model on the same rows</source>
+        <translation>The target column and the selected basket&apos;s model on the same rows</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="306"/>
+        <source>Data minus model for the selected basket</source>
+        <translation>Data minus model for the selected basket</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="307"/>
+        <source>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</source>
+        <translation>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>basket</source>
+        <translation>basket</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>rank</source>
+        <translation>rank</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>MAE %</source>
+        <translation>MAE %</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>CV MAE %</source>
+        <translation>CV MAE %</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>±</source>
+        <translation>±</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>R²</source>
+        <translation>R²</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <source>cond(X)</source>
+        <translation>cond(X)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <source>scaled</source>
+        <translation>scaled</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <source>cond(XᵀX)</source>
+        <translation>cond(XᵀX)</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::StatsPanel</name>
     <message>
         <location filename="../ui/stats_panel.cpp" line="48"/>
@@ -1009,6 +1403,142 @@
         <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>The active plot</source>
         <translation>The active plot</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::StepModelPage</name>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="109"/>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="129"/>
+        <source>%1: no samples.csv with a step test</source>
+        <translation>%1: no samples.csv with a step test</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="162"/>
+        <source> N/deg</source>
+        <translation> N/deg</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="163"/>
+        <location filename="../ui/models/step_model_page.cpp" line="164"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="165"/>
+        <source>Steps: %1, rows: %8; fit %2 %. Two-point start: K %3, τ %4 s, L %5 s. Residuals: RMSE %6, lag-1 autocorrelation %7.</source>
+        <translation>Steps: %1, rows: %8; fit %2 %. Two-point start: K %3, τ %4 s, L %5 s. Residuals: RMSE %6, lag-1 autocorrelation %7.</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="174"/>
+        <source>The residuals are correlated: the standard errors assume white residuals and are optimistic.</source>
+        <translation>The residuals are correlated: the standard errors assume white residuals and are optimistic.</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="179"/>
+        <source>measured %1</source>
+        <translation>measured %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="179"/>
+        <source>FOPDT</source>
+        <translation>FOPDT</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="181"/>
+        <location filename="../ui/models/step_model_page.cpp" line="182"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="181"/>
+        <source>force (N)</source>
+        <translation>force (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="182"/>
+        <source>input (deg)</source>
+        <translation>input (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="183"/>
+        <source>Step response and fitted FOPDT</source>
+        <translation>Step response and fitted FOPDT</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="184"/>
+        <location filename="../ui/models/step_model_page.cpp" line="215"/>
+        <source>Stepped input</source>
+        <translation>Stepped input</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="199"/>
+        <source>Fit the step response first</source>
+        <translation>Fit the step response first</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="216"/>
+        <source>K</source>
+        <translation>K</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="217"/>
+        <source>τ</source>
+        <translation>τ</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="218"/>
+        <source>L</source>
+        <translation>L</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="219"/>
+        <source>Fit FOPDT</source>
+        <translation>Fit FOPDT</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="220"/>
+        <source>Save model</source>
+        <translation>Save model</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="221"/>
+        <source>Writes the model JSON (as finlab fit-step --json) into the session folder</source>
+        <translation>Writes the model JSON (as finlab fit-step --json) into the session folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="222"/>
+        <source>Tune this model…</source>
+        <translation>Tune this model…</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="223"/>
+        <source>The stepped column: a_deg for amplitude steps, b_deg for offset steps</source>
+        <translation>The stepped column: a_deg for amplitude steps, b_deg for offset steps</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="224"/>
+        <source>Fit K, τ and L to the steps, as finlab fit-step</source>
+        <translation>Fit K, τ and L to the steps, as finlab fit-step</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="225"/>
+        <source>Open the controller tuning panel on this model</source>
+        <translation>Open the controller tuning panel on this model</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="226"/>
+        <source>The measured cycle-mean force and the fitted FOPDT&apos;s response</source>
+        <translation>The measured cycle-mean force and the fitted FOPDT&apos;s response</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="227"/>
+        <source>The stepped input</source>
+        <translation>The stepped input</translation>
     </message>
 </context>
 <context>
@@ -1107,6 +1637,375 @@
         <location filename="../ui/tail_panel.cpp" line="189"/>
         <source>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</source>
         <translation>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::TuningPanel</name>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="212"/>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="213"/>
+        <source>K %1 N/deg, τ %2 s, L %3 s</source>
+        <translation>K %1 N/deg, τ %2 s, L %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="341"/>
+        <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
+        <translation>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <source> rad/s</source>
+        <translation> rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="361"/>
+        <source> deg/N</source>
+        <translation> deg/N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="362"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="365"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="366"/>
+        <source> N</source>
+        <translation> N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="370"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="371"/>
+        <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
+        <translation>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <source>reference</source>
+        <translation>reference</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <source>force on the model</source>
+        <translation>force on the model</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="382"/>
+        <source>Simulated step to %1 N</source>
+        <translation>Simulated step to %1 N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="383"/>
+        <source>Simulated half-sine %1 → %2 N, period %3 s</source>
+        <translation>Simulated half-sine %1 → %2 N, period %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="386"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="386"/>
+        <source>force (N)</source>
+        <translation>force (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <source>A run is already going</source>
+        <translation>A run is already going</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
+        <source>Connect a rig first (Rig &gt; Connect)</source>
+        <translation>Connect a rig first (Rig &gt; Connect)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
+        <source>The feedforward needs a static model: load a finlab fit JSON</source>
+        <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="466"/>
+        <source>%1 by hand</source>
+        <translation>%1 by hand</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
+        <source>Running %1 on %2 for %3 s…</source>
+        <translation>Running %1 on %2 for %3 s…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
+        <translation>%1: RMSE %2 N, max |error| after the first cycle %3 N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <source>%1 ended early: %2; the tail is centred</source>
+        <translation>%1 ended early: %2; the tail is centred</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <source>Open a FOPDT model</source>
+        <translation>Open a FOPDT model</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <source>Model JSON (*.json)</source>
+        <translation>Model JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <source>Open a static model</source>
+        <translation>Open a static model</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="520"/>
+        <source>Model K e^(−Ls) / (τs + 1)</source>
+        <translation>Model K e^(−Ls) / (τs + 1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="522"/>
+        <source>No model</source>
+        <translation>No model</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="523"/>
+        <source>Load FOPDT model…</source>
+        <translation>Load FOPDT model…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="524"/>
+        <source>Controller (parallel form, seconds)</source>
+        <translation>Controller (parallel form, seconds)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="525"/>
+        <source>Type</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
+        <source>Tuning</source>
+        <translation>Tuning</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Kp (deg/N)</source>
+        <translation>Kp (deg/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Ki (deg/(N s))</source>
+        <translation>Ki (deg/(N s))</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Kd (deg s/N)</source>
+        <translation>Kd (deg s/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Tf (s)</source>
+        <translation>Tf (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
+        <source>Feedforward (static model inverse)</source>
+        <translation>Feedforward (static model inverse)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="530"/>
+        <source>Load static model…</source>
+        <translation>Load static model…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="532"/>
+        <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
+        <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
+        <source>Loop on the model</source>
+        <translation>Loop on the model</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Phase margin</source>
+        <translation>Phase margin</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Gain margin</source>
+        <translation>Gain margin</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Ms</source>
+        <translation>Ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Crossover</source>
+        <translation>Crossover</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Ultimate gain</source>
+        <translation>Ultimate gain</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <source>Ultimate period</source>
+        <translation>Ultimate period</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <source>Step overshoot</source>
+        <translation>Step overshoot</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <source>Step rise (10–90 %)</source>
+        <translation>Step rise (10–90 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <source>Step settling (2 %)</source>
+        <translation>Step settling (2 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <source>Half-sine RMSE</source>
+        <translation>Half-sine RMSE</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <source>Run on the rig</source>
+        <translation>Run on the rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <source>Reference</source>
+        <translation>Reference</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
+        <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
+        <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
+        <source>Duration</source>
+        <translation>Duration</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <source>Offset b</source>
+        <translation>Offset b</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <source>Frequency f</source>
+        <translation>Frequency f</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <source>Run on rig</source>
+        <translation>Run on rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <source>Stop</source>
+        <translation>Stop</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
+        <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
+        <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
+        <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
+        <translation>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
+        <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
+        <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
+        <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
+        <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
+        <source>Proportional gain, deg of amplitude per N of error</source>
+        <translation>Proportional gain, deg of amplitude per N of error</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
+        <source>Integral gain, deg per N·s</source>
+        <translation>Integral gain, deg per N·s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
+        <source>Derivative gain, deg·s per N</source>
+        <translation>Derivative gain, deg·s per N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <source>Derivative filter time constant (0: Td / 10)</source>
+        <translation>Derivative filter time constant (0: Td / 10)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
+        <source>Tracking time on the rig</source>
+        <translation>Tracking time on the rig</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
+        <source>Tail offset held during the run</source>
+        <translation>Tail offset held during the run</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
+        <source>Flapping frequency held during the run</source>
+        <translation>Flapping frequency held during the run</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
+        <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
+        <translation>Track the reference on the connected rig with the controller shown, as finlab track</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
+        <source>Abort the run; the tail is centred</source>
+        <translation>Abort the run; the tail is centred</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
+        <source>Closed-loop step response simulated on the model, delay exact</source>
+        <translation>Closed-loop step response simulated on the model, delay exact</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
+        <source>Closed-loop response to the half-sine reference simulated on the model</source>
+        <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>
 </context>
 </TS>

@@ -120,237 +120,335 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="73"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="198"/>
         <source>Stopped: tail centred</source>
         <translation>Detenido: cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="225"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="226"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="276"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="277"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="277"/>
+        <location filename="../ui/main_window.cpp" line="278"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="339"/>
+        <location filename="../ui/main_window.cpp" line="340"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="350"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="354"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="354"/>
+        <location filename="../ui/main_window.cpp" line="355"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="355"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="359"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="360"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="361"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="364"/>
         <source>Stop</source>
         <translation>Parar</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="47"/>
+        <source>&amp;Analysis</source>
+        <translation>&amp;Análisis</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="48"/>
+        <source>Models…</source>
+        <translation>Modelos…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="49"/>
+        <source>Fitted static and FOPDT models of a session folder</source>
+        <translation>Modelos estático y FOPDT ajustados de una carpeta de sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="50"/>
+        <source>Controller tuning…</source>
+        <translation>Ajuste del controlador…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="51"/>
+        <source>Tune a controller on a FOPDT model and run it on the rig</source>
+        <translation>Ajustar un controlador sobre un modelo FOPDT y ejecutarlo en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="52"/>
+        <source>FinLab — Models</source>
+        <translation>FinLab — Modelos</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window_analysis.cpp" line="53"/>
+        <source>FinLab — Controller tuning</source>
+        <translation>FinLab — Ajuste del controlador</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::ModelView</name>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="57"/>
+        <source>%1: not a folder</source>
+        <translation>%1: no es una carpeta</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="98"/>
+        <source>Open a session folder</source>
+        <translation>Abrir una carpeta de sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="115"/>
+        <source>Open session…</source>
+        <translation>Abrir sesión…</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="117"/>
+        <source>No session: open a folder written by finlab sweep, modulate or step</source>
+        <translation>Sin sesión: abra una carpeta escrita por finlab sweep, modulate o step</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="118"/>
+        <source>Target</source>
+        <translation>Objetivo</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="119"/>
+        <source>forward force</source>
+        <translation>fuerza de avance</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="120"/>
+        <source>lateral force</source>
+        <translation>fuerza lateral</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="121"/>
+        <source>Static model (baskets)</source>
+        <translation>Modelo estático (cestas)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="122"/>
+        <source>Step response (FOPDT)</source>
+        <translation>Respuesta al escalón (FOPDT)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="123"/>
+        <source>Choose a session folder: a sweep (results.csv) or a step test or modulated run (samples.csv)</source>
+        <translation>Elegir una carpeta de sesión: un barrido (results.csv) o un ensayo de escalón o una ejecución modulada (samples.csv)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="124"/>
+        <source>The force the models describe: forward (thrust) or lateral (side) force</source>
+        <translation>La fuerza que describen los modelos: de avance (empuje) o lateral</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/model_view.cpp" line="126"/>
+        <source>Show more tabs</source>
+        <translation>Mostrar más pestañas</translation>
     </message>
 </context>
 <context>
@@ -856,6 +954,104 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::RunComparison</name>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="74"/>
+        <source>%1 (stopped)</source>
+        <translation>%1 (detenida)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="124"/>
+        <source>reference (%1)</source>
+        <translation>referencia (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <source>forward cycle mean (N)</source>
+        <translation>media por ciclo de avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>run</source>
+        <translation>ejecución</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>controller</source>
+        <translation>controlador</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <source>reference</source>
+        <translation>referencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <source>RMSE (N)</source>
+        <translation>RMSE (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <source>IAE (N s)</source>
+        <translation>IAE (N s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <source>max |e| after 1st cycle</source>
+        <translation>máx |e| tras el 1.er ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <source>RMSE after 1st cycle</source>
+        <translation>RMSE tras el 1.er ciclo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <source>saturated (s)</source>
+        <translation>saturado (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="155"/>
+        <source>Remove run</source>
+        <translation>Quitar ejecución</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="156"/>
+        <source>Remove the selected run from the comparison</source>
+        <translation>Quitar la ejecución elegida de la comparación</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="157"/>
+        <source>The reference and the measured cycle-mean forward force of every ticked run</source>
+        <translation>La referencia y la fuerza de avance media por ciclo medida de cada ejecución marcada</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="158"/>
+        <source>Runs on the rig: reference and measured force</source>
+        <translation>Ejecuciones en el banco: referencia y fuerza medida</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::SessionStatusBar</name>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="31"/>
@@ -944,6 +1140,204 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::StaticModelPage</name>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="118"/>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="138"/>
+        <source>%1: no results.csv or samples.csv to fit</source>
+        <translation>%1: no hay results.csv ni samples.csv que ajustar</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="184"/>
+        <source>Tick at least one basket to fit</source>
+        <translation>Marque al menos una cesta para ajustar</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="197"/>
+        <source>%1 on %2 rows of %3</source>
+        <translation>%1 sobre %2 filas de %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="199"/>
+        <source> (%1 of %2 skipped: an empty cell)</source>
+        <translation> (%1 de %2 omitidas: una celda vacía)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="201"/>
+        <source>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</source>
+        <translation>MAE en porcentaje del rango del objetivo; VC: %1 bloques contiguos. Menor MAE de validación cruzada: %2; recomendada: %3 (la cesta más pequeña a menos de un error estándar de la menor).</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="220"/>
+        <source>★ recommended</source>
+        <translation>★ recomendada</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="220"/>
+        <source>lowest CV MAE</source>
+        <translation>menor MAE de VC</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="259"/>
+        <source>data</source>
+        <translation>datos</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="259"/>
+        <source>model %1</source>
+        <translation>modelo %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="260"/>
+        <source>residual</source>
+        <translation>residuo</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="261"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="261"/>
+        <source>row</source>
+        <translation>fila</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="263"/>
+        <source>residual (N)</source>
+        <translation>residuo (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <source>%1: data and model %2</source>
+        <translation>%1: datos y modelo %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="265"/>
+        <source>Residuals of %1</source>
+        <translation>Residuos de %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="280"/>
+        <source>Fit the baskets first</source>
+        <translation>Ajuste primero las cestas</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="296"/>
+        <source>Data</source>
+        <translation>Datos</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="297"/>
+        <source>Baskets</source>
+        <translation>Cestas</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="298"/>
+        <source>CV folds</source>
+        <translation>Bloques de VC</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="299"/>
+        <source>Fit baskets</source>
+        <translation>Ajustar cestas</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="300"/>
+        <source>Save model</source>
+        <translation>Guardar modelo</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="301"/>
+        <source>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</source>
+        <translation>El CSV de la sesión que se ajusta: results.csv tiene una fila por régimen mantenido, samples.csv todas las muestras</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="302"/>
+        <source>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</source>
+        <translation>Las cestas de términos regresores del artículo que se comparan; cada una añade dos términos a la anterior</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="303"/>
+        <source>Contiguous blocks of rows held out in turn for the cross-validated MAE</source>
+        <translation>Bloques contiguos de filas que se reservan por turnos para el MAE de validación cruzada</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="304"/>
+        <source>Fit the ticked baskets and compare them, as finlab fit --compare</source>
+        <translation>Ajustar las cestas marcadas y compararlas, como finlab fit --compare</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="305"/>
+        <source>The target column and the selected basket&apos;s model on the same rows</source>
+        <translation>La columna objetivo y el modelo de la cesta elegida sobre las mismas filas</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="306"/>
+        <source>Data minus model for the selected basket</source>
+        <translation>Datos menos modelo para la cesta elegida</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="307"/>
+        <source>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</source>
+        <translation>Escribe el JSON de la comparación (como finlab fit --compare --json) en la carpeta de la sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>basket</source>
+        <translation>cesta</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>rank</source>
+        <translation>rango</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>MAE %</source>
+        <translation>MAE %</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>CV MAE %</source>
+        <translation>MAE VC %</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>±</source>
+        <translation>±</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>R²</source>
+        <translation>R²</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <source>AIC</source>
+        <translation>AIC</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <source>cond(X)</source>
+        <translation>cond(X)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <source>scaled</source>
+        <translation>escalado</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <source>cond(XᵀX)</source>
+        <translation>cond(XᵀX)</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::StatsPanel</name>
     <message>
         <location filename="../ui/stats_panel.cpp" line="48"/>
@@ -1009,6 +1403,142 @@
         <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>The active plot</source>
         <translation>El gráfico activo</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::StepModelPage</name>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="109"/>
+        <source>Saved %1</source>
+        <translation>Guardado %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="129"/>
+        <source>%1: no samples.csv with a step test</source>
+        <translation>%1: no hay samples.csv con un ensayo de escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="162"/>
+        <source> N/deg</source>
+        <translation> N/grado</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="163"/>
+        <location filename="../ui/models/step_model_page.cpp" line="164"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="165"/>
+        <source>Steps: %1, rows: %8; fit %2 %. Two-point start: K %3, τ %4 s, L %5 s. Residuals: RMSE %6, lag-1 autocorrelation %7.</source>
+        <translation>Escalones: %1, filas: %8; ajuste %2 %. Inicio de dos puntos: K %3, τ %4 s, L %5 s. Residuos: RMSE %6, autocorrelación de retardo 1 %7.</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="174"/>
+        <source>The residuals are correlated: the standard errors assume white residuals and are optimistic.</source>
+        <translation>Los residuos están correlacionados: los errores estándar suponen residuos blancos y son optimistas.</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="179"/>
+        <source>measured %1</source>
+        <translation>%1 medida</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="179"/>
+        <source>FOPDT</source>
+        <translation>FOPDT</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="181"/>
+        <location filename="../ui/models/step_model_page.cpp" line="182"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="181"/>
+        <source>force (N)</source>
+        <translation>fuerza (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="182"/>
+        <source>input (deg)</source>
+        <translation>entrada (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="183"/>
+        <source>Step response and fitted FOPDT</source>
+        <translation>Respuesta al escalón y FOPDT ajustado</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="184"/>
+        <location filename="../ui/models/step_model_page.cpp" line="215"/>
+        <source>Stepped input</source>
+        <translation>Entrada en escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="199"/>
+        <source>Fit the step response first</source>
+        <translation>Ajuste primero la respuesta al escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="216"/>
+        <source>K</source>
+        <translation>K</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="217"/>
+        <source>τ</source>
+        <translation>τ</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="218"/>
+        <source>L</source>
+        <translation>L</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="219"/>
+        <source>Fit FOPDT</source>
+        <translation>Ajustar FOPDT</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="220"/>
+        <source>Save model</source>
+        <translation>Guardar modelo</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="221"/>
+        <source>Writes the model JSON (as finlab fit-step --json) into the session folder</source>
+        <translation>Escribe el JSON del modelo (como finlab fit-step --json) en la carpeta de la sesión</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="222"/>
+        <source>Tune this model…</source>
+        <translation>Ajustar un controlador con este modelo…</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="223"/>
+        <source>The stepped column: a_deg for amplitude steps, b_deg for offset steps</source>
+        <translation>La columna en escalón: a_deg para escalones de amplitud, b_deg para escalones de desplazamiento</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="224"/>
+        <source>Fit K, τ and L to the steps, as finlab fit-step</source>
+        <translation>Ajustar K, τ y L a los escalones, como finlab fit-step</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="225"/>
+        <source>Open the controller tuning panel on this model</source>
+        <translation>Abrir el panel de ajuste del controlador con este modelo</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="226"/>
+        <source>The measured cycle-mean force and the fitted FOPDT&apos;s response</source>
+        <translation>La fuerza media por ciclo medida y la respuesta del FOPDT ajustado</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/step_model_page.cpp" line="227"/>
+        <source>The stepped input</source>
+        <translation>La entrada en escalón</translation>
     </message>
 </context>
 <context>
@@ -1107,6 +1637,375 @@
         <location filename="../ui/tail_panel.cpp" line="189"/>
         <source>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</source>
         <translation>Velocidad a la que el UR5 remolca el banco, escrita en los parámetros de la grabación</translation>
+    </message>
+</context>
+<context>
+    <name>finlab::ui::TuningPanel</name>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="212"/>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="213"/>
+        <source>K %1 N/deg, τ %2 s, L %3 s</source>
+        <translation>K %1 N/grado, τ %2 s, L %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="341"/>
+        <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
+        <translation>Cargue un modelo FOPDT (un JSON de fit-step, o «Ajustar un controlador con este modelo…» en la vista de modelos)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <source> rad/s</source>
+        <translation> rad/s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="361"/>
+        <source> deg/N</source>
+        <translation> grados/N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="362"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="365"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="366"/>
+        <source> N</source>
+        <translation> N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="370"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="371"/>
+        <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
+        <translation>INESTABLE: el lazo no tiene margen de fase positivo o su margen de ganancia es menor que 1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <source>reference</source>
+        <translation>referencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <source>force on the model</source>
+        <translation>fuerza sobre el modelo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="382"/>
+        <source>Simulated step to %1 N</source>
+        <translation>Escalón simulado a %1 N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="383"/>
+        <source>Simulated half-sine %1 → %2 N, period %3 s</source>
+        <translation>Semiseno simulado %1 → %2 N, periodo %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="386"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="386"/>
+        <source>force (N)</source>
+        <translation>fuerza (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <source>A run is already going</source>
+        <translation>Ya hay una ejecución en curso</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
+        <source>Connect a rig first (Rig &gt; Connect)</source>
+        <translation>Conecte primero un banco (Banco &gt; Conectar)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
+        <source>The feedforward needs a static model: load a finlab fit JSON</source>
+        <translation>La prealimentación necesita un modelo estático: cargue un JSON de finlab fit</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="466"/>
+        <source>%1 by hand</source>
+        <translation>%1 a mano</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
+        <source>Running %1 on %2 for %3 s…</source>
+        <translation>Ejecutando %1 sobre %2 durante %3 s…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
+        <translation>%1: RMSE %2 N, |error| máximo tras el primer ciclo %3 N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <source>%1 ended early: %2; the tail is centred</source>
+        <translation>%1 terminó antes: %2; la cola está centrada</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <source>Open a FOPDT model</source>
+        <translation>Abrir un modelo FOPDT</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <source>Model JSON (*.json)</source>
+        <translation>JSON de modelo (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <source>Open a static model</source>
+        <translation>Abrir un modelo estático</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="520"/>
+        <source>Model K e^(−Ls) / (τs + 1)</source>
+        <translation>Modelo K e^(−Ls) / (τs + 1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="522"/>
+        <source>No model</source>
+        <translation>Sin modelo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="523"/>
+        <source>Load FOPDT model…</source>
+        <translation>Cargar modelo FOPDT…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="524"/>
+        <source>Controller (parallel form, seconds)</source>
+        <translation>Controlador (forma paralela, segundos)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="525"/>
+        <source>Type</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
+        <source>Tuning</source>
+        <translation>Ajuste</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Kp (deg/N)</source>
+        <translation>Kp (grados/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Ki (deg/(N s))</source>
+        <translation>Ki (grados/(N s))</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Kd (deg s/N)</source>
+        <translation>Kd (grados s/N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <source>Tf (s)</source>
+        <translation>Tf (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
+        <source>Feedforward (static model inverse)</source>
+        <translation>Prealimentación (inversa del modelo estático)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="530"/>
+        <source>Load static model…</source>
+        <translation>Cargar modelo estático…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="532"/>
+        <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
+        <translation>En el banco la prealimentación invierte un modelo de finlab fit; sobre el modelo simulado es r / K.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
+        <source>Loop on the model</source>
+        <translation>Lazo sobre el modelo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Phase margin</source>
+        <translation>Margen de fase</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Gain margin</source>
+        <translation>Margen de ganancia</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Ms</source>
+        <translation>Ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Crossover</source>
+        <translation>Cruce</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <source>Ultimate gain</source>
+        <translation>Ganancia última</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <source>Ultimate period</source>
+        <translation>Periodo último</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <source>Step overshoot</source>
+        <translation>Sobreimpulso al escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <source>Step rise (10–90 %)</source>
+        <translation>Subida al escalón (10–90 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <source>Step settling (2 %)</source>
+        <translation>Establecimiento al escalón (2 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <source>Half-sine RMSE</source>
+        <translation>RMSE del semiseno</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <source>Run on the rig</source>
+        <translation>Ejecutar en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <source>Reference</source>
+        <translation>Referencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
+        <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
+        <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:ARCHIVO</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
+        <source>Duration</source>
+        <translation>Duración</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <source>Offset b</source>
+        <translation>Desplazamiento b</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <source>Frequency f</source>
+        <translation>Frecuencia f</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <source>Run on rig</source>
+        <translation>Ejecutar en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <source>Stop</source>
+        <translation>Parar</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
+        <translation>Leer un modelo FOPDT: el JSON de finlab fit-step o de la vista de modelos</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
+        <translation>P, PI o PID, forma paralela: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
+        <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
+        <translation>Las reglas de ajuste de finlab tune, las ganancias del artículo, o manual (editar las ganancias)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
+        <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
+        <translation>Sumar a la orden la inversa del modelo estático (los controladores ff- de finlab track)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
+        <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
+        <translation>Leer un modelo estático (JSON de finlab fit) para la prealimentación en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
+        <source>Proportional gain, deg of amplitude per N of error</source>
+        <translation>Ganancia proporcional, grados de amplitud por N de error</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
+        <source>Integral gain, deg per N·s</source>
+        <translation>Ganancia integral, grados por N·s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
+        <source>Derivative gain, deg·s per N</source>
+        <translation>Ganancia derivativa, grados·s por N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <source>Derivative filter time constant (0: Td / 10)</source>
+        <translation>Constante de tiempo del filtro derivativo (0: Td / 10)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
+        <source>Tracking time on the rig</source>
+        <translation>Tiempo de seguimiento en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
+        <source>Tail offset held during the run</source>
+        <translation>Desplazamiento de la cola mantenido durante la ejecución</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
+        <source>Flapping frequency held during the run</source>
+        <translation>Frecuencia de oscilación mantenida durante la ejecución</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
+        <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
+        <translation>Seguir la referencia en el banco conectado con el controlador mostrado, como finlab track</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
+        <source>Abort the run; the tail is centred</source>
+        <translation>Abortar la ejecución; la cola se centra</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
+        <source>Closed-loop step response simulated on the model, delay exact</source>
+        <translation>Respuesta al escalón en lazo cerrado simulada sobre el modelo, con el retardo exacto</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
+        <source>Closed-loop response to the half-sine reference simulated on the model</source>
+        <translation>Respuesta en lazo cerrado a la referencia semiseno simulada sobre el modelo</translation>
     </message>
 </context>
 </TS>

@@ -61,6 +61,7 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
     setStatusBar(status_);
     createDocks();
     createActions();
+    createAnalysisViews();
 
     connect(rig_panel_, &RigPanel::message, this, &MainWindow::showMessage);
     connect(tail_panel_, &TailPanel::message, this, &MainWindow::showMessage);
@@ -362,6 +363,7 @@ void MainWindow::retranslate()
     set(lang_es_, QStringLiteral("Español"), QStringLiteral("Español"));
     toolbar_->setWindowTitle(tr("Stop"));
     stop_button_->setToolTip(stop_->toolTip());
+    retranslateAnalysis();
 }
 
 int runMainWindow(QApplication& app, RigFactory factory)

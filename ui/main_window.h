@@ -24,6 +24,8 @@ class RigPanel;
 class SessionStatusBar;
 class StatsPanel;
 class TailPanel;
+class ModelView;
+class TuningPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -41,6 +43,9 @@ public:
     StatsPanel* statsPanel() const { return stats_; }
     SessionStatusBar* sessionStatusBar() const { return status_; }
     QToolButton* stopButton() const { return stop_button_; }
+    // Analysis > Models… and Analysis > Controller tuning… (windows of their own, main_window_analysis.cpp).
+    ModelView* modelView() const { return model_view_; }
+    TuningPanel* tuningPanel() const { return tuning_panel_; }
 
     // Stop flapping and centre the tail (the Stop button, Esc).
     void stopTail();
@@ -66,6 +71,8 @@ private:
     void showAbout();
     void exportImageDialog();
     void exportDataDialog();
+    void createAnalysisViews();
+    void retranslateAnalysis();
 
     QSettings* settings_;
     Language* language_;
@@ -99,6 +106,11 @@ private:
     QAction* lang_en_;
     QAction* lang_es_;
     QActionGroup* lang_group_;
+    ModelView* model_view_ = nullptr;
+    TuningPanel* tuning_panel_ = nullptr;
+    QMenu* analysis_menu_ = nullptr;
+    QAction* models_ = nullptr;
+    QAction* tuning_ = nullptr;
 };
 
 // Builds the window on the given rig factory with the application's settings and runs the

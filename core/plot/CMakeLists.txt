@@ -1,1 +1,2 @@
 target_sources(finlab_core PRIVATE plot_history.cpp decimation.cpp window_stats.cpp)
+target_sources(finlab_core PRIVATE series_overlay.cpp)

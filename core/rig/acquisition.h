@@ -34,6 +34,8 @@ public:
     bool tare(double seconds, QString* error);
 
     const ProcessedSample& last() const { return last_; }
+    // The rig it reads: experiments running on the loop command the tail through it.
+    Rig& rig() const { return rig_; }
 
 private:
     Rig& rig_;

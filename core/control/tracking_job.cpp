@@ -1,0 +1,55 @@
+#include "control/tracking_job.h"
+
+namespace finlab {
+
+bool runTracking(Rig& rig, AcquisitionLoop& loop, const TrackingConfig& c, double pre_roll_s, CsvWriter* csv,
+                 const std::function<bool()>& stop_requested, TrackingJobResult* result)
+{
+    TrackingJobResult& r = *result;
+    r = TrackingJobResult{};
+    if (pre_roll_s > 0.0 && c.feedforward) {
+        const double a0 = c.feedforward->amplitudeFor(c.reference.at(0.0), c.b_deg, c.f_hz);
+        if (!rig.setWaveform({a0, c.b_deg, c.f_hz}, &r.error)) {
+            r.device_ok = false;
+            rig.centre();
+            return false;
+        }
+        double t_end = -1.0;
+        if (!loop.runUntil(
+                [&](const ProcessedSample& s) {
+                    if (t_end < 0.0)
+                        t_end = s.raw.t_s + pre_roll_s;
+                    return stop_requested() || s.raw.t_s >= t_end - 1e-9;
+                },
+                &r.error)) {
+            r.device_ok = false;
+            rig.centre();
+            return false;
+        }
+        r.pre_roll_done = true;
+        r.pre_roll_a_deg = a0;
+        if (csv)
+            csv->writeMeta("pre_roll", QStringLiteral("%1 s at a = %2 deg before t = 0").arg(pre_roll_s).arg(a0));
+    }
+    TrackingRunner runner(rig, c);
+    if (csv)
+        runner.setCsv(csv);
+    loop.addConsumer(&runner);
+    r.device_ok = loop.runUntil(
+        [&](const ProcessedSample&) {
+            r.interrupted = stop_requested();
+            return r.interrupted || runner.finished();
+        },
+        &r.error);
+    loop.removeConsumer(&runner);
+    runner.stop();
+    r.rows = runner.rows();
+    r.metrics = runner.metrics();
+    r.runner_failed = runner.failed();
+    if (r.device_ok && r.runner_failed)
+        r.error = runner.error();
+    r.completed = r.device_ok && !r.interrupted && !r.runner_failed && runner.finished();
+    return r.completed;
+}
+
+}  // namespace finlab

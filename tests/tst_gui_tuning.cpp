@@ -1,0 +1,230 @@
+// The controller tuning panel: for every rule and controller type its gains, margins, Ms and
+// simulated responses are `finlab tune`'s for the same model (the real binary, parsed); a hand
+// edit moves the margins and the simulated response; a run on the simulated rig in virtual time
+// gives the metrics the core computes from its samples, and the tail is centred after.
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QJsonDocument>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "control/loop_analysis.h"
+#include "control/tuning.h"
+#include "identification/model_files.h"
+#include "plot/plot_view.h"
+#include "rig/sim/sim_rig.h"
+#include "session/rig_session.h"
+#include "support/finlab_process.h"
+#include "tuning/run_comparison.h"
+#include "tuning/tuning_panel.h"
+
+using namespace finlab;
+using namespace finlab::ui;
+using namespace finlab::testing;
+
+namespace {
+QJsonObject readJson(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        qFatal("cannot open %s", qPrintable(path));
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+bool close(double a, double b) { return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
+
+RigFactory simFactory()
+{
+    return [](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+        return std::make_unique<SimRig>(sim);
+    };
+}
+
+// The shown figure without its unit: "61.35 °" -> "61.35".
+QString value(const QString& shown) { return shown.section(' ', 0, 0); }
+}  // namespace
+
+class TestGuiTuning : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString model_path_;
+
+private slots:
+    void initTestCase()
+    {
+        // PAPER-TARGETS item 13's model, as fit-step writes it.
+        model_path_ = dir_.filePath("fopdt.json");
+        QString error;
+        QVERIFY(saveJsonFile(model_path_, QJsonObject{{"kind", "fopdt"}, {"K", 0.00912}, {"tau_s", 0.34}, {"L_s", 0.28}},
+                             &error));
+    }
+
+    void everyRuleShowsFinlabTunesFigures()
+    {
+        RigSession session(simFactory());
+        TuningPanel panel(&session);
+        QString error;
+        QVERIFY2(panel.loadModel(model_path_, &error), qPrintable(error));
+        const QRegularExpression margins("phase margin (\\S+) deg, gain margin (\\S+), Ms (\\S+), crossover (\\S+) rad/s");
+        const QRegularExpression ultimate("ultimate gain (\\S+) deg/N, ultimate period (\\S+) s");
+        const QRegularExpression step("overshoot (\\S+) %, rise (\\S+) s, settling (\\S+) s; half-sine rmse (\\S+) N");
+        int compared = 0, refused = 0;
+        for (const QString& rule : tuningRuleNames())
+            for (const QString type : {"p", "pi", "pid"}) {
+                const QString json = dir_.filePath(rule + type + ".json");
+                const Run r = runFinlab({"tune", "--model", model_path_, "--rule", rule, "--type", type, "--json", json});
+                panel.setControllerType(type);
+                QVERIFY(panel.setRule(rule));
+                const QString what = rule + " " + type;
+                if (r.code != 0) {
+                    // The command refuses it (e.g. AMIGO has no P rule): the panel says the same.
+                    ++refused;
+                    QVERIFY2(r.err.contains(panel.statusText()) && !panel.statusText().isEmpty(),
+                             qPrintable(what + ": " + r.err + " / " + panel.statusText()));
+                    continue;
+                }
+                const QJsonObject o = readJson(json);
+                QVERIFY2(close(panel.gains().Kp, o["Kp"].toDouble()), qPrintable(what));
+                QVERIFY2(close(panel.gains().Ki, o["Ki"].toDouble()), qPrintable(what));
+                QVERIFY2(close(panel.gains().Kd, o["Kd"].toDouble()), qPrintable(what));
+                QVERIFY2(close(panel.filterTime(), o["Tf_s"].toDouble()), qPrintable(what));
+                QVERIFY2(std::abs(panel.kpBox()->value() - o["Kp"].toDouble()) <= 0.5e-4, qPrintable(what));
+                const QRegularExpressionMatch m = margins.match(r.out), u = ultimate.match(r.out), s = step.match(r.out);
+                QVERIFY2(m.hasMatch() && u.hasMatch() && s.hasMatch(), qPrintable(r.out));
+                const QStringList keys{"pm", "gm", "ms", "wc"};
+                for (int k = 0; k < 4; ++k)
+                    QVERIFY2(value(panel.figureText(keys[k])) == m.captured(k + 1),
+                             qPrintable(what + " " + keys[k] + ": " + panel.figureText(keys[k]) + " vs " + m.captured(k + 1)));
+                QCOMPARE(value(panel.figureText("ku")), u.captured(1));
+                QCOMPARE(value(panel.figureText("pu")), u.captured(2));
+                const QStringList response_keys{"overshoot", "rise", "settling", "hs_rmse"};
+                for (int k = 0; k < 4; ++k)
+                    QVERIFY2(value(panel.figureText(response_keys[k])) == s.captured(k + 1),
+                             qPrintable(what + " " + response_keys[k] + ": " + panel.figureText(response_keys[k])
+                                        + " vs " + s.captured(k + 1)));
+                QVERIFY(close(panel.figures().phase_margin_deg, o["phase_margin_deg"].toDouble()));
+                QVERIFY(close(panel.figures().Ms, o["Ms"].toDouble()));
+                if (rule == "simc" && type == QLatin1String("pi"))
+                    qInfo("simc pi: Kp %s, Ki %s, PM %s, GM %s, Ms %s", qPrintable(QString::number(panel.gains().Kp)),
+                          qPrintable(QString::number(panel.gains().Ki)), qPrintable(panel.figureText("pm")),
+                          qPrintable(panel.figureText("gm")), qPrintable(panel.figureText("ms")));
+                ++compared;
+            }
+        qInfo("%d rule/type pairs equal finlab tune's figures, %d refused by both", compared, refused);
+        QVERIFY(compared >= 17);
+    }
+
+    void editingAGainMovesTheMarginsAndTheResponse()
+    {
+        RigSession session(simFactory());
+        TuningPanel panel(&session);
+        QString error;
+        QVERIFY(panel.loadModel(model_path_, &error));
+        panel.setControllerType("pi");
+        QVERIFY(panel.setRule("simc"));
+        const double pm = panel.figures().phase_margin_deg, ms = panel.figures().Ms;
+        const double overshoot = panel.responses().step_metrics.overshoot_percent;
+        const std::vector<double> before = panel.responses().step.output;
+        panel.kiBox()->setValue(400.0);  // as typed: the spin box emits valueChanged
+        QCOMPARE(panel.rule(), QString("manual"));
+        QCOMPARE(panel.gains().Ki, 400.0);
+        QVERIFY(std::abs(panel.gains().Kp - 66.5727) < 1e-4);  // the other gains stay as tuned (to the box's decimals)
+        QVERIFY2(panel.figures().phase_margin_deg < pm - 5, qPrintable(panel.figureText("pm")));
+        QVERIFY(panel.figures().Ms > ms);
+        QVERIFY(panel.responses().step_metrics.overshoot_percent > overshoot);
+        QVERIFY(panel.responses().step.output != before);
+        qInfo("Ki 195.8 -> 400: PM %.2f -> %.2f deg, Ms %.3f -> %.3f, overshoot %.1f -> %.1f %%", pm,
+              panel.figures().phase_margin_deg, ms, panel.figures().Ms, overshoot,
+              panel.responses().step_metrics.overshoot_percent);
+        // What the panel shows is the core's loop analysis of the edited gains.
+        const LoopFigures f = analyseLoop(FopdtPlant{0.00912, 0.34, 0.28}, panel.gains(), panel.filterTime());
+        QCOMPARE(value(panel.figureText("pm")), QString::number(f.phase_margin_deg, 'g', 4));
+        QCOMPARE(value(panel.figureText("ms")), QString::number(f.Ms, 'g', 4));
+        // Far too much gain: the panel says the loop is unstable.
+        panel.kpBox()->setValue(400.0);
+        QVERIFY(!panel.figures().stable);
+        QVERIFY(panel.statusText().contains("UNSTABLE"));
+    }
+
+    void aRunOnTheSimulatedRigGivesTheCoresMetricsAndCentres()
+    {
+        RigSession session(simFactory());
+        SimRigConfig sim;  // virtual time
+        QString error;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.5), qPrintable(error));
+        QTRY_VERIFY(!session.isTaring());
+        TuningPanel panel(&session);
+        QVERIFY(panel.loadModel(model_path_, &error));
+        panel.setControllerType("pi");
+        QVERIFY(panel.setRule("amigo"));
+        QSignalSpy finished(&panel, &TuningPanel::runFinished);
+        const QString reference = "half-sine:min=0.15,max=0.35,period=5";
+        QVERIFY2(panel.runOnRig(reference, 15.0, 0.0, 1.4, &error), qPrintable(error));
+        QVERIFY(panel.isRunning());
+        QVERIFY(!panel.runOnRig(reference, 15.0, 0.0, 1.4, &error));
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
+        QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+
+        // The second run: the paper's PI against the tuned one.
+        QVERIFY(panel.setRule("paper-pi"));
+        QVERIFY2(panel.runOnRig(reference, 15.0, 0.0, 1.4, &error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 30000);
+        QVERIFY(finished.at(1).at(0).toBool());
+
+        RunComparison* c = panel.comparison();
+        QCOMPARE(int(c->runs().size()), 2);
+        QCOMPARE(c->table()->rowCount(), 2);
+        for (int i = 0; i < 2; ++i) {
+            const TrackingRunRecord& run = c->runs()[i];
+            QVERIFY(run.result.completed);
+            QVERIFY(run.result.rows.size() >= 1400);  // 15 s at 100 Hz
+            QCOMPARE(run.reference, reference);
+            // RMSE from the recorded samples, over every row with a cycle mean.
+            double sq = 0.0;
+            std::size_t n = 0;
+            for (const TrackingRow& row : run.result.rows)
+                if (std::isfinite(row.forward_cycle_N)) {
+                    sq += (row.reference_N - row.forward_cycle_N) * (row.reference_N - row.forward_cycle_N);
+                    ++n;
+                }
+            const double rmse = std::sqrt(sq / double(n));
+            QVERIFY(close(c->table()->item(i, RunComparison::Rmse)->data(Qt::UserRole).toDouble(), rmse));
+            QCOMPARE(c->table()->item(i, RunComparison::Rmse)->text(), QString::number(rmse, 'f', 4));
+            qInfo("%s: RMSE %.4f N over %zu samples", qPrintable(run.name), rmse, n);
+        }
+        QCOMPARE(c->runs()[0].name, QString("pi amigo"));
+        QCOMPARE(c->runs()[1].name, QString("paper-pi"));
+        QCOMPARE(c->runs()[1].gains.Kp, 80.0);
+        // The tuned PI follows the reference better than the paper's.
+        QVERIFY(c->runs()[0].result.metrics.rmse_N < c->runs()[1].result.metrics.rmse_N);
+        // Overlay: the reference and both runs.
+        c->overlayPlot()->refresh();
+        QCOMPARE(c->overlayPlot()->series().size(), 3);
+        for (qsizetype points : c->overlayPlot()->drawnPointCounts()) QVERIFY(points > 100);
+
+        // Centred after: the samples after the run command theta = 0.
+        const std::size_t rows_at_end = session.history().rows();
+        QTRY_VERIFY(session.history().rows() > rows_at_end + 50);
+        QCOMPARE(session.history().values(session.history().column("theta_deg")).back(), 0.0);
+        QVERIFY(!session.isFlapping());
+        session.disconnectRig();
+    }
+
+    void withoutARigTheRunIsRefused()
+    {
+        RigSession session(simFactory());
+        TuningPanel panel(&session);
+        QString error;
+        QVERIFY(panel.loadModel(model_path_, &error));
+        QVERIFY(!panel.runOnRig("step:to=0.3", 5.0, 0.0, 1.4, &error));
+        QVERIFY2(error.contains("Connect"), qPrintable(error));
+        QVERIFY(!panel.loadModel(dir_.filePath("missing.json"), &error));
+    }
+};
+
+QTEST_MAIN(TestGuiTuning)
+#include "tst_gui_tuning.moc"

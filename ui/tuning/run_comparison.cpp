@@ -1,0 +1,161 @@
+#include "tuning/run_comparison.h"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "plot/plot_view.h"
+#include "plot/series_overlay.h"
+
+namespace finlab::ui {
+
+RunComparison::RunComparison(QWidget* parent) : QWidget(parent)
+{
+    setObjectName("runComparison");
+    table_ = new QTableWidget(0, ColumnCount, this);
+    table_->setObjectName("runTable");
+    table_->verticalHeader()->setVisible(false);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    plot_ = new PlotView(this);
+    plot_->setObjectName("runOverlayPlot");
+    plot_->setWindowSeconds(0.0);
+    remove_ = new QPushButton(this);
+    remove_->setObjectName("removeRun");
+
+    auto* table_box = new QWidget(this);
+    auto* table_layout = new QVBoxLayout(table_box);
+    table_layout->setContentsMargins(0, 0, 0, 0);
+    table_layout->addWidget(table_, 1);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(remove_);
+    buttons->addStretch(1);
+    table_layout->addLayout(buttons);
+    auto* split = new QSplitter(Qt::Vertical, this);
+    split->addWidget(plot_);
+    split->addWidget(table_box);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(split);
+
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (item->column() == Name)
+            updateOverlay();
+    });
+    connect(remove_, &QPushButton::clicked, this, [this] { removeSelected(); });
+    retranslate();
+}
+
+void RunComparison::addRun(TrackingRunRecord run)
+{
+    runs_.push_back(std::move(run));
+    const int row = table_->rowCount();
+    table_->blockSignals(true);
+    table_->setRowCount(row + 1);
+    fillRow(row);
+    table_->blockSignals(false);
+    updateOverlay();
+}
+
+void RunComparison::fillRow(int row)
+{
+    const TrackingRunRecord& r = runs_[row];
+    const TrackingMetrics& m = r.result.metrics;
+    auto f4 = [](double v) { return std::isfinite(v) ? QString::number(v, 'f', 4) : QStringLiteral("–"); };
+    const QString name = r.result.completed ? r.name : tr("%1 (stopped)").arg(r.name);
+    const std::pair<QString, double> cells[ColumnCount] = {
+        {name, NAN},
+        {r.controller, NAN},
+        {QString::number(r.gains.Kp, 'g', 4), r.gains.Kp},
+        {QString::number(r.gains.Ki, 'g', 4), r.gains.Ki},
+        {QString::number(r.gains.Kd, 'g', 4), r.gains.Kd},
+        {r.reference, NAN},
+        {f4(m.rmse_N), m.rmse_N},
+        {f4(m.iae_Ns), m.iae_Ns},
+        {f4(m.max_abs_error_N), m.max_abs_error_N},
+        {f4(m.rmse_after_first_cycle_N), m.rmse_after_first_cycle_N},
+        {QString::number(m.saturated_s, 'f', 2), m.saturated_s}};
+    for (int c = 0; c < ColumnCount; ++c) {
+        auto* item = new QTableWidgetItem(cells[c].first);
+        item->setData(Qt::UserRole, cells[c].second);  // the unrounded figure
+        if (c == Name) {
+            item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+            item->setCheckState(Qt::Checked);
+        } else if (c != Controller && c != Reference) {
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        }
+        table_->setItem(row, c, item);
+    }
+}
+
+void RunComparison::updateOverlay()
+{
+    std::vector<OverlaySeries> series;
+    QList<SeriesSpec> specs;
+    int reference_run = -1;
+    for (int i = 0; i < int(runs_.size()); ++i) {
+        if (table_->item(i, Name)->checkState() != Qt::Checked)
+            continue;
+        reference_run = i;
+        OverlaySeries s{QStringLiteral("run%1").arg(i), {}, {}};
+        for (const TrackingRow& row : runs_[i].result.rows) {
+            s.t.push_back(row.t_s);
+            s.y.push_back(row.forward_cycle_N);
+        }
+        series.push_back(std::move(s));
+        specs.append({series.back().column, runs_[i].name});
+    }
+    if (reference_run >= 0) {
+        OverlaySeries ref{QStringLiteral("reference"), {}, {}};
+        for (const TrackingRow& row : runs_[reference_run].result.rows) {
+            ref.t.push_back(row.t_s);
+            ref.y.push_back(row.reference_N);
+        }
+        series.insert(series.begin(), std::move(ref));
+        specs.prepend({QStringLiteral("reference"), tr("reference (%1)").arg(runs_[reference_run].reference)});
+    }
+    history_ = overlaySeries(QStringLiteral("t_s"), series);
+    plot_->setSource(&history_, QStringLiteral("t_s"), specs);
+    plot_->setAxisTitles(tr("t (s)"), tr("forward cycle mean (N)"));
+    plot_->invalidate();
+    plot_->refresh();
+}
+
+void RunComparison::removeSelected()
+{
+    const int row = table_->currentRow();
+    if (row < 0 || row >= int(runs_.size()))
+        return;
+    runs_.erase(runs_.begin() + row);
+    table_->removeRow(row);
+    updateOverlay();
+}
+
+void RunComparison::changeEvent(QEvent* e)
+{
+    QWidget::changeEvent(e);
+    if (e->type() == QEvent::LanguageChange)
+        retranslate();
+}
+
+void RunComparison::retranslate()
+{
+    table_->setHorizontalHeaderLabels({tr("run"), tr("controller"), tr("Kp"), tr("Ki"), tr("Kd"), tr("reference"),
+                                       tr("RMSE (N)"), tr("IAE (N s)"), tr("max |e| after 1st cycle"),
+                                       tr("RMSE after 1st cycle"), tr("saturated (s)")});
+    remove_->setText(tr("Remove run"));
+    remove_->setToolTip(tr("Remove the selected run from the comparison"));
+    plot_->setToolTip(tr("The reference and the measured cycle-mean forward force of every ticked run"));
+    plot_->setTitle(tr("Runs on the rig: reference and measured force"));
+}
+
+}  // namespace finlab::ui

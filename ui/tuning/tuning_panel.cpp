@@ -1,0 +1,564 @@
+#include "tuning/tuning_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "control/controller_spec.h"
+#include "control/tuning.h"
+#include "plot/plot_view.h"
+#include "session/rig_session.h"
+#include "tuning/run_comparison.h"
+
+namespace finlab::ui {
+
+namespace {
+const QStringList kFigureKeys{"pm", "gm", "ms", "wc", "ku", "pu", "overshoot", "rise", "settling", "hs_rmse"};
+const QStringList kPaperPresets{"paper-p100", "paper-p109", "paper-p120", "paper-pi", "paper-ff-p", "paper-ff-pi"};
+
+// As `finlab tune` prints its figures.
+QString num(double v, int precision = 4)
+{
+    return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("inf");
+}
+
+QDoubleSpinBox* gainBox(QWidget* parent, const QString& name)
+{
+    auto* box = new QDoubleSpinBox(parent);
+    box->setObjectName(name);
+    box->setRange(0.0, 1e6);
+    box->setDecimals(4);
+    box->setKeyboardTracking(false);
+    return box;
+}
+}  // namespace
+
+TuningPanel::TuningPanel(RigSession* session, QWidget* parent)
+    : QWidget(parent), session_(session),
+      step_history_(QStringList{"t_s", "reference", "output", "command"}),
+      half_sine_history_(QStringList{"t_s", "reference", "output", "command"})
+{
+    setObjectName("tuningPanel");
+    buildControls();
+    connect(session_, &RigSession::experimentFinished, this, &TuningPanel::takeRunResult);
+    retranslate();
+    updateAnalysis();
+}
+
+void TuningPanel::buildControls()
+{
+    model_group_ = new QGroupBox(this);
+    model_label_ = new QLabel(model_group_);
+    model_label_->setObjectName("tuningModel");
+    model_label_->setWordWrap(true);
+    load_model_ = new QPushButton(model_group_);
+    load_model_->setObjectName("loadFopdt");
+    auto* model_layout = new QVBoxLayout(model_group_);
+    model_layout->addWidget(model_label_);
+    model_layout->addWidget(load_model_);
+
+    controller_group_ = new QGroupBox(this);
+    type_label_ = new QLabel(controller_group_);
+    rule_label_ = new QLabel(controller_group_);
+    type_box_ = new QComboBox(controller_group_);
+    type_box_->setObjectName("controllerType");
+    type_box_->addItems({"p", "pi", "pid"});
+    type_box_->setCurrentIndex(1);
+    rule_box_ = new QComboBox(controller_group_);
+    rule_box_->setObjectName("tuningRule");
+    rule_box_->addItems(tuningRuleNames());
+    rule_box_->insertSeparator(rule_box_->count());
+    rule_box_->addItems(kPaperPresets);
+    rule_box_->insertSeparator(rule_box_->count());
+    rule_box_->addItem(QStringLiteral("manual"));
+    feedforward_ = new QCheckBox(controller_group_);
+    feedforward_->setObjectName("feedforward");
+    load_static_ = new QPushButton(controller_group_);
+    load_static_->setObjectName("loadStatic");
+    static_label_ = new QLabel(controller_group_);
+    static_label_->setWordWrap(true);
+    kp_ = gainBox(controller_group_, "kp");
+    ki_ = gainBox(controller_group_, "ki");
+    kd_ = gainBox(controller_group_, "kd");
+    tf_ = gainBox(controller_group_, "tf");
+    auto* form = new QFormLayout(controller_group_);
+    form->addRow(type_label_, type_box_);
+    form->addRow(rule_label_, rule_box_);
+    QDoubleSpinBox* boxes[4] = {kp_, ki_, kd_, tf_};
+    for (int i = 0; i < 4; ++i) {
+        gain_labels_[i] = new QLabel(controller_group_);
+        form->addRow(gain_labels_[i], boxes[i]);
+    }
+    form->addRow(feedforward_);
+    form->addRow(load_static_);
+    form->addRow(static_label_);
+
+    figures_group_ = new QGroupBox(this);
+    auto* grid = new QGridLayout(figures_group_);
+    for (int i = 0; i < 10; ++i) {
+        figure_names_[i] = new QLabel(figures_group_);
+        figure_values_[i] = new QLabel(figures_group_);
+        figure_values_[i]->setObjectName("figure_" + kFigureKeys[i]);
+        figure_values_[i]->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        figure_values_[i]->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        grid->addWidget(figure_names_[i], i, 0);
+        grid->addWidget(figure_values_[i], i, 1);
+    }
+    status_ = new QLabel(figures_group_);
+    status_->setObjectName("tuningStatus");
+    status_->setWordWrap(true);
+    grid->addWidget(status_, 10, 0, 1, 2);
+
+    run_group_ = new QGroupBox(this);
+    reference_label_ = new QLabel(run_group_);
+    duration_label_ = new QLabel(run_group_);
+    b_label_ = new QLabel(run_group_);
+    f_label_ = new QLabel(run_group_);
+    reference_ = new QLineEdit(QStringLiteral("half-sine:min=0.2,max=0.45,period=10"), run_group_);
+    reference_->setObjectName("runReference");
+    duration_ = new QDoubleSpinBox(run_group_);
+    duration_->setObjectName("runDuration");
+    duration_->setRange(1.0, 3600.0);
+    duration_->setValue(30.0);
+    duration_->setSuffix(QStringLiteral(" s"));
+    b_ = new QDoubleSpinBox(run_group_);
+    b_->setObjectName("runOffset");
+    b_->setRange(-20.0, 20.0);
+    b_->setSuffix(QStringLiteral(" °"));
+    f_ = new QDoubleSpinBox(run_group_);
+    f_->setObjectName("runFrequency");
+    f_->setRange(0.1, 5.0);
+    f_->setSingleStep(0.1);
+    f_->setValue(1.4);
+    f_->setSuffix(QStringLiteral(" Hz"));
+    run_ = new QPushButton(run_group_);
+    run_->setObjectName("runOnRig");
+    stop_ = new QPushButton(run_group_);
+    stop_->setObjectName("stopRun");
+    stop_->setEnabled(false);
+    run_status_ = new QLabel(run_group_);
+    run_status_->setObjectName("runStatus");
+    run_status_->setWordWrap(true);
+    auto* run_form = new QFormLayout(run_group_);
+    run_form->addRow(reference_label_, reference_);
+    run_form->addRow(duration_label_, duration_);
+    run_form->addRow(b_label_, b_);
+    run_form->addRow(f_label_, f_);
+    auto* run_buttons = new QHBoxLayout;
+    run_buttons->addWidget(run_);
+    run_buttons->addWidget(stop_);
+    run_form->addRow(run_buttons);
+    run_form->addRow(run_status_);
+
+    auto* left = new QWidget(this);
+    auto* left_layout = new QVBoxLayout(left);
+    for (QGroupBox* g : {model_group_, controller_group_, figures_group_, run_group_})
+        left_layout->addWidget(g);
+    left_layout->addStretch(1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(left);
+    scroll->setWidgetResizable(true);
+    scroll->setMinimumWidth(360);
+    scroll->setMaximumWidth(440);
+
+    step_plot_ = new PlotView(this);
+    step_plot_->setObjectName("simulatedStep");
+    half_sine_plot_ = new PlotView(this);
+    half_sine_plot_->setObjectName("simulatedHalfSine");
+    for (PlotView* p : {step_plot_, half_sine_plot_})
+        p->setWindowSeconds(0.0);
+    comparison_ = new RunComparison(this);
+    auto* sims = new QSplitter(Qt::Horizontal, this);
+    sims->addWidget(step_plot_);
+    sims->addWidget(half_sine_plot_);
+    auto* right = new QSplitter(Qt::Vertical, this);
+    right->addWidget(sims);
+    right->addWidget(comparison_);
+    right->setStretchFactor(0, 2);
+    right->setStretchFactor(1, 3);
+    auto* layout = new QHBoxLayout(this);
+    layout->addWidget(scroll);
+    layout->addWidget(right, 1);
+
+    connect(load_model_, &QPushButton::clicked, this, [this] { chooseModelFile(); });
+    connect(load_static_, &QPushButton::clicked, this, [this] { chooseStaticFile(); });
+    connect(type_box_, &QComboBox::currentIndexChanged, this, [this] { applyRule(); });
+    connect(rule_box_, &QComboBox::currentIndexChanged, this, [this] { applyRule(); });
+    connect(feedforward_, &QCheckBox::toggled, this, [this] { updateAnalysis(); });
+    for (QDoubleSpinBox* box : boxes)
+        connect(box, &QDoubleSpinBox::valueChanged, this, [this] { gainsEdited(); });
+    connect(run_, &QPushButton::clicked, this, [this] { startRunFromForm(); });
+    connect(stop_, &QPushButton::clicked, this, [this] { session_->abortExperiment(); });
+}
+
+void TuningPanel::setModel(const FopdtModel& model)
+{
+    plant_ = FopdtPlant{model.K, model.tau_s, model.L_s, model.fit_percent};
+    has_model_ = true;
+    model_source_ = model.output.isEmpty() ? QString() : tr("%1 / %2").arg(model.output, model.input);
+    model_label_->setText(tr("K %1 N/deg, τ %2 s, L %3 s").arg(num(plant_.K), num(plant_.tau_s), num(plant_.L_s))
+                          + (model_source_.isEmpty() ? QString() : QStringLiteral("\n") + model_source_));
+    applyRule();
+}
+
+bool TuningPanel::loadModel(const QString& path, QString* error)
+{
+    FopdtPlant p;
+    if (!FopdtPlant::readJson(path, &p, error))
+        return false;
+    FopdtModel m;
+    m.K = p.K;
+    m.tau_s = p.tau_s;
+    m.L_s = p.L_s;
+    m.fit_percent = p.fit_percent;
+    setModel(m);
+    model_source_ = QFileInfo(path).fileName();
+    model_label_->setText(model_label_->text() + QStringLiteral("\n") + model_source_);
+    return true;
+}
+
+bool TuningPanel::loadStaticModel(const QString& path, QString* error)
+{
+    const RigLimits limits = session_->isConnected() ? session_->limits() : RigLimits{};
+    auto ff = StaticModelFeedforward::load(path, limits, error);
+    if (!ff)
+        return false;
+    static_ff_ = ff;
+    static_source_ = path;
+    static_label_->setText(QFileInfo(path).fileName() + QStringLiteral(": ") + ff->description());
+    return true;
+}
+
+bool TuningPanel::setRule(const QString& name)
+{
+    const int i = rule_box_->findText(name);
+    if (i < 0)
+        return false;
+    rule_box_->setCurrentIndex(i);
+    applyRule();
+    return true;
+}
+
+QString TuningPanel::rule() const { return rule_box_->currentText(); }
+
+void TuningPanel::setControllerType(const QString& type) { type_box_->setCurrentText(type); }
+
+void TuningPanel::setFeedforward(bool on) { feedforward_->setChecked(on); }
+
+void TuningPanel::setGains(const PidGains& g)
+{
+    rule_box_->blockSignals(true);
+    rule_box_->setCurrentText(QStringLiteral("manual"));
+    rule_box_->blockSignals(false);
+    gains_ = g;
+    Tf_s_ = 0.0;
+    showGains();
+    updateAnalysis();
+}
+
+void TuningPanel::applyRule()
+{
+    const QString name = rule_box_->currentText();
+    if (name == QLatin1String("manual")) {
+        gainsEdited();
+        return;
+    }
+    status_->clear();
+    if (kPaperPresets.contains(name)) {
+        ControllerSpec spec;
+        QString e;
+        parseControllerSpec(name, &spec, &e);
+        type_box_->blockSignals(true);
+        type_box_->setCurrentIndex(int(spec.type));
+        type_box_->blockSignals(false);
+        feedforward_->blockSignals(true);
+        feedforward_->setChecked(spec.feedforward);
+        feedforward_->blockSignals(false);
+        gains_ = *spec.preset;
+        Tf_s_ = 0.0;
+    } else if (has_model_) {
+        TuningRule rule;
+        ControllerType type;
+        parseTuningRule(name, &rule);
+        parseControllerType(type_box_->currentText(), &type);
+        TuningResult r;
+        QString e;
+        if (!tune(plant_, rule, type, {}, &r, &e)) {
+            status_->setText(e);
+            analysis_valid_ = false;
+            for (QLabel* l : figure_values_) l->clear();
+            return;
+        }
+        gains_ = r.gains;
+        Tf_s_ = r.Tf_s;
+    }
+    showGains();
+    updateAnalysis();
+}
+
+void TuningPanel::showGains()
+{
+    QDoubleSpinBox* boxes[4] = {kp_, ki_, kd_, tf_};
+    const double values[4] = {gains_.Kp, gains_.Ki, gains_.Kd, Tf_s_};
+    for (int i = 0; i < 4; ++i) {
+        boxes[i]->blockSignals(true);
+        boxes[i]->setValue(values[i]);
+        boxes[i]->blockSignals(false);
+    }
+}
+
+void TuningPanel::gainsEdited()
+{
+    // A hand edit leaves the rule: the gains are the spin boxes' from here.
+    if (rule_box_->currentText() != QLatin1String("manual")) {
+        rule_box_->blockSignals(true);
+        rule_box_->setCurrentText(QStringLiteral("manual"));
+        rule_box_->blockSignals(false);
+    }
+    gains_ = {kp_->value(), ki_->value(), kd_->value()};
+    Tf_s_ = tf_->value();
+    updateAnalysis();
+}
+
+void TuningPanel::updateAnalysis()
+{
+    analysis_valid_ = false;
+    if (!has_model_) {
+        status_->setText(tr("Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)"));
+        return;
+    }
+    const QString why = gains_.check();
+    if (!why.isEmpty()) {
+        status_->setText(why);
+        return;
+    }
+    figures_ = analyseLoop(plant_, gains_, Tf_s_);
+    ultimate_ = ultimatePoint(plant_);
+    PidSettings settings;
+    settings.gains = gains_;
+    settings.Tf_s = Tf_s_;
+    responses_ = simulateTuningResponses(plant_, settings, 60.0, 20.0, feedforward_->isChecked());
+    analysis_valid_ = true;
+    const TuningResponses& r = responses_;
+    const QString values[10] = {num(figures_.phase_margin_deg) + QStringLiteral(" °"),
+                                num(figures_.gain_margin),
+                                num(figures_.Ms),
+                                num(figures_.crossover_rad_s) + tr(" rad/s"),
+                                num(ultimate_.Ku) + tr(" deg/N"),
+                                num(ultimate_.Pu_s) + tr(" s"),
+                                num(r.step_metrics.overshoot_percent, 3) + QStringLiteral(" %"),
+                                num(r.step_metrics.rise_time_s, 3) + tr(" s"),
+                                num(r.step_metrics.settling_time_s, 3) + tr(" s"),
+                                num(r.half_sine_metrics.rmse, 3) + tr(" N")};
+    for (int i = 0; i < 10; ++i)
+        figure_values_[i]->setText(values[i]);
+    if (!figures_.stable)
+        status_->setText(tr("UNSTABLE: the loop has no positive phase margin or a gain margin below 1"));
+    else if (status_->text() == tr("UNSTABLE: the loop has no positive phase margin or a gain margin below 1"))
+        status_->clear();
+
+    // Every 10 ms, as `finlab tune --responses` writes them.
+    for (auto [history, response] : {std::pair{&step_history_, &r.step}, std::pair{&half_sine_history_, &r.half_sine}}) {
+        history->clear();
+        for (std::size_t i = 0; i < response->t_s.size(); i += 10)
+            history->append({response->t_s[i], response->reference[i], response->output[i], response->command[i]});
+    }
+    step_plot_->setSource(&step_history_, "t_s", {{"reference", tr("reference")}, {"output", tr("force on the model")}});
+    half_sine_plot_->setSource(&half_sine_history_, "t_s", {{"reference", tr("reference")}, {"output", tr("force on the model")}});
+    step_plot_->setTitle(tr("Simulated step to %1 N").arg(num(r.step_to_N)));
+    half_sine_plot_->setTitle(tr("Simulated half-sine %1 → %2 N, period %3 s")
+                                  .arg(num(r.half_sine_min_N), num(r.half_sine_max_N), num(r.half_sine_period_s)));
+    for (PlotView* p : {step_plot_, half_sine_plot_}) {
+        p->setAxisTitles(tr("t (s)"), tr("force (N)"));
+        p->invalidate();
+        p->refresh();
+    }
+}
+
+QString TuningPanel::figureText(const QString& name) const
+{
+    const int i = kFigureKeys.indexOf(name);
+    return i < 0 ? QString() : figure_values_[i]->text();
+}
+
+QString TuningPanel::statusText() const { return status_->text(); }
+
+QString TuningPanel::controllerName() const
+{
+    return (feedforward_->isChecked() ? QStringLiteral("ff-") : QString()) + type_box_->currentText();
+}
+
+void TuningPanel::startRunFromForm()
+{
+    QString e;
+    if (!runOnRig(reference_->text(), duration_->value(), b_->value(), f_->value(), &e))
+        run_status_->setText(e);
+}
+
+bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b_deg, double f_hz, QString* error)
+{
+    if (pending_) {
+        *error = tr("A run is already going");
+        return false;
+    }
+    if (!session_->isConnected()) {
+        *error = tr("Connect a rig first (Rig > Connect)");
+        return false;
+    }
+    const QString why = gains_.check();
+    if (!why.isEmpty()) {
+        *error = why;
+        return false;
+    }
+    TrackingConfig c;
+    if (!ForceReference::parse(reference, &c.reference, error))
+        return false;
+    c.duration_s = duration_s;
+    c.b_deg = b_deg;
+    c.f_hz = f_hz;
+    c.limits = session_->limits();
+    const QString limit = c.limits.check({0.0, b_deg, f_hz});
+    if (!limit.isEmpty()) {
+        *error = limit;
+        return false;
+    }
+    c.pid.gains = gains_;
+    c.pid.Tf_s = Tf_s_;
+    if (feedforward_->isChecked()) {
+        if (!static_ff_) {
+            *error = tr("The feedforward needs a static model: load a finlab fit JSON");
+            return false;
+        }
+        // Re-read against the connected rig's limits, so the inverse stays inside them.
+        auto ff = StaticModelFeedforward::load(static_source_, c.limits, error);
+        if (!ff)
+            return false;
+        c.feedforward = ff;
+    }
+    auto result = std::make_shared<TrackingJobResult>();
+    ExperimentJob job = [c, result](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* e) {
+        const bool ok = runTracking(loop.rig(), loop, c, 0.0, nullptr, [&stop] { return stop.load(); }, result.get());
+        if (!ok)
+            *e = result->interrupted ? QStringLiteral("stopped") : result->error;
+        return ok;
+    };
+    if (!session_->startExperiment(std::move(job), error))
+        return false;
+    pending_ = result;
+    const QString rule_name = rule_box_->currentText();
+    pending_record_ = TrackingRunRecord{};
+    pending_record_.controller = controllerName();
+    pending_record_.name = kPaperPresets.contains(rule_name) ? rule_name
+                           : rule_name == QLatin1String("manual") ? tr("%1 by hand").arg(controllerName())
+                                                                  : QStringLiteral("%1 %2").arg(controllerName(), rule_name);
+    pending_record_.gains = gains_;
+    pending_record_.reference = c.reference.spec();
+    run_->setEnabled(false);
+    stop_->setEnabled(true);
+    run_status_->setText(tr("Running %1 on %2 for %3 s…").arg(pending_record_.name, c.reference.spec()).arg(duration_s));
+    return true;
+}
+
+void TuningPanel::takeRunResult(bool ok, const QString& message)
+{
+    if (!pending_)
+        return;  // another panel's experiment
+    pending_record_.result = *pending_;
+    pending_.reset();
+    run_->setEnabled(true);
+    stop_->setEnabled(false);
+    const TrackingMetrics& m = pending_record_.result.metrics;
+    if (!pending_record_.result.rows.empty())
+        comparison_->addRun(pending_record_);
+    const QString text = ok ? tr("%1: RMSE %2 N, max |error| after the first cycle %3 N")
+                                  .arg(pending_record_.name, QString::number(m.rmse_N, 'f', 4),
+                                       QString::number(m.max_abs_error_N, 'f', 4))
+                            : tr("%1 ended early: %2; the tail is centred").arg(pending_record_.name, message);
+    run_status_->setText(text);
+    emit runFinished(ok, text);
+}
+
+void TuningPanel::chooseModelFile()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a FOPDT model"), QString(), tr("Model JSON (*.json)"));
+    QString e;
+    if (!path.isEmpty() && !loadModel(path, &e))
+        status_->setText(e);
+}
+
+void TuningPanel::chooseStaticFile()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a static model"), QString(), tr("Model JSON (*.json)"));
+    QString e;
+    if (!path.isEmpty() && !loadStaticModel(path, &e))
+        static_label_->setText(e);
+}
+
+void TuningPanel::changeEvent(QEvent* e)
+{
+    QWidget::changeEvent(e);
+    if (e->type() == QEvent::LanguageChange)
+        retranslate();
+}
+
+void TuningPanel::retranslate()
+{
+    model_group_->setTitle(tr("Model K e^(−Ls) / (τs + 1)"));
+    if (!has_model_)
+        model_label_->setText(tr("No model"));
+    load_model_->setText(tr("Load FOPDT model…"));
+    controller_group_->setTitle(tr("Controller (parallel form, seconds)"));
+    type_label_->setText(tr("Type"));
+    rule_label_->setText(tr("Tuning"));
+    const QString gain_names[4] = {tr("Kp (deg/N)"), tr("Ki (deg/(N s))"), tr("Kd (deg s/N)"), tr("Tf (s)")};
+    for (int i = 0; i < 4; ++i) gain_labels_[i]->setText(gain_names[i]);
+    feedforward_->setText(tr("Feedforward (static model inverse)"));
+    load_static_->setText(tr("Load static model…"));
+    if (!static_ff_)
+        static_label_->setText(tr("On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K."));
+    figures_group_->setTitle(tr("Loop on the model"));
+    const QString names[10] = {tr("Phase margin"), tr("Gain margin"), tr("Ms"), tr("Crossover"), tr("Ultimate gain"),
+                               tr("Ultimate period"), tr("Step overshoot"), tr("Step rise (10–90 %)"),
+                               tr("Step settling (2 %)"), tr("Half-sine RMSE")};
+    for (int i = 0; i < 10; ++i) figure_names_[i]->setText(names[i]);
+    run_group_->setTitle(tr("Run on the rig"));
+    reference_label_->setText(tr("Reference"));
+    reference_->setToolTip(tr("half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE"));
+    duration_label_->setText(tr("Duration"));
+    b_label_->setText(tr("Offset b"));
+    f_label_->setText(tr("Frequency f"));
+    run_->setText(tr("Run on rig"));
+    stop_->setText(tr("Stop"));
+    load_model_->setToolTip(tr("Read a FOPDT model: the JSON of finlab fit-step or of the model view"));
+    type_box_->setToolTip(tr("P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt"));
+    rule_box_->setToolTip(tr("The tuning rules of finlab tune, the paper's gains, or manual (edit the gains)"));
+    feedforward_->setToolTip(tr("Add the static model's inverse to the command (the ff- controllers of finlab track)"));
+    load_static_->setToolTip(tr("Read a static model (finlab fit JSON) for the feedforward on the rig"));
+    kp_->setToolTip(tr("Proportional gain, deg of amplitude per N of error"));
+    ki_->setToolTip(tr("Integral gain, deg per N·s"));
+    kd_->setToolTip(tr("Derivative gain, deg·s per N"));
+    tf_->setToolTip(tr("Derivative filter time constant (0: Td / 10)"));
+    duration_->setToolTip(tr("Tracking time on the rig"));
+    b_->setToolTip(tr("Tail offset held during the run"));
+    f_->setToolTip(tr("Flapping frequency held during the run"));
+    run_->setToolTip(tr("Track the reference on the connected rig with the controller shown, as finlab track"));
+    stop_->setToolTip(tr("Abort the run; the tail is centred"));
+    step_plot_->setToolTip(tr("Closed-loop step response simulated on the model, delay exact"));
+    half_sine_plot_->setToolTip(tr("Closed-loop response to the half-sine reference simulated on the model"));
+}
+
+}  // namespace finlab::ui
