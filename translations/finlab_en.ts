@@ -1142,197 +1142,197 @@
 <context>
     <name>finlab::ui::StaticModelPage</name>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="118"/>
+        <location filename="../ui/models/static_model_page.cpp" line="121"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="138"/>
+        <location filename="../ui/models/static_model_page.cpp" line="141"/>
         <source>%1: no results.csv or samples.csv to fit</source>
         <translation>%1: no results.csv or samples.csv to fit</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="184"/>
+        <location filename="../ui/models/static_model_page.cpp" line="187"/>
         <source>Tick at least one basket to fit</source>
         <translation>Tick at least one basket to fit</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="197"/>
+        <location filename="../ui/models/static_model_page.cpp" line="200"/>
         <source>%1 on %2 rows of %3</source>
         <translation>%1 on %2 rows of %3</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="199"/>
+        <location filename="../ui/models/static_model_page.cpp" line="202"/>
         <source> (%1 of %2 skipped: an empty cell)</source>
         <translation> (%1 of %2 skipped: an empty cell)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="201"/>
+        <location filename="../ui/models/static_model_page.cpp" line="204"/>
         <source>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</source>
         <translation>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="220"/>
+        <location filename="../ui/models/static_model_page.cpp" line="223"/>
         <source>★ recommended</source>
         <translation>★ recommended</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="220"/>
+        <location filename="../ui/models/static_model_page.cpp" line="223"/>
         <source>lowest CV MAE</source>
         <translation>lowest CV MAE</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="259"/>
+        <location filename="../ui/models/static_model_page.cpp" line="262"/>
         <source>data</source>
         <translation>data</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="259"/>
+        <location filename="../ui/models/static_model_page.cpp" line="262"/>
         <source>model %1</source>
         <translation>model %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="260"/>
+        <location filename="../ui/models/static_model_page.cpp" line="263"/>
         <source>residual</source>
         <translation>residual</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="261"/>
+        <location filename="../ui/models/static_model_page.cpp" line="264"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="261"/>
+        <location filename="../ui/models/static_model_page.cpp" line="264"/>
         <source>row</source>
         <translation>row</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="263"/>
+        <location filename="../ui/models/static_model_page.cpp" line="266"/>
         <source>residual (N)</source>
         <translation>residual (N)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <location filename="../ui/models/static_model_page.cpp" line="267"/>
         <source>%1: data and model %2</source>
         <translation>%1: data and model %2</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="265"/>
+        <location filename="../ui/models/static_model_page.cpp" line="268"/>
         <source>Residuals of %1</source>
         <translation>Residuals of %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="280"/>
+        <location filename="../ui/models/static_model_page.cpp" line="283"/>
         <source>Fit the baskets first</source>
         <translation>Fit the baskets first</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="296"/>
+        <location filename="../ui/models/static_model_page.cpp" line="310"/>
         <source>Data</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="297"/>
+        <location filename="../ui/models/static_model_page.cpp" line="311"/>
         <source>Baskets</source>
         <translation>Baskets</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="298"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>CV folds</source>
         <translation>CV folds</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="299"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>Fit baskets</source>
         <translation>Fit baskets</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="300"/>
+        <location filename="../ui/models/static_model_page.cpp" line="314"/>
         <source>Save model</source>
         <translation>Save model</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="301"/>
+        <location filename="../ui/models/static_model_page.cpp" line="315"/>
         <source>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</source>
         <translation>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="302"/>
+        <location filename="../ui/models/static_model_page.cpp" line="316"/>
         <source>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</source>
         <translation>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="303"/>
+        <location filename="../ui/models/static_model_page.cpp" line="317"/>
         <source>Contiguous blocks of rows held out in turn for the cross-validated MAE</source>
         <translation>Contiguous blocks of rows held out in turn for the cross-validated MAE</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="304"/>
+        <location filename="../ui/models/static_model_page.cpp" line="318"/>
         <source>Fit the ticked baskets and compare them, as finlab fit --compare</source>
         <translation>Fit the ticked baskets and compare them, as finlab fit --compare</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="305"/>
+        <location filename="../ui/models/static_model_page.cpp" line="319"/>
         <source>The target column and the selected basket&apos;s model on the same rows</source>
         <translation>The target column and the selected basket&apos;s model on the same rows</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="306"/>
+        <location filename="../ui/models/static_model_page.cpp" line="320"/>
         <source>Data minus model for the selected basket</source>
         <translation>Data minus model for the selected basket</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="307"/>
+        <location filename="../ui/models/static_model_page.cpp" line="321"/>
         <source>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</source>
         <translation>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>basket</source>
         <translation>basket</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>rank</source>
         <translation>rank</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>MAE %</source>
         <translation>MAE %</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>CV MAE %</source>
         <translation>CV MAE %</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>±</source>
         <translation>±</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>R²</source>
         <translation>R²</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="308"/>
+        <location filename="../ui/models/static_model_page.cpp" line="322"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <location filename="../ui/models/static_model_page.cpp" line="323"/>
         <source>cond(X)</source>
         <translation>cond(X)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <location filename="../ui/models/static_model_page.cpp" line="323"/>
         <source>scaled</source>
         <translation>scaled</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="309"/>
+        <location filename="../ui/models/static_model_page.cpp" line="323"/>
         <source>cond(XᵀX)</source>
         <translation>cond(XᵀX)</translation>
     </message>
@@ -1408,135 +1408,135 @@
 <context>
     <name>finlab::ui::StepModelPage</name>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="109"/>
+        <location filename="../ui/models/step_model_page.cpp" line="110"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="129"/>
+        <location filename="../ui/models/step_model_page.cpp" line="130"/>
         <source>%1: no samples.csv with a step test</source>
         <translation>%1: no samples.csv with a step test</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="162"/>
+        <location filename="../ui/models/step_model_page.cpp" line="163"/>
         <source> N/deg</source>
         <translation> N/deg</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="163"/>
         <location filename="../ui/models/step_model_page.cpp" line="164"/>
+        <location filename="../ui/models/step_model_page.cpp" line="165"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="165"/>
+        <location filename="../ui/models/step_model_page.cpp" line="166"/>
         <source>Steps: %1, rows: %8; fit %2 %. Two-point start: K %3, τ %4 s, L %5 s. Residuals: RMSE %6, lag-1 autocorrelation %7.</source>
         <translation>Steps: %1, rows: %8; fit %2 %. Two-point start: K %3, τ %4 s, L %5 s. Residuals: RMSE %6, lag-1 autocorrelation %7.</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="174"/>
+        <location filename="../ui/models/step_model_page.cpp" line="175"/>
         <source>The residuals are correlated: the standard errors assume white residuals and are optimistic.</source>
         <translation>The residuals are correlated: the standard errors assume white residuals and are optimistic.</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="179"/>
+        <location filename="../ui/models/step_model_page.cpp" line="180"/>
         <source>measured %1</source>
         <translation>measured %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="179"/>
+        <location filename="../ui/models/step_model_page.cpp" line="180"/>
         <source>FOPDT</source>
         <translation>FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="181"/>
         <location filename="../ui/models/step_model_page.cpp" line="182"/>
+        <location filename="../ui/models/step_model_page.cpp" line="183"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="181"/>
+        <location filename="../ui/models/step_model_page.cpp" line="182"/>
         <source>force (N)</source>
         <translation>force (N)</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="182"/>
+        <location filename="../ui/models/step_model_page.cpp" line="183"/>
         <source>input (deg)</source>
         <translation>input (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="183"/>
+        <location filename="../ui/models/step_model_page.cpp" line="184"/>
         <source>Step response and fitted FOPDT</source>
         <translation>Step response and fitted FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="184"/>
-        <location filename="../ui/models/step_model_page.cpp" line="215"/>
+        <location filename="../ui/models/step_model_page.cpp" line="185"/>
+        <location filename="../ui/models/step_model_page.cpp" line="227"/>
         <source>Stepped input</source>
         <translation>Stepped input</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="199"/>
+        <location filename="../ui/models/step_model_page.cpp" line="200"/>
         <source>Fit the step response first</source>
         <translation>Fit the step response first</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="216"/>
+        <location filename="../ui/models/step_model_page.cpp" line="228"/>
         <source>K</source>
         <translation>K</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="217"/>
+        <location filename="../ui/models/step_model_page.cpp" line="229"/>
         <source>τ</source>
         <translation>τ</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="218"/>
+        <location filename="../ui/models/step_model_page.cpp" line="230"/>
         <source>L</source>
         <translation>L</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="219"/>
+        <location filename="../ui/models/step_model_page.cpp" line="231"/>
         <source>Fit FOPDT</source>
         <translation>Fit FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="220"/>
+        <location filename="../ui/models/step_model_page.cpp" line="232"/>
         <source>Save model</source>
         <translation>Save model</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="221"/>
+        <location filename="../ui/models/step_model_page.cpp" line="233"/>
         <source>Writes the model JSON (as finlab fit-step --json) into the session folder</source>
         <translation>Writes the model JSON (as finlab fit-step --json) into the session folder</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="222"/>
+        <location filename="../ui/models/step_model_page.cpp" line="234"/>
         <source>Tune this model…</source>
         <translation>Tune this model…</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="223"/>
+        <location filename="../ui/models/step_model_page.cpp" line="235"/>
         <source>The stepped column: a_deg for amplitude steps, b_deg for offset steps</source>
         <translation>The stepped column: a_deg for amplitude steps, b_deg for offset steps</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="224"/>
+        <location filename="../ui/models/step_model_page.cpp" line="236"/>
         <source>Fit K, τ and L to the steps, as finlab fit-step</source>
         <translation>Fit K, τ and L to the steps, as finlab fit-step</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="225"/>
+        <location filename="../ui/models/step_model_page.cpp" line="237"/>
         <source>Open the controller tuning panel on this model</source>
         <translation>Open the controller tuning panel on this model</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="226"/>
+        <location filename="../ui/models/step_model_page.cpp" line="238"/>
         <source>The measured cycle-mean force and the fitted FOPDT&apos;s response</source>
         <translation>The measured cycle-mean force and the fitted FOPDT&apos;s response</translation>
     </message>
     <message>
-        <location filename="../ui/models/step_model_page.cpp" line="227"/>
+        <location filename="../ui/models/step_model_page.cpp" line="239"/>
         <source>The stepped input</source>
         <translation>The stepped input</translation>
     </message>
@@ -1732,278 +1732,278 @@
         <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="466"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="470"/>
         <source>%1 by hand</source>
         <translation>%1 by hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="476"/>
         <source>Running %1 on %2 for %3 s…</source>
         <translation>Running %1 on %2 for %3 s…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
         <translation>%1: RMSE %2 N, max |error| after the first cycle %3 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
         <source>%1 ended early: %2; the tail is centred</source>
         <translation>%1 ended early: %2; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
         <source>Open a FOPDT model</source>
         <translation>Open a FOPDT model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="509"/>
         <source>Model JSON (*.json)</source>
         <translation>Model JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="509"/>
         <source>Open a static model</source>
         <translation>Open a static model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="520"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="524"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Model K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="522"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
         <source>No model</source>
         <translation>No model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="523"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
         <source>Load FOPDT model…</source>
         <translation>Load FOPDT model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="524"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="528"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controller (parallel form, seconds)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="525"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="530"/>
         <source>Tuning</source>
         <translation>Tuning</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (deg/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (deg/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (deg s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Feedforward (static model inverse)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="530"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
         <source>Load static model…</source>
         <translation>Load static model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="532"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="537"/>
         <source>Loop on the model</source>
         <translation>Loop on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Phase margin</source>
         <translation>Phase margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Gain margin</source>
         <translation>Gain margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Crossover</source>
         <translation>Crossover</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Ultimate gain</source>
         <translation>Ultimate gain</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
         <source>Ultimate period</source>
         <translation>Ultimate period</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
         <source>Step overshoot</source>
         <translation>Step overshoot</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
         <source>Step rise (10–90 %)</source>
         <translation>Step rise (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
         <source>Step settling (2 %)</source>
         <translation>Step settling (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
         <source>Half-sine RMSE</source>
         <translation>Half-sine RMSE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
         <source>Run on the rig</source>
         <translation>Run on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
         <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
         <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
         <source>Offset b</source>
         <translation>Offset b</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
         <source>Frequency f</source>
         <translation>Frequency f</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
         <source>Run on rig</source>
         <translation>Run on rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
         <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Proportional gain, deg of amplitude per N of error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Integral gain, deg per N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Derivative gain, deg·s per N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Derivative filter time constant (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
         <source>Tracking time on the rig</source>
         <translation>Tracking time on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
         <source>Tail offset held during the run</source>
         <translation>Tail offset held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
         <source>Flapping frequency held during the run</source>
         <translation>Flapping frequency held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
         <translation>Track the reference on the connected rig with the controller shown, as finlab track</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>Abort the run; the tail is centred</source>
         <translation>Abort the run; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Closed-loop step response simulated on the model, delay exact</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTimer>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -80,15 +81,19 @@ StaticModelPage::StaticModelPage(QWidget* parent) : QWidget(parent), history_(QS
     for (PlotView* p : {data_plot_, residual_plot_})
         p->setWindowSeconds(0.0);
 
-    auto* controls = new QFormLayout;
-    controls->addRow(file_label_, file_box_);
-    controls->addRow(baskets_label_, baskets_);
-    controls->addRow(folds_label_, folds_);
+    auto* controls = new QVBoxLayout;
+    auto* form = new QFormLayout;
+    form->addRow(file_label_, file_box_);
+    form->addRow(folds_label_, folds_);
+    controls->addLayout(form);
+    controls->addWidget(baskets_label_);
+    controls->addWidget(baskets_);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(fit_button_);
     buttons->addWidget(save_button_);
     buttons->addStretch(1);
-    controls->addRow(buttons);
+    controls->addLayout(buttons);
+    controls->addStretch(1);
     auto* top = new QHBoxLayout;
     top->addLayout(controls, 0);
     auto* right = new QVBoxLayout;
@@ -101,9 +106,7 @@ StaticModelPage::StaticModelPage(QWidget* parent) : QWidget(parent), history_(QS
     plots->addWidget(top_widget);
     plots->addWidget(data_plot_);
     plots->addWidget(residual_plot_);
-    plots->setStretchFactor(0, 2);
-    plots->setStretchFactor(1, 3);
-    plots->setStretchFactor(2, 2);
+    plots->setSizes({300, 420, 260});
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(plots);
 
@@ -282,6 +285,17 @@ bool StaticModelPage::saveModel(QString* path, QString* error)
     }
     *path = savedPath();
     return saveJsonFile(*path, comparisonFileJson(comparison_, input_), error);
+}
+
+void StaticModelPage::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    QTimer::singleShot(0, this, [this] {
+        for (PlotView* p : {data_plot_, residual_plot_}) {
+            p->invalidate();
+            p->refresh();
+        }
+    });
 }
 
 void StaticModelPage::changeEvent(QEvent* e)

@@ -47,6 +47,8 @@ public:
 
 protected:
     void changeEvent(QEvent* e) override;
+    // The plots decimate to their width: redraw them once the layout has sized them.
+    void resizeEvent(QResizeEvent* e) override;
 
 private:
     void retranslate();

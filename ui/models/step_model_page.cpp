@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -201,6 +202,17 @@ bool StepModelPage::saveModel(QString* path, QString* error)
     }
     *path = savedPath();
     return saveJsonFile(*path, fopdtFitFileJson(result_, {record_.source}, record_.t.size(), skipped_), error);
+}
+
+void StepModelPage::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    QTimer::singleShot(0, this, [this] {
+        for (PlotView* p : {response_plot_, input_plot_}) {
+            p->invalidate();
+            p->refresh();
+        }
+    });
 }
 
 void StepModelPage::changeEvent(QEvent* e)

@@ -459,6 +459,10 @@ bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b
     if (!session_->startExperiment(std::move(job), error))
         return false;
     pending_ = result;
+    reference_->setText(c.reference.spec());  // the form shows what runs, however it was started
+    duration_->setValue(duration_s);
+    b_->setValue(b_deg);
+    f_->setValue(f_hz);
     const QString rule_name = rule_box_->currentText();
     pending_record_ = TrackingRunRecord{};
     pending_record_.controller = controllerName();
