@@ -17,6 +17,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "identification/regressor_terms.h"
 #include "identification/static_model.h"
 #include "models/model_view.h"
 #include "models/static_model_page.h"
@@ -216,6 +217,50 @@ private slots:
         button->click();
         QCOMPARE(tune.count(), 1);
         QVERIFY(close(tune.at(0).at(0).value<FopdtModel>().K, cli["K"].toDouble()));
+    }
+
+    // A grid sweep's results.csv: one row per held regime, so the baskets without derivative
+    // terms; each row equals `finlab fit --basket` with that basket's terms.
+    void sweepResultsTableEqualsFinlabFitPerBasket()
+    {
+        const QString plan = dir_.filePath("small.json");
+        QFile f(plan);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "small", "a_deg": {"from": 20, "to": 60, "step": 10},
+            "b_deg": {"from": -20, "to": 20, "step": 10}, "f_Hz": {"from": 1.0, "to": 1.8, "step": 0.2}})");
+        f.close();
+        const QString sweep = dir_.filePath("sweep");
+        const Run s = runFinlab({"sweep", "--rig", "sim", "--plan", plan, "--out", sweep, "--no-samples"});
+        QVERIFY2(s.code == 0, qPrintable(s.err));
+        ModelView view;
+        QString error;
+        QVERIFY2(view.openSession(sweep, &error), qPrintable(error));
+        StaticModelPage* page = view.staticPage();
+        QCOMPARE(view.tabs()->currentWidget(), page);
+        QCOMPARE(page->fileBox()->currentText(), QString("results.csv"));
+        QCOMPARE(page->targetColumn(), QString("forward_N"));
+        QTableWidget* table = page->table();
+        QCOMPARE(table->rowCount(), 4);  // {a, b}, + {a2, b2}, + {a3, b3}, + {a4, b4}
+        QCOMPARE(table->item(1, StaticModelPage::Basket)->text(), QString("+ {a2, b2}"));
+        for (int i = 0; i < 4; ++i) {
+            const QStringList terms = termNames(page->comparison().baskets[i].terms);
+            for (const QString& t : terms) QVERIFY2(!t.startsWith('d'), qPrintable(t));
+            const QString json = dir_.filePath(QString("sweep%1.json").arg(i));
+            const Run r = runFinlab({"fit", "--in", QDir(sweep).filePath("results.csv"), "--target", "forward_N",
+                                     "--basket", terms.join(','), "--json", json});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            const QJsonObject o = readJson(json);
+            for (auto [col, key] : {std::pair{int(StaticModelPage::Mae), "mae_percent"},
+                                    std::pair{int(StaticModelPage::CvMae), "cv_mae_percent"},
+                                    std::pair{int(StaticModelPage::R2), "r2"}, std::pair{int(StaticModelPage::Aic), "aic"},
+                                    std::pair{int(StaticModelPage::CondX), "cond_x"},
+                                    std::pair{int(StaticModelPage::CondXtXScaled), "cond_xtx_scaled"}})
+                QVERIFY2(close(table->item(i, col)->data(Qt::UserRole).toDouble(), o[key].toDouble()),
+                         qPrintable(terms.join(',') + " " + key));
+            QVERIFY2(r.out.contains("MAE " + QString::number(o["mae_percent"].toDouble(), 'g', 4) + " %"), qPrintable(r.out));
+        }
+        qInfo("sweep results.csv: recommended %s of 4 baskets",
+              qPrintable(table->item(page->recommendedRow(), StaticModelPage::Basket)->text()));
     }
 
     void aFolderWithoutDataIsRefused()

@@ -1142,197 +1142,197 @@
 <context>
     <name>finlab::ui::StaticModelPage</name>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="121"/>
+        <location filename="../ui/models/static_model_page.cpp" line="109"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="141"/>
+        <location filename="../ui/models/static_model_page.cpp" line="129"/>
         <source>%1: no results.csv or samples.csv to fit</source>
         <translation>%1: no results.csv or samples.csv to fit</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="187"/>
+        <location filename="../ui/models/static_model_page.cpp" line="177"/>
         <source>Tick at least one basket to fit</source>
         <translation>Tick at least one basket to fit</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="200"/>
+        <location filename="../ui/models/static_model_page.cpp" line="190"/>
         <source>%1 on %2 rows of %3</source>
         <translation>%1 on %2 rows of %3</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="202"/>
+        <location filename="../ui/models/static_model_page.cpp" line="192"/>
         <source> (%1 of %2 skipped: an empty cell)</source>
         <translation> (%1 of %2 skipped: an empty cell)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="204"/>
+        <location filename="../ui/models/static_model_page.cpp" line="194"/>
         <source>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</source>
         <translation>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="223"/>
+        <location filename="../ui/models/static_model_page.cpp" line="213"/>
         <source>★ recommended</source>
         <translation>★ recommended</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="223"/>
+        <location filename="../ui/models/static_model_page.cpp" line="213"/>
         <source>lowest CV MAE</source>
         <translation>lowest CV MAE</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="262"/>
+        <location filename="../ui/models/static_model_page.cpp" line="252"/>
         <source>data</source>
         <translation>data</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="262"/>
+        <location filename="../ui/models/static_model_page.cpp" line="252"/>
         <source>model %1</source>
         <translation>model %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="263"/>
+        <location filename="../ui/models/static_model_page.cpp" line="253"/>
         <source>residual</source>
         <translation>residual</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <location filename="../ui/models/static_model_page.cpp" line="254"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <location filename="../ui/models/static_model_page.cpp" line="254"/>
         <source>row</source>
         <translation>row</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="266"/>
+        <location filename="../ui/models/static_model_page.cpp" line="256"/>
         <source>residual (N)</source>
         <translation>residual (N)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="267"/>
+        <location filename="../ui/models/static_model_page.cpp" line="257"/>
         <source>%1: data and model %2</source>
         <translation>%1: data and model %2</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="268"/>
+        <location filename="../ui/models/static_model_page.cpp" line="258"/>
         <source>Residuals of %1</source>
         <translation>Residuals of %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="283"/>
+        <location filename="../ui/models/static_model_page.cpp" line="273"/>
         <source>Fit the baskets first</source>
         <translation>Fit the baskets first</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="310"/>
+        <location filename="../ui/models/static_model_page.cpp" line="300"/>
         <source>Data</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="311"/>
+        <location filename="../ui/models/static_model_page.cpp" line="301"/>
         <source>Baskets</source>
         <translation>Baskets</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="312"/>
+        <location filename="../ui/models/static_model_page.cpp" line="302"/>
         <source>CV folds</source>
         <translation>CV folds</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="313"/>
+        <location filename="../ui/models/static_model_page.cpp" line="303"/>
         <source>Fit baskets</source>
         <translation>Fit baskets</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="314"/>
+        <location filename="../ui/models/static_model_page.cpp" line="304"/>
         <source>Save model</source>
         <translation>Save model</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="315"/>
+        <location filename="../ui/models/static_model_page.cpp" line="305"/>
         <source>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</source>
         <translation>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="316"/>
+        <location filename="../ui/models/static_model_page.cpp" line="306"/>
         <source>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</source>
         <translation>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="317"/>
+        <location filename="../ui/models/static_model_page.cpp" line="307"/>
         <source>Contiguous blocks of rows held out in turn for the cross-validated MAE</source>
         <translation>Contiguous blocks of rows held out in turn for the cross-validated MAE</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="318"/>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
         <source>Fit the ticked baskets and compare them, as finlab fit --compare</source>
         <translation>Fit the ticked baskets and compare them, as finlab fit --compare</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="319"/>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
         <source>The target column and the selected basket&apos;s model on the same rows</source>
         <translation>The target column and the selected basket&apos;s model on the same rows</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="320"/>
+        <location filename="../ui/models/static_model_page.cpp" line="310"/>
         <source>Data minus model for the selected basket</source>
         <translation>Data minus model for the selected basket</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="321"/>
+        <location filename="../ui/models/static_model_page.cpp" line="311"/>
         <source>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</source>
         <translation>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>basket</source>
         <translation>basket</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>rank</source>
         <translation>rank</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>MAE %</source>
         <translation>MAE %</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>CV MAE %</source>
         <translation>CV MAE %</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>±</source>
         <translation>±</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>R²</source>
         <translation>R²</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="323"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>cond(X)</source>
         <translation>cond(X)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="323"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>scaled</source>
         <translation>scaled</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="323"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>cond(XᵀX)</source>
         <translation>cond(XᵀX)</translation>
     </message>

@@ -1142,197 +1142,197 @@
 <context>
     <name>finlab::ui::StaticModelPage</name>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="121"/>
+        <location filename="../ui/models/static_model_page.cpp" line="109"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="141"/>
+        <location filename="../ui/models/static_model_page.cpp" line="129"/>
         <source>%1: no results.csv or samples.csv to fit</source>
         <translation>%1: no hay results.csv ni samples.csv que ajustar</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="187"/>
+        <location filename="../ui/models/static_model_page.cpp" line="177"/>
         <source>Tick at least one basket to fit</source>
         <translation>Marque al menos una cesta para ajustar</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="200"/>
+        <location filename="../ui/models/static_model_page.cpp" line="190"/>
         <source>%1 on %2 rows of %3</source>
         <translation>%1 sobre %2 filas de %3</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="202"/>
+        <location filename="../ui/models/static_model_page.cpp" line="192"/>
         <source> (%1 of %2 skipped: an empty cell)</source>
         <translation> (%1 de %2 omitidas: una celda vacía)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="204"/>
+        <location filename="../ui/models/static_model_page.cpp" line="194"/>
         <source>MAE in percent of the target&apos;s range; CV: %1 contiguous folds. Lowest cross-validated MAE: %2; recommended: %3 (the smallest basket within one standard error of the lowest).</source>
         <translation>MAE en porcentaje del rango del objetivo; VC: %1 bloques contiguos. Menor MAE de validación cruzada: %2; recomendada: %3 (la cesta más pequeña a menos de un error estándar de la menor).</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="223"/>
+        <location filename="../ui/models/static_model_page.cpp" line="213"/>
         <source>★ recommended</source>
         <translation>★ recomendada</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="223"/>
+        <location filename="../ui/models/static_model_page.cpp" line="213"/>
         <source>lowest CV MAE</source>
         <translation>menor MAE de VC</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="262"/>
+        <location filename="../ui/models/static_model_page.cpp" line="252"/>
         <source>data</source>
         <translation>datos</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="262"/>
+        <location filename="../ui/models/static_model_page.cpp" line="252"/>
         <source>model %1</source>
         <translation>modelo %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="263"/>
+        <location filename="../ui/models/static_model_page.cpp" line="253"/>
         <source>residual</source>
         <translation>residuo</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <location filename="../ui/models/static_model_page.cpp" line="254"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="264"/>
+        <location filename="../ui/models/static_model_page.cpp" line="254"/>
         <source>row</source>
         <translation>fila</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="266"/>
+        <location filename="../ui/models/static_model_page.cpp" line="256"/>
         <source>residual (N)</source>
         <translation>residuo (N)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="267"/>
+        <location filename="../ui/models/static_model_page.cpp" line="257"/>
         <source>%1: data and model %2</source>
         <translation>%1: datos y modelo %2</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="268"/>
+        <location filename="../ui/models/static_model_page.cpp" line="258"/>
         <source>Residuals of %1</source>
         <translation>Residuos de %1</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="283"/>
+        <location filename="../ui/models/static_model_page.cpp" line="273"/>
         <source>Fit the baskets first</source>
         <translation>Ajuste primero las cestas</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="310"/>
+        <location filename="../ui/models/static_model_page.cpp" line="300"/>
         <source>Data</source>
         <translation>Datos</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="311"/>
+        <location filename="../ui/models/static_model_page.cpp" line="301"/>
         <source>Baskets</source>
         <translation>Cestas</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="312"/>
+        <location filename="../ui/models/static_model_page.cpp" line="302"/>
         <source>CV folds</source>
         <translation>Bloques de VC</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="313"/>
+        <location filename="../ui/models/static_model_page.cpp" line="303"/>
         <source>Fit baskets</source>
         <translation>Ajustar cestas</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="314"/>
+        <location filename="../ui/models/static_model_page.cpp" line="304"/>
         <source>Save model</source>
         <translation>Guardar modelo</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="315"/>
+        <location filename="../ui/models/static_model_page.cpp" line="305"/>
         <source>The session&apos;s CSV to fit: results.csv holds one row per held regime, samples.csv every sample</source>
         <translation>El CSV de la sesión que se ajusta: results.csv tiene una fila por régimen mantenido, samples.csv todas las muestras</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="316"/>
+        <location filename="../ui/models/static_model_page.cpp" line="306"/>
         <source>The paper&apos;s baskets of regressor terms to compare; each adds two terms to the previous one</source>
         <translation>Las cestas de términos regresores del artículo que se comparan; cada una añade dos términos a la anterior</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="317"/>
+        <location filename="../ui/models/static_model_page.cpp" line="307"/>
         <source>Contiguous blocks of rows held out in turn for the cross-validated MAE</source>
         <translation>Bloques contiguos de filas que se reservan por turnos para el MAE de validación cruzada</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="318"/>
+        <location filename="../ui/models/static_model_page.cpp" line="308"/>
         <source>Fit the ticked baskets and compare them, as finlab fit --compare</source>
         <translation>Ajustar las cestas marcadas y compararlas, como finlab fit --compare</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="319"/>
+        <location filename="../ui/models/static_model_page.cpp" line="309"/>
         <source>The target column and the selected basket&apos;s model on the same rows</source>
         <translation>La columna objetivo y el modelo de la cesta elegida sobre las mismas filas</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="320"/>
+        <location filename="../ui/models/static_model_page.cpp" line="310"/>
         <source>Data minus model for the selected basket</source>
         <translation>Datos menos modelo para la cesta elegida</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="321"/>
+        <location filename="../ui/models/static_model_page.cpp" line="311"/>
         <source>Writes the comparison JSON (as finlab fit --compare --json) into the session folder</source>
         <translation>Escribe el JSON de la comparación (como finlab fit --compare --json) en la carpeta de la sesión</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>basket</source>
         <translation>cesta</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>rank</source>
         <translation>rango</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>MAE %</source>
         <translation>MAE %</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>CV MAE %</source>
         <translation>MAE VC %</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>±</source>
         <translation>±</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>R²</source>
         <translation>R²</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="322"/>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="323"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>cond(X)</source>
         <translation>cond(X)</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="323"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>scaled</source>
         <translation>escalado</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="323"/>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
         <source>cond(XᵀX)</source>
         <translation>cond(XᵀX)</translation>
     </message>

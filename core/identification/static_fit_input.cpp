@@ -59,6 +59,20 @@ bool loadStaticFitInput(const QString& path, const StaticFitColumns& columns, co
     return prepareStaticFitInput(table, columns, baskets, out, error);
 }
 
+std::vector<NamedBasket> withoutDerivatives(const std::vector<NamedBasket>& baskets)
+{
+    std::vector<NamedBasket> out;
+    for (const NamedBasket& b : baskets) {
+        NamedBasket kept{b.name, {}};
+        for (const RegressorTerm& t : b.terms)
+            if (!t.usesDerivatives())
+                kept.terms.push_back(t);
+        if (out.empty() || kept.terms.size() > out.back().terms.size())
+            out.push_back(std::move(kept));
+    }
+    return out;
+}
+
 bool compareBasketsOn(const StaticFitInput& in, const std::vector<NamedBasket>& baskets, int folds, BasketComparison* out,
                       QString* error)
 {

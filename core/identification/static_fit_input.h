@@ -37,6 +37,11 @@ bool prepareStaticFitInput(const CsvTable& table, const StaticFitColumns& column
 bool loadStaticFitInput(const QString& path, const StaticFitColumns& columns, const std::vector<NamedBasket>& baskets,
                         StaticFitInput* out, QString* error);
 
+// The baskets without their derivative terms, for data of held regimes (a sweep's results.csv:
+// one row per test, nothing to differentiate): a basket that only adds derivatives is left out,
+// the others keep their names, which still read as "the previous one plus two terms".
+std::vector<NamedBasket> withoutDerivatives(const std::vector<NamedBasket>& baskets);
+
 // compareBaskets on the input, the models labelled with the columns they were fitted on.
 bool compareBasketsOn(const StaticFitInput& in, const std::vector<NamedBasket>& baskets, int folds, BasketComparison* out,
                       QString* error);

@@ -26,14 +26,6 @@ namespace finlab::ui {
 namespace {
 // The same figures and formats as `finlab fit --compare` prints.
 QString cond(double v) { return std::isfinite(v) ? QString::number(v, 'g', 2) : QStringLiteral("inf"); }
-
-bool hasDerivatives(const NamedBasket& b)
-{
-    for (const RegressorTerm& t : b.terms)
-        if (t.usesDerivatives())
-            return true;
-    return false;
-}
 }  // namespace
 
 StaticModelPage::StaticModelPage(QWidget* parent) : QWidget(parent), history_(QStringList{"x", "data", "model", "residual"})
@@ -43,11 +35,7 @@ StaticModelPage::StaticModelPage(QWidget* parent) : QWidget(parent), history_(QS
     file_box_->setObjectName("staticFile");
     baskets_ = new QListWidget(this);
     baskets_->setObjectName("basketList");
-    for (const NamedBasket& b : paperBaskets()) {
-        auto* item = new QListWidgetItem(b.name, baskets_);
-        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-        item->setCheckState(Qt::Checked);
-    }
+    updateBasketAvailability();
     baskets_->setMaximumHeight(baskets_->sizeHintForRow(0) * 6 + 8);
     folds_ = new QSpinBox(this);
     folds_->setObjectName("cvFolds");
@@ -156,20 +144,22 @@ QString StaticModelPage::targetColumn() const
     return lateral_ ? QStringLiteral("lateral_cycle_N") : QStringLiteral("forward_cycle_N");
 }
 
-void StaticModelPage::updateBasketAvailability()
+std::vector<NamedBasket> StaticModelPage::availableBaskets() const
 {
     // A sweep's results.csv holds one row per held regime and no time column: the derivative
-    // baskets have nothing to differentiate there (`finlab fit` would refuse them for want of t_s).
+    // terms have nothing to differentiate there (`finlab fit` would refuse them for want of t_s).
     const bool results = file_box_->currentText() == QLatin1String("results.csv");
-    const std::vector<NamedBasket> all = paperBaskets();
-    for (int i = 0; i < baskets_->count(); ++i) {
-        QListWidgetItem* item = baskets_->item(i);
-        const bool usable = !(results && hasDerivatives(all[i]));
-        item->setFlags(usable ? item->flags() | Qt::ItemIsEnabled : item->flags() & ~Qt::ItemIsEnabled);
-        if (!usable)
-            item->setCheckState(Qt::Unchecked);
-        else if (!results)
-            item->setCheckState(Qt::Checked);
+    return results ? withoutDerivatives(paperBaskets()) : paperBaskets();
+}
+
+void StaticModelPage::updateBasketAvailability()
+{
+    baskets_->clear();
+    for (const NamedBasket& b : availableBaskets()) {
+        auto* item = new QListWidgetItem(b.name, baskets_);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(Qt::Checked);
+        item->setToolTip(termNames(b.terms).join(QStringLiteral(", ")));
     }
 }
 
@@ -179,7 +169,7 @@ bool StaticModelPage::fit(QString* error)
     table_->setRowCount(0);
     save_button_->setEnabled(false);
     fitted_baskets_.clear();
-    const std::vector<NamedBasket> all = paperBaskets();
+    const std::vector<NamedBasket> all = availableBaskets();
     for (int i = 0; i < baskets_->count(); ++i)
         if (baskets_->item(i)->checkState() == Qt::Checked)
             fitted_baskets_.push_back(all[i]);

@@ -53,6 +53,7 @@ protected:
 private:
     void retranslate();
     void updateBasketAvailability();
+    std::vector<NamedBasket> availableBaskets() const;
     void fillTable();
     void showBasket(int row);
 
