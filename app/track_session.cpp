@@ -65,28 +65,10 @@ bool prepareTrack(TrackRequest* req, QString* message)
     }
     c.pid.gains = g;
 
-    const double lo = c.reference.minOver(c.duration_s), hi = c.reference.maxOver(c.duration_s);
-    if (lo < 0.0) {
-        *message = QStringLiteral("--reference goes down to %1 N: the loop pushes forward, it cannot hold a force below 0 N").arg(lo);
+    const QString why = referenceOutOfReach(c, model_ff.get(), req->fopdt ? &*req->fopdt : nullptr);
+    if (!why.isEmpty()) {
+        *message = "--" + why;
         return false;
-    }
-    const double a_max = c.limits.maxAmplitude(c.b_deg, c.f_hz);
-    if (model_ff) {
-        const double reach = model_ff->maxForce(c.b_deg, c.f_hz);
-        if (hi > reach) {
-            *message = QStringLiteral("--reference reaches %1 N, beyond the rig's reach at b = %2 deg, f = %3 Hz: "
-                                      "the static model gives at most %4 N with a <= %5 deg")
-                           .arg(hi).arg(c.b_deg).arg(c.f_hz).arg(reach, 0, 'g', 4).arg(a_max);
-            return false;
-        }
-    } else if (req->fopdt) {
-        const double reach = req->fopdt->K * a_max;
-        if (hi > reach) {
-            *message = QStringLiteral("--reference reaches %1 N, beyond the rig's reach at b = %2 deg, f = %3 Hz: "
-                                      "the FOPDT gain gives at most %4 N with a <= %5 deg")
-                           .arg(hi).arg(c.b_deg).arg(c.f_hz).arg(reach, 0, 'g', 4).arg(a_max);
-            return false;
-        }
     }
     return true;
 }

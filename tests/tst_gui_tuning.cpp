@@ -214,6 +214,39 @@ private slots:
         session.disconnectRig();
     }
 
+    void stoppingARunKeepsItsSamplesAndCentres()
+    {
+        RigSession session(simFactory());
+        SimRigConfig sim;
+        sim.speed = 1.0;  // real time: the run would take a minute
+        QString error;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+        TuningPanel panel(&session);
+        QVERIFY(panel.loadModel(model_path_, &error));
+        panel.setControllerType("pi");
+        QVERIFY(panel.setRule("simc"));
+        // Beyond what the model reaches within the rig's limits (K a_max = 0.547 N): refused beforehand.
+        QVERIFY(!panel.runOnRig("step:to=0.9", 60.0, 0.0, 1.4, &error));
+        QVERIFY2(error.contains("beyond the rig's reach"), qPrintable(error));
+        QSignalSpy finished(&panel, &TuningPanel::runFinished);
+        QVERIFY2(panel.runOnRig("step:to=0.3", 60.0, 0.0, 1.4, &error), qPrintable(error));
+        const std::size_t rows_at_start = session.history().rows();
+        QTRY_VERIFY(session.history().rows() > rows_at_start + 200);  // about two seconds
+        session.stop();  // the window's STOP
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
+        QCOMPARE(finished.at(0).at(0).toBool(), false);
+        QVERIFY(!panel.isRunning());
+        RunComparison* c = panel.comparison();
+        QCOMPARE(int(c->runs().size()), 1);
+        QVERIFY(!c->runs()[0].result.completed);
+        QVERIFY(c->runs()[0].result.rows.size() >= 100);  // every sample of the run so far is kept
+        QVERIFY(c->table()->item(0, RunComparison::Name)->text().contains("stopped"));
+        const std::size_t rows_at_end = session.history().rows();
+        QTRY_VERIFY(session.history().rows() > rows_at_end + 20);
+        QCOMPARE(session.history().values(session.history().column("theta_deg")).back(), 0.0);
+        session.disconnectRig();
+    }
+
     void withoutARigTheRunIsRefused()
     {
         RigSession session(simFactory());

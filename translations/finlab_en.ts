@@ -1727,283 +1727,293 @@
         <translation>Connect a rig first (Rig &gt; Connect)</translation>
     </message>
     <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="424"/>
+        <source>Load a FOPDT model first</source>
+        <translation>Load a FOPDT model first</translation>
+    </message>
+    <message>
         <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="470"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
+        <source>The %1</source>
+        <translation>The %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
         <source>%1 by hand</source>
         <translation>%1 by hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="476"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
         <source>Running %1 on %2 for %3 s…</source>
         <translation>Running %1 on %2 for %3 s…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
         <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
         <translation>%1: RMSE %2 N, max |error| after the first cycle %3 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
         <source>%1 ended early: %2; the tail is centred</source>
         <translation>%1 ended early: %2; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
         <source>Open a FOPDT model</source>
         <translation>Open a FOPDT model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="509"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="514"/>
         <source>Model JSON (*.json)</source>
         <translation>Model JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="509"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="514"/>
         <source>Open a static model</source>
         <translation>Open a static model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="524"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Model K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>No model</source>
         <translation>No model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="527"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="532"/>
         <source>Load FOPDT model…</source>
         <translation>Load FOPDT model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="528"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controller (parallel form, seconds)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="530"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
         <source>Tuning</source>
         <translation>Tuning</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (deg/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (deg/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (deg s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Feedforward (static model inverse)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
         <source>Load static model…</source>
         <translation>Load static model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="537"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
         <source>Loop on the model</source>
         <translation>Loop on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
         <source>Phase margin</source>
         <translation>Phase margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
         <source>Gain margin</source>
         <translation>Gain margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
         <source>Crossover</source>
         <translation>Crossover</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
         <source>Ultimate gain</source>
         <translation>Ultimate gain</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
         <source>Ultimate period</source>
         <translation>Ultimate period</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
         <source>Step overshoot</source>
         <translation>Step overshoot</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
         <source>Step rise (10–90 %)</source>
         <translation>Step rise (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
         <source>Step settling (2 %)</source>
         <translation>Step settling (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
         <source>Half-sine RMSE</source>
         <translation>Half-sine RMSE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
         <source>Run on the rig</source>
         <translation>Run on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
         <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
         <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
         <source>Offset b</source>
         <translation>Offset b</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
         <source>Frequency f</source>
         <translation>Frequency f</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
         <source>Run on rig</source>
         <translation>Run on rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Proportional gain, deg of amplitude per N of error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Integral gain, deg per N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Derivative gain, deg·s per N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Derivative filter time constant (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
         <source>Tracking time on the rig</source>
         <translation>Tracking time on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Tail offset held during the run</source>
         <translation>Tail offset held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
         <source>Flapping frequency held during the run</source>
         <translation>Flapping frequency held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="567"/>
         <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
         <translation>Track the reference on the connected rig with the controller shown, as finlab track</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="568"/>
         <source>Abort the run; the tail is centred</source>
         <translation>Abort the run; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="569"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Closed-loop step response simulated on the model, delay exact</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="570"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>

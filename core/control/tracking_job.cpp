@@ -2,6 +2,28 @@
 
 namespace finlab {
 
+QString referenceOutOfReach(const TrackingConfig& c, const Feedforward* model, const FopdtPlant* fopdt)
+{
+    const double lo = c.reference.minOver(c.duration_s), hi = c.reference.maxOver(c.duration_s);
+    if (lo < 0.0)
+        return QStringLiteral("reference goes down to %1 N: the loop pushes forward, it cannot hold a force below 0 N").arg(lo);
+    const double a_max = c.limits.maxAmplitude(c.b_deg, c.f_hz);
+    if (model) {
+        const double reach = model->maxForce(c.b_deg, c.f_hz);
+        if (hi > reach)
+            return QStringLiteral("reference reaches %1 N, beyond the rig's reach at b = %2 deg, f = %3 Hz: "
+                                  "the static model gives at most %4 N with a <= %5 deg")
+                .arg(hi).arg(c.b_deg).arg(c.f_hz).arg(reach, 0, 'g', 4).arg(a_max);
+    } else if (fopdt) {
+        const double reach = fopdt->K * a_max;
+        if (hi > reach)
+            return QStringLiteral("reference reaches %1 N, beyond the rig's reach at b = %2 deg, f = %3 Hz: "
+                                  "the FOPDT gain gives at most %4 N with a <= %5 deg")
+                .arg(hi).arg(c.b_deg).arg(c.f_hz).arg(reach, 0, 'g', 4).arg(a_max);
+    }
+    return {};
+}
+
 bool runTracking(Rig& rig, AcquisitionLoop& loop, const TrackingConfig& c, double pre_roll_s, CsvWriter* csv,
                  const std::function<bool()>& stop_requested, TrackingJobResult* result)
 {

@@ -21,6 +21,12 @@ struct TrackingJobResult {
     QString error;
 };
 
+// Empty when the loop can follow c.reference over c.duration_s at c.b_deg, c.f_hz, otherwise one
+// sentence starting "reference ...": a reference below 0 N (the loop pushes forward), or above what
+// the static model (`model`, preferred) or the FOPDT gain (`fopdt`) reaches within the rig's
+// limits. Either may be null.
+QString referenceOutOfReach(const TrackingConfig& c, const Feedforward* model, const FopdtPlant* fopdt);
+
 // `csv` may be null; when given, the runner writes its rows there and a "pre_roll" metadata
 // line follows a pre-roll. Returns result.completed.
 bool runTracking(Rig& rig, AcquisitionLoop& loop, const TrackingConfig& config, double pre_roll_s, CsvWriter* csv,

@@ -420,8 +420,8 @@ bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b
         return false;
     }
     const QString why = gains_.check();
-    if (!why.isEmpty()) {
-        *error = why;
+    if (!has_model_ || !why.isEmpty()) {
+        *error = has_model_ ? why : tr("Load a FOPDT model first");
         return false;
     }
     TrackingConfig c;
@@ -448,6 +448,11 @@ bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b
         if (!ff)
             return false;
         c.feedforward = ff;
+    }
+    const QString reach = referenceOutOfReach(c, c.feedforward.get(), &plant_);
+    if (!reach.isEmpty()) {
+        *error = tr("The %1").arg(reach);
+        return false;
     }
     auto result = std::make_shared<TrackingJobResult>();
     ExperimentJob job = [c, result](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* e) {
