@@ -954,6 +954,104 @@
     </message>
 </context>
 <context>
+    <name>finlab::ui::RigRunBox</name>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="72"/>
+        <source>A run is already going</source>
+        <translation>Ya hay una ejecución en curso</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="76"/>
+        <source>Connect a rig first (Rig &gt; Connect)</source>
+        <translation>Conecte primero un banco (Banco &gt; Conectar)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="99"/>
+        <source>The %1</source>
+        <translation>No se puede: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="123"/>
+        <source>Running %1 on %2 for %3 s…</source>
+        <translation>Ejecutando %1 sobre %2 durante %3 s…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="138"/>
+        <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
+        <translation>%1: RMSE %2 N, |error| máximo tras el primer ciclo %3 N</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="141"/>
+        <source>%1 ended early: %2; the tail is centred</source>
+        <translation>%1 terminó antes: %2; la cola está centrada</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="155"/>
+        <source>Run on the rig</source>
+        <translation>Ejecutar en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="156"/>
+        <source>Reference</source>
+        <translation>Referencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
+        <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
+        <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:ARCHIVO</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
+        <source>Duration</source>
+        <translation>Duración</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
+        <source>Offset b</source>
+        <translation>Desplazamiento b</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
+        <source>Frequency f</source>
+        <translation>Frecuencia f</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
+        <source>Run on rig</source>
+        <translation>Ejecutar en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
+        <source>Stop</source>
+        <translation>Parar</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
+        <source>Tracking time on the rig</source>
+        <translation>Tiempo de seguimiento en el banco</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
+        <source>Tail offset held during the run</source>
+        <translation>Desplazamiento de la cola mantenido durante la ejecución</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
+        <source>Flapping frequency held during the run</source>
+        <translation>Frecuencia de oscilación mantenida durante la ejecución</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
+        <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
+        <translation>Seguir la referencia en el banco conectado con el controlador mostrado, como finlab track</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
+        <source>Abort the run; the tail is centred</source>
+        <translation>Abortar la ejecución; la cola se centra</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::RunComparison</name>
     <message>
         <location filename="../ui/tuning/run_comparison.cpp" line="74"/>
@@ -1642,378 +1740,283 @@
 <context>
     <name>finlab::ui::TuningPanel</name>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="212"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="174"/>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="213"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="175"/>
         <source>K %1 N/deg, τ %2 s, L %3 s</source>
         <translation>K %1 N/grado, τ %2 s, L %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="341"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="303"/>
         <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
         <translation>Cargue un modelo FOPDT (un JSON de fit-step, o «Ajustar un controlador con este modelo…» en la vista de modelos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="322"/>
         <source> rad/s</source>
         <translation> rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="361"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="323"/>
         <source> deg/N</source>
         <translation> grados/N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="362"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="365"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="324"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="326"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="327"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="366"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="328"/>
         <source> N</source>
         <translation> N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="370"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="371"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="332"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="333"/>
         <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
         <translation>INESTABLE: el lazo no tiene margen de fase positivo o su margen de ganancia es menor que 1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="342"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="343"/>
         <source>reference</source>
         <translation>referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="342"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="343"/>
         <source>force on the model</source>
         <translation>fuerza sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="382"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="344"/>
         <source>Simulated step to %1 N</source>
         <translation>Escalón simulado a %1 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="383"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="345"/>
         <source>Simulated half-sine %1 → %2 N, period %3 s</source>
         <translation>Semiseno simulado %1 → %2 N, periodo %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="386"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="348"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="386"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="348"/>
         <source>force (N)</source>
         <translation>fuerza (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
-        <source>A run is already going</source>
-        <translation>Ya hay una ejecución en curso</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
-        <source>Connect a rig first (Rig &gt; Connect)</source>
-        <translation>Conecte primero un banco (Banco &gt; Conectar)</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="424"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
         <source>Load a FOPDT model first</source>
         <translation>Cargue primero un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="392"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>La prealimentación necesita un modelo estático: cargue un JSON de finlab fit</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
-        <source>The %1</source>
-        <translation>No se puede: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="385"/>
         <source>%1 by hand</source>
         <translation>%1 a mano</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
-        <source>Running %1 on %2 for %3 s…</source>
-        <translation>Ejecutando %1 sobre %2 durante %3 s…</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
-        <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
-        <translation>%1: RMSE %2 N, |error| máximo tras el primer ciclo %3 N</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
-        <source>%1 ended early: %2; the tail is centred</source>
-        <translation>%1 terminó antes: %2; la cola está centrada</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="407"/>
         <source>Open a FOPDT model</source>
         <translation>Abrir un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="514"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="407"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
         <source>Model JSON (*.json)</source>
         <translation>JSON de modelo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="514"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
         <source>Open a static model</source>
         <translation>Abrir un modelo estático</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="430"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Modelo K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="432"/>
         <source>No model</source>
         <translation>Sin modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="532"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="433"/>
         <source>Load FOPDT model…</source>
         <translation>Cargar modelo FOPDT…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="434"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controlador (forma paralela, segundos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="435"/>
         <source>Type</source>
         <translation>Tipo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="436"/>
         <source>Tuning</source>
         <translation>Ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (grados/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (grados/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (grados s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="439"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Prealimentación (inversa del modelo estático)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="440"/>
         <source>Load static model…</source>
         <translation>Cargar modelo estático…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="442"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>En el banco la prealimentación invierte un modelo de finlab fit; sobre el modelo simulado es r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
         <source>Loop on the model</source>
         <translation>Lazo sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Phase margin</source>
         <translation>Margen de fase</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Gain margin</source>
         <translation>Margen de ganancia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Crossover</source>
         <translation>Cruce</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="543"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Ultimate gain</source>
         <translation>Ganancia última</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
         <source>Ultimate period</source>
         <translation>Periodo último</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
         <source>Step overshoot</source>
         <translation>Sobreimpulso al escalón</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
         <source>Step rise (10–90 %)</source>
         <translation>Subida al escalón (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
         <source>Step settling (2 %)</source>
         <translation>Establecimiento al escalón (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
         <source>Half-sine RMSE</source>
         <translation>RMSE del semiseno</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
-        <source>Run on the rig</source>
-        <translation>Ejecutar en el banco</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
-        <source>Reference</source>
-        <translation>Referencia</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
-        <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
-        <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:ARCHIVO</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
-        <source>Duration</source>
-        <translation>Duración</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
-        <source>Offset b</source>
-        <translation>Desplazamiento b</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
-        <source>Frequency f</source>
-        <translation>Frecuencia f</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
-        <source>Run on rig</source>
-        <translation>Ejecutar en el banco</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
-        <source>Stop</source>
-        <translation>Parar</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Leer un modelo FOPDT: el JSON de finlab fit-step o de la vista de modelos</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI o PID, forma paralela: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
         <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>Las reglas de ajuste de finlab tune, las ganancias del artículo, o manual (editar las ganancias)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="451"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Sumar a la orden la inversa del modelo estático (los controladores ff- de finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Leer un modelo estático (JSON de finlab fit) para la prealimentación en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="453"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Ganancia proporcional, grados de amplitud por N de error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Ganancia integral, grados por N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="455"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Ganancia derivativa, grados·s por N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Constante de tiempo del filtro derivativo (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
-        <source>Tracking time on the rig</source>
-        <translation>Tiempo de seguimiento en el banco</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
-        <source>Tail offset held during the run</source>
-        <translation>Desplazamiento de la cola mantenido durante la ejecución</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
-        <source>Flapping frequency held during the run</source>
-        <translation>Frecuencia de oscilación mantenida durante la ejecución</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="567"/>
-        <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
-        <translation>Seguir la referencia en el banco conectado con el controlador mostrado, como finlab track</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="568"/>
-        <source>Abort the run; the tail is centred</source>
-        <translation>Abortar la ejecución; la cola se centra</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="569"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Respuesta al escalón en lazo cerrado simulada sobre el modelo, con el retardo exacto</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="570"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Respuesta en lazo cerrado a la referencia semiseno simulada sobre el modelo</translation>
     </message>

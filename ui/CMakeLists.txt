@@ -4,7 +4,7 @@ add_library(finlab_ui STATIC
   session_status_bar.cpp export_dialog.cpp language.cpp
   plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp
   main_window_analysis.cpp models/model_view.cpp models/static_model_page.cpp models/step_model_page.cpp
-  tuning/tuning_panel.cpp tuning/run_comparison.cpp
+  tuning/tuning_panel.cpp tuning/run_comparison.cpp tuning/rig_run_box.cpp
   ${PROJECT_SOURCE_DIR}/resources/finlab.qrc)
 target_include_directories(finlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_ui PUBLIC finlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)

@@ -11,7 +11,6 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
@@ -22,6 +21,7 @@
 #include "control/tuning.h"
 #include "plot/plot_view.h"
 #include "session/rig_session.h"
+#include "tuning/rig_run_box.h"
 #include "tuning/run_comparison.h"
 
 namespace finlab::ui {
@@ -54,7 +54,6 @@ TuningPanel::TuningPanel(RigSession* session, QWidget* parent)
 {
     setObjectName("tuningPanel");
     buildControls();
-    connect(session_, &RigSession::experimentFinished, this, &TuningPanel::takeRunResult);
     retranslate();
     updateAnalysis();
 }
@@ -123,50 +122,13 @@ void TuningPanel::buildControls()
     status_->setWordWrap(true);
     grid->addWidget(status_, 10, 0, 1, 2);
 
-    run_group_ = new QGroupBox(this);
-    reference_label_ = new QLabel(run_group_);
-    duration_label_ = new QLabel(run_group_);
-    b_label_ = new QLabel(run_group_);
-    f_label_ = new QLabel(run_group_);
-    reference_ = new QLineEdit(QStringLiteral("half-sine:min=0.2,max=0.45,period=10"), run_group_);
-    reference_->setObjectName("runReference");
-    duration_ = new QDoubleSpinBox(run_group_);
-    duration_->setObjectName("runDuration");
-    duration_->setRange(1.0, 3600.0);
-    duration_->setValue(30.0);
-    duration_->setSuffix(QStringLiteral(" s"));
-    b_ = new QDoubleSpinBox(run_group_);
-    b_->setObjectName("runOffset");
-    b_->setRange(-20.0, 20.0);
-    b_->setSuffix(QStringLiteral(" °"));
-    f_ = new QDoubleSpinBox(run_group_);
-    f_->setObjectName("runFrequency");
-    f_->setRange(0.1, 5.0);
-    f_->setSingleStep(0.1);
-    f_->setValue(1.4);
-    f_->setSuffix(QStringLiteral(" Hz"));
-    run_ = new QPushButton(run_group_);
-    run_->setObjectName("runOnRig");
-    stop_ = new QPushButton(run_group_);
-    stop_->setObjectName("stopRun");
-    stop_->setEnabled(false);
-    run_status_ = new QLabel(run_group_);
-    run_status_->setObjectName("runStatus");
-    run_status_->setWordWrap(true);
-    auto* run_form = new QFormLayout(run_group_);
-    run_form->addRow(reference_label_, reference_);
-    run_form->addRow(duration_label_, duration_);
-    run_form->addRow(b_label_, b_);
-    run_form->addRow(f_label_, f_);
-    auto* run_buttons = new QHBoxLayout;
-    run_buttons->addWidget(run_);
-    run_buttons->addWidget(stop_);
-    run_form->addRow(run_buttons);
-    run_form->addRow(run_status_);
+    run_box_ = new RigRunBox(session_, [this](const RigLimits& limits, RigRunController* out, QString* e) {
+        return currentController(limits, out, e);
+    }, this);
 
     auto* left = new QWidget(this);
     auto* left_layout = new QVBoxLayout(left);
-    for (QGroupBox* g : {model_group_, controller_group_, figures_group_, run_group_})
+    for (QGroupBox* g : {model_group_, controller_group_, figures_group_, static_cast<QGroupBox*>(run_box_)})
         left_layout->addWidget(g);
     left_layout->addStretch(1);
     auto* scroll = new QScrollArea(this);
@@ -201,8 +163,8 @@ void TuningPanel::buildControls()
     connect(feedforward_, &QCheckBox::toggled, this, [this] { updateAnalysis(); });
     for (QDoubleSpinBox* box : boxes)
         connect(box, &QDoubleSpinBox::valueChanged, this, [this] { gainsEdited(); });
-    connect(run_, &QPushButton::clicked, this, [this] { startRunFromForm(); });
-    connect(stop_, &QPushButton::clicked, this, [this] { session_->abortExperiment(); });
+    connect(run_box_, &RigRunBox::runRecorded, comparison_, &RunComparison::addRun);
+    connect(run_box_, &RigRunBox::runFinished, this, &TuningPanel::runFinished);
 }
 
 void TuningPanel::setModel(const FopdtModel& model)
@@ -402,103 +364,42 @@ QString TuningPanel::controllerName() const
     return (feedforward_->isChecked() ? QStringLiteral("ff-") : QString()) + type_box_->currentText();
 }
 
-void TuningPanel::startRunFromForm()
-{
-    QString e;
-    if (!runOnRig(reference_->text(), duration_->value(), b_->value(), f_->value(), &e))
-        run_status_->setText(e);
-}
-
 bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b_deg, double f_hz, QString* error)
 {
-    if (pending_) {
-        *error = tr("A run is already going");
-        return false;
-    }
-    if (!session_->isConnected()) {
-        *error = tr("Connect a rig first (Rig > Connect)");
-        return false;
-    }
+    return run_box_->runOnRig(reference, duration_s, b_deg, f_hz, error);
+}
+
+bool TuningPanel::isRunning() const { return run_box_->isRunning(); }
+
+bool TuningPanel::currentController(const RigLimits& limits, RigRunController* out, QString* error) const
+{
     const QString why = gains_.check();
     if (!has_model_ || !why.isEmpty()) {
         *error = has_model_ ? why : tr("Load a FOPDT model first");
         return false;
     }
-    TrackingConfig c;
-    if (!ForceReference::parse(reference, &c.reference, error))
-        return false;
-    c.duration_s = duration_s;
-    c.b_deg = b_deg;
-    c.f_hz = f_hz;
-    c.limits = session_->limits();
-    const QString limit = c.limits.check({0.0, b_deg, f_hz});
-    if (!limit.isEmpty()) {
-        *error = limit;
-        return false;
-    }
-    c.pid.gains = gains_;
-    c.pid.Tf_s = Tf_s_;
+    RigRunController c;
+    c.controller = controllerName();
+    const QString rule_name = rule_box_->currentText();
+    c.name = kPaperPresets.contains(rule_name)      ? rule_name
+             : rule_name == QLatin1String("manual") ? tr("%1 by hand").arg(c.controller)
+                                                    : QStringLiteral("%1 %2").arg(c.controller, rule_name);
+    c.gains = gains_;
+    c.Tf_s = Tf_s_;
+    c.plant = plant_;
     if (feedforward_->isChecked()) {
-        if (!static_ff_) {
+        if (static_source_.isEmpty()) {
             *error = tr("The feedforward needs a static model: load a finlab fit JSON");
             return false;
         }
-        // Re-read against the connected rig's limits, so the inverse stays inside them.
-        auto ff = StaticModelFeedforward::load(static_source_, c.limits, error);
+        // Read against the connected rig's limits, so the inverse stays inside them.
+        auto ff = StaticModelFeedforward::load(static_source_, limits, error);
         if (!ff)
             return false;
         c.feedforward = ff;
     }
-    const QString reach = referenceOutOfReach(c, c.feedforward.get(), &plant_);
-    if (!reach.isEmpty()) {
-        *error = tr("The %1").arg(reach);
-        return false;
-    }
-    auto result = std::make_shared<TrackingJobResult>();
-    ExperimentJob job = [c, result](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* e) {
-        const bool ok = runTracking(loop.rig(), loop, c, 0.0, nullptr, [&stop] { return stop.load(); }, result.get());
-        if (!ok)
-            *e = result->interrupted ? QStringLiteral("stopped") : result->error;
-        return ok;
-    };
-    if (!session_->startExperiment(std::move(job), error))
-        return false;
-    pending_ = result;
-    reference_->setText(c.reference.spec());  // the form shows what runs, however it was started
-    duration_->setValue(duration_s);
-    b_->setValue(b_deg);
-    f_->setValue(f_hz);
-    const QString rule_name = rule_box_->currentText();
-    pending_record_ = TrackingRunRecord{};
-    pending_record_.controller = controllerName();
-    pending_record_.name = kPaperPresets.contains(rule_name) ? rule_name
-                           : rule_name == QLatin1String("manual") ? tr("%1 by hand").arg(controllerName())
-                                                                  : QStringLiteral("%1 %2").arg(controllerName(), rule_name);
-    pending_record_.gains = gains_;
-    pending_record_.reference = c.reference.spec();
-    run_->setEnabled(false);
-    stop_->setEnabled(true);
-    run_status_->setText(tr("Running %1 on %2 for %3 s…").arg(pending_record_.name, c.reference.spec()).arg(duration_s));
+    *out = c;
     return true;
-}
-
-void TuningPanel::takeRunResult(bool ok, const QString& message)
-{
-    if (!pending_)
-        return;  // another panel's experiment
-    pending_record_.result = *pending_;
-    pending_.reset();
-    run_->setEnabled(true);
-    stop_->setEnabled(false);
-    const TrackingMetrics& m = pending_record_.result.metrics;
-    if (!pending_record_.result.rows.empty())
-        comparison_->addRun(pending_record_);
-    const QString text = ok ? tr("%1: RMSE %2 N, max |error| after the first cycle %3 N")
-                                  .arg(pending_record_.name, QString::number(m.rmse_N, 'f', 4),
-                                       QString::number(m.max_abs_error_N, 'f', 4))
-                            : tr("%1 ended early: %2; the tail is centred").arg(pending_record_.name, message);
-    run_status_->setText(text);
-    emit runFinished(ok, text);
 }
 
 void TuningPanel::chooseModelFile()
@@ -544,14 +445,6 @@ void TuningPanel::retranslate()
                                tr("Ultimate period"), tr("Step overshoot"), tr("Step rise (10–90 %)"),
                                tr("Step settling (2 %)"), tr("Half-sine RMSE")};
     for (int i = 0; i < 10; ++i) figure_names_[i]->setText(names[i]);
-    run_group_->setTitle(tr("Run on the rig"));
-    reference_label_->setText(tr("Reference"));
-    reference_->setToolTip(tr("half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE"));
-    duration_label_->setText(tr("Duration"));
-    b_label_->setText(tr("Offset b"));
-    f_label_->setText(tr("Frequency f"));
-    run_->setText(tr("Run on rig"));
-    stop_->setText(tr("Stop"));
     load_model_->setToolTip(tr("Read a FOPDT model: the JSON of finlab fit-step or of the model view"));
     type_box_->setToolTip(tr("P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt"));
     rule_box_->setToolTip(tr("The tuning rules of finlab tune, the paper's gains, or manual (edit the gains)"));
@@ -561,11 +454,6 @@ void TuningPanel::retranslate()
     ki_->setToolTip(tr("Integral gain, deg per N·s"));
     kd_->setToolTip(tr("Derivative gain, deg·s per N"));
     tf_->setToolTip(tr("Derivative filter time constant (0: Td / 10)"));
-    duration_->setToolTip(tr("Tracking time on the rig"));
-    b_->setToolTip(tr("Tail offset held during the run"));
-    f_->setToolTip(tr("Flapping frequency held during the run"));
-    run_->setToolTip(tr("Track the reference on the connected rig with the controller shown, as finlab track"));
-    stop_->setToolTip(tr("Abort the run; the tail is centred"));
     step_plot_->setToolTip(tr("Closed-loop step response simulated on the model, delay exact"));
     half_sine_plot_->setToolTip(tr("Closed-loop response to the half-sine reference simulated on the model"));
 }

@@ -15,14 +15,13 @@
 #include "control/tuning_responses.h"
 #include "identification/fopdt_model.h"
 #include "plot/plot_history.h"
-#include "tuning/tracking_run_record.h"
+#include "rig/rig_limits.h"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
-class QLineEdit;
 class QPushButton;
 
 namespace finlab {
@@ -32,7 +31,9 @@ class RigSession;
 namespace finlab::ui {
 
 class PlotView;
+class RigRunBox;
 class RunComparison;
+struct RigRunController;
 
 class TuningPanel : public QWidget {
     Q_OBJECT
@@ -65,7 +66,7 @@ public:
 
     // Starts a tracking run on the connected rig with the controller as shown.
     bool runOnRig(const QString& reference, double duration_s, double b_deg, double f_hz, QString* error);
-    bool isRunning() const { return pending_ != nullptr; }
+    bool isRunning() const;
     RunComparison* comparison() const { return comparison_; }
     QDoubleSpinBox* kpBox() const { return kp_; }
     QDoubleSpinBox* kiBox() const { return ki_; }
@@ -87,8 +88,7 @@ private:
     void showGains();
     void chooseModelFile();
     void chooseStaticFile();
-    void startRunFromForm();
-    void takeRunResult(bool ok, const QString& message);
+    bool currentController(const RigLimits& limits, RigRunController* out, QString* error) const;
     QString controllerName() const;
 
     RigSession* session_;
@@ -104,13 +104,10 @@ private:
     UltimatePoint ultimate_;
     TuningResponses responses_;
     PlotHistory step_history_, half_sine_history_;
-    std::shared_ptr<TrackingJobResult> pending_;
-    TrackingRunRecord pending_record_;
 
     QGroupBox* model_group_;
     QGroupBox* controller_group_;
     QGroupBox* figures_group_;
-    QGroupBox* run_group_;
     QLabel* model_label_;
     QPushButton* load_model_;
     QLabel* type_label_;
@@ -128,17 +125,7 @@ private:
     QLabel* figure_names_[10];
     QLabel* figure_values_[10];
     QLabel* status_;
-    QLabel* reference_label_;
-    QLabel* duration_label_;
-    QLabel* b_label_;
-    QLabel* f_label_;
-    QLineEdit* reference_;
-    QDoubleSpinBox* duration_;
-    QDoubleSpinBox* b_;
-    QDoubleSpinBox* f_;
-    QPushButton* run_;
-    QPushButton* stop_;
-    QLabel* run_status_;
+    RigRunBox* run_box_;
     PlotView* step_plot_;
     PlotView* half_sine_plot_;
     RunComparison* comparison_;
