@@ -21,6 +21,7 @@ class PlotsPanel;
 class PolarView;
 class RecordingPanel;
 class RigPanel;
+class SessionsWindow;
 class SessionStatusBar;
 class StatsPanel;
 class TailPanel;
@@ -46,6 +47,10 @@ public:
     // Analysis > Models… and Analysis > Controller tuning… (windows of their own, main_window_analysis.cpp).
     ModelView* modelView() const { return model_view_; }
     TuningPanel* tuningPanel() const { return tuning_panel_; }
+    // File > Sessions…: the sessions browser and the fin comparison (created with the window, so
+    // that other views can connect to its browser's open…Requested signals).
+    SessionsWindow* sessionsWindow() const { return sessions_window_; }
+    void showSessions();
 
     // Stop flapping and centre the tail (the Stop button, Esc).
     void stopTail();
@@ -111,6 +116,8 @@ private:
     QMenu* analysis_menu_ = nullptr;
     QAction* models_ = nullptr;
     QAction* tuning_ = nullptr;
+    QAction* sessions_;
+    SessionsWindow* sessions_window_;
 };
 
 // Builds the window on the given rig factory with the application's settings and runs the
