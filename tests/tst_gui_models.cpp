@@ -2,7 +2,9 @@
 // step` on the simulated rig): its basket table shows what `finlab fit --compare` prints and
 // writes, the recommended basket marked; its FOPDT shows `finlab fit-step`'s K, tau, L; the
 // models it saves are the files those commands write, and `finlab tune` reads them.
+#include <QAction>
 #include <QApplication>
+#include <QSettings>
 #include <QComboBox>
 #include <QFont>
 #include <QJsonArray>
@@ -19,7 +21,13 @@
 
 #include "identification/regressor_terms.h"
 #include "identification/static_model.h"
+#include "language.h"
+#include "main_window.h"
 #include "models/model_view.h"
+#include "rig/sim/sim_rig.h"
+#include "sessions/sessions_browser.h"
+#include "sessions/sessions_window.h"
+#include "tuning/tuning_panel.h"
 #include "models/static_model_page.h"
 #include "models/step_model_page.h"
 #include "plot/plot_view.h"
@@ -261,6 +269,28 @@ private slots:
         }
         qInfo("sweep results.csv: recommended %s of 4 baskets",
               qPrintable(table->item(page->recommendedRow(), StaticModelPage::Basket)->text()));
+    }
+
+    // The window: Analysis > Models…, and the sessions browser's "open in the model view".
+    void theWindowOpensASessionFromTheSessionsBrowser()
+    {
+        QSettings settings(dir_.filePath("finlab.ini"), QSettings::IniFormat);
+        settings.setValue("language", "en");
+        Language language;
+        MainWindow w([](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+            return std::make_unique<SimRig>(sim);
+        }, &settings, &language);
+        QVERIFY(w.findChild<QAction*>("modelsAction"));
+        QVERIFY(!w.modelView()->isVisible());
+        emit w.sessionsWindow()->browser()->openModelsRequested(step_);
+        QVERIFY(w.modelView()->isVisible());
+        QCOMPARE(w.modelView()->sessionDir(), QDir(step_).absolutePath());
+        QVERIFY(w.modelView()->stepPage()->hasModel());
+        // "Tune this model" shows the tuning panel on it.
+        w.modelView()->findChild<QPushButton*>("tuneFopdt")->click();
+        QVERIFY(w.tuningPanel()->isVisible());
+        QVERIFY(w.tuningPanel()->hasModel());
+        QVERIFY(!w.tuningPanel()->figureText("pm").isEmpty());
     }
 
     void aFolderWithoutDataIsRefused()

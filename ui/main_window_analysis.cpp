@@ -5,6 +5,8 @@
 
 #include "main_window.h"
 #include "models/model_view.h"
+#include "sessions/sessions_browser.h"
+#include "sessions/sessions_window.h"
 #include "tuning/tuning_panel.h"
 
 namespace finlab::ui {
@@ -21,6 +23,16 @@ void MainWindow::createAnalysisViews()
         tuning_panel_->setModel(m);
         tuning_panel_->show();
         tuning_panel_->raise();
+    });
+    // The sessions browser opens a session's models here.
+    connect(sessions_window_->browser(), &SessionsBrowser::openModelsRequested, this, [this](const QString& dir) {
+        QString error;
+        if (!model_view_->openSession(dir, &error)) {
+            showMessage(error);
+            return;
+        }
+        model_view_->show();
+        model_view_->raise();
     });
     models_ = new QAction(this);
     models_->setObjectName("modelsAction");
