@@ -3,6 +3,8 @@ add_library(finlab_ui STATIC
   main_window.cpp rig_panel.cpp tail_panel.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
   session_status_bar.cpp export_dialog.cpp language.cpp
   plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp
+  main_window_analysis.cpp models/model_view.cpp models/static_model_page.cpp models/step_model_page.cpp
+  tuning/tuning_panel.cpp tuning/run_comparison.cpp tuning/rig_run_box.cpp
   plot/data_chart_view.cpp
   sessions/sessions_browser.cpp sessions/fin_comparison_view.cpp sessions/sessions_window.cpp sessions/report_pdf.cpp
   plot/scatter_view.cpp wizards/heatmap_view.cpp wizards/experiments_menu.cpp wizards/sweep_wizard.cpp

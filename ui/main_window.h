@@ -26,6 +26,8 @@ class SessionStatusBar;
 class StatsPanel;
 class TailPanel;
 class ExperimentsMenu;
+class ModelView;
+class TuningPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -43,6 +45,9 @@ public:
     StatsPanel* statsPanel() const { return stats_; }
     SessionStatusBar* sessionStatusBar() const { return status_; }
     QToolButton* stopButton() const { return stop_button_; }
+    // Analysis > Models… and Analysis > Controller tuning… (windows of their own, main_window_analysis.cpp).
+    ModelView* modelView() const { return model_view_; }
+    TuningPanel* tuningPanel() const { return tuning_panel_; }
     // File > Sessions…: the sessions browser and the fin comparison (created with the window, so
     // that other views can connect to its browser's open…Requested signals).
     SessionsWindow* sessionsWindow() const { return sessions_window_; }
@@ -73,6 +78,8 @@ private:
     void showAbout();
     void exportImageDialog();
     void exportDataDialog();
+    void createAnalysisViews();
+    void retranslateAnalysis();
 
     QSettings* settings_;
     Language* language_;
@@ -106,6 +113,11 @@ private:
     QAction* lang_en_;
     QAction* lang_es_;
     QActionGroup* lang_group_;
+    ModelView* model_view_ = nullptr;
+    TuningPanel* tuning_panel_ = nullptr;
+    QMenu* analysis_menu_ = nullptr;
+    QAction* models_ = nullptr;
+    QAction* tuning_ = nullptr;
     QAction* sessions_;
     SessionsWindow* sessions_window_;
     ExperimentsMenu* experiments_menu_ = nullptr;

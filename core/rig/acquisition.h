@@ -34,8 +34,9 @@ public:
     bool tare(double seconds, QString* error);
 
     const ProcessedSample& last() const { return last_; }
-    // For experiment jobs that receive only the loop (RigSession::startExperiment).
-    Rig& rig() { return rig_; }
+    // For experiment jobs that receive only the loop (RigSession::startExperiment): they command
+    // the tail through the rig it reads.
+    Rig& rig() const { return rig_; }
     const AcquisitionPipeline& pipeline() const { return pipeline_; }
 
 private:
