@@ -51,6 +51,6 @@ if(FINLAB_FUZZ)
 elseif(FINLAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(FINLAB_BUILD_FIRMWARE)
+if(FINLAB_BUILD_FIRMWARE AND NOT FINLAB_FUZZ)  # a fuzzing build is the core and its fuzz targets only
   add_subdirectory(firmware)
 endif()
