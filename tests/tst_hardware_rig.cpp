@@ -1,5 +1,8 @@
 // HardwareRig against the simulated FT300 and servo firmware: the Rig contract on real devices.
 #include <QtTest>
+#include <chrono>
+#include <functional>
+#include <thread>
 
 #include "devices/hardware_rig.h"
 #include "fake_ft300.h"
@@ -23,6 +26,26 @@ HardwareRigConfig configFor(const FakeFt300& ft, const FakeServoFirmware* servo)
 }
 
 QStringList commandsSent(const FakeServoFirmware& fw) { return fw.received().filter(QRegularExpression("^[^?]")); }
+
+bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
+{
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (!condition()) {
+        if (std::chrono::steady_clock::now() > end)
+            return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+}
+
+// Reads until one read succeeds again (at most `reads` attempts), as a caller riding out an outage.
+bool readsAgain(HardwareRig& rig, std::vector<Sample>& samples, int reads, QString* e)
+{
+    for (int i = 0; i < reads; ++i)
+        if (rig.read(samples, 500, e))
+            return true;
+    return false;
+}
 }  // namespace
 
 class TestHardwareRig : public QObject {
@@ -104,6 +127,101 @@ private slots:
         QVERIFY(!rig.health().connected);
         QVERIFY(rig.health().warning.contains("lost"));
         rig.close();
+    }
+
+    void lostSensorComesBackAndTheRigCarriesOn()
+    {
+        FakeFt300 ft;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY(ft.open(&e) && fw.open(&e));
+        HardwareRig rig(configFor(ft, &fw));
+        QVERIFY2(rig.open(&e), qPrintable(e));
+        QVERIFY(rig.setWaveform({30, 0, 1}, &e));
+        std::vector<Sample> samples;
+        while (samples.size() < 10)
+            QVERIFY(rig.read(samples, 2000, &e));
+        ft.vanish();
+        while (rig.read(samples, 5000, &e)) {
+        }
+        QVERIFY2(e.contains("lost"), qPrintable(e));
+        QCOMPARE(rig.health().sensor_losses, quint64(1));
+        // The read that reported the loss had already stopped the tail.
+        QCOMPARE(commandsSent(fw).back(), QStringLiteral("S"));
+        QCOMPARE(fw.a(), 0.0);
+        const std::size_t before = samples.size();
+        const double t_before = samples.back().t_s;
+        ft.reappear();
+        QVERIFY2(readsAgain(rig, samples, 40, &e), qPrintable(e));
+        const StreamHealth h = rig.health();
+        QVERIFY(h.connected);
+        QCOMPARE(h.sensor_losses, quint64(1));
+        QVERIFY2(h.warning.contains("was lost 1 time(s)"), qPrintable(h.warning));
+        QVERIFY(samples.size() > before);
+        QVERIFY(samples[before].t_s > t_before);  // time runs on across the outage
+        QCOMPARE(samples[before].waveform.a_deg, 0.0);  // centred, until told to flap again
+        QVERIFY2(rig.setWaveform({20, 0, 1}, &e), qPrintable(e));
+        QCOMPARE(fw.a(), 20.0);
+        rig.close();
+        QCOMPARE(fw.a(), 0.0);
+    }
+
+    void silentServoLinkStopsTheTailAndTheRigCarriesOnWhenItAnswers()
+    {
+        FakeFt300 ft;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY(ft.open(&e) && fw.open(&e));
+        HardwareRigConfig c = configFor(ft, &fw);
+        c.servo.keepalive_ms = 100;
+        c.servo.dead_after_ms = 600;
+        HardwareRig rig(c);
+        QVERIFY2(rig.open(&e), qPrintable(e));
+        QVERIFY(rig.setWaveform({30, 0, 1}, &e));
+        std::vector<Sample> samples;
+        while (samples.size() < 10)
+            QVERIFY(rig.read(samples, 2000, &e));
+        QCOMPARE(fw.a(), 30.0);
+        QCOMPARE(rig.health().servo_losses, quint64(0));
+        const int commands_before = commandsSent(fw).size();
+
+        fw.setSilent(true);  // the firmware still hears the host but answers nothing
+        int reads = 0;
+        while (rig.read(samples, 2000, &e))
+            QVERIFY(++reads < 1000);
+        QVERIFY2(e.contains("servo link on " + fw.portPath() + " stopped answering") && e.contains("tail commanded to stop"),
+                 qPrintable(e));
+        // The read that noticed it sent the stop (S, unanswered) before returning.
+        QVERIFY(eventually([&] { return commandsSent(fw).size() == commands_before + 1; }, 1000));
+        QCOMPARE(commandsSent(fw).back(), QStringLiteral("S"));
+        QCOMPARE(fw.a(), 0.0);
+        StreamHealth h = rig.health();
+        QVERIFY(!h.servo_alive);
+        QVERIFY(h.connected);  // the sensor is fine
+        QCOMPARE(h.servo_losses, quint64(1));
+        QVERIFY2(h.warning.contains("servo link on " + fw.portPath() + " is dead"), qPrintable(h.warning));
+        // While it stays silent, reads fail and hand out nothing (the tail's state is unknown).
+        const std::size_t before = samples.size();
+        const double t_before = samples.back().t_s;
+        QVERIFY(!rig.read(samples, 300, &e));
+        QVERIFY2(e.contains("silent"), qPrintable(e));
+        QCOMPARE(samples.size(), before);
+
+        fw.setSilent(false);
+        QVERIFY2(readsAgain(rig, samples, 40, &e), qPrintable(e));
+        h = rig.health();
+        QVERIFY(h.servo_alive);
+        QCOMPARE(h.servo_losses, quint64(1));
+        QVERIFY2(h.warning.contains("stopped answering 1 time(s)"), qPrintable(h.warning));
+        // The stop was confirmed (a second S, answered) before samples flowed again, all centred.
+        QCOMPARE(commandsSent(fw).mid(commands_before), (QStringList{"S", "S"}));
+        QVERIFY(samples[before].t_s > t_before);
+        for (std::size_t i = before; i < samples.size(); ++i)
+            QCOMPARE(samples[i].waveform.a_deg, 0.0);
+        QVERIFY2(rig.setWaveform({25, 0, 1}, &e), qPrintable(e));
+        QCOMPARE(fw.a(), 25.0);
+        rig.close();
+        QCOMPARE(fw.a(), 0.0);
     }
 
     void missingServoPortFailsToOpen()

@@ -273,6 +273,7 @@ void Ft300Sensor::markLost(const QString& why)
     std::lock_guard lock(mutex_);
     connected_ = false;
     lost_ = true;
+    ++losses_;
     lost_message_ = QStringLiteral("FT300 on %1 lost: %2; reconnecting").arg(config_.port, why);
     ready_.notify_all();
 }
@@ -371,6 +372,7 @@ StreamHealth Ft300Sensor::health() const
     h.gaps = gaps_;
     h.frames_per_s = rate_;
     h.connected = connected_;
+    h.sensor_losses = losses_;
     h.warning = lost_ ? QStringLiteral("FT300 on %1 lost; reconnecting").arg(config_.port) : latency_warning_;
     return h;
 }

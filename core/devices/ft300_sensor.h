@@ -99,6 +99,7 @@ private:
     Ft300ParserCounters counters_;
     StreamClock clock_;
     std::uint64_t gaps_ = 0;
+    std::uint64_t losses_ = 0;
     double rate_ = 0.0;
 };
 

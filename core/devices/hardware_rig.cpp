@@ -1,5 +1,7 @@
 #include "devices/hardware_rig.h"
 
+#include <chrono>
+
 namespace finlab {
 
 namespace {
@@ -110,7 +112,9 @@ bool HardwareRig::setWaveform(const TailWaveform& w, QString* error)
 void HardwareRig::centre()
 {
     if (servo_ && servo_->alive())
-        servo_->centre(nullptr);  // on a dead link the firmware's watchdog centres the tail
+        servo_->centre(nullptr);
+    else if (servo_)
+        servo_->stopUnconfirmed();  // the firmware may still hear us; else its watchdog centres the tail
     std::lock_guard lock(command_mutex_);
     pending_ = TailWaveform{};
     has_pending_ = true;
@@ -122,18 +126,56 @@ bool HardwareRig::read(std::vector<Sample>& out, int timeout_ms, QString* error)
         if (error) *error = QStringLiteral("the hardware rig is not open");
         return false;
     }
-    if (servo_ && !servo_->alive()) {
-        if (error) *error = QStringLiteral("the servo link on %1 is dead: no answer for %2 ms")
-                               .arg(config_.servo.port).arg(config_.servo.dead_after_ms);
+    if (servo_ && !servo_->alive() && !servoOutage(timeout_ms, error))
         return false;
+    if (servo_lost_) {
+        // The link answers again: make sure the firmware holds what the mirror says (centred).
+        QString why;
+        if (!servo_->centre(&why)) {
+            if (error) *error = QStringLiteral("the servo link on %1 answers again, but: %2").arg(config_.servo.port, why);
+            return false;
+        }
+        servo_lost_ = false;
     }
     frames_.clear();
     if (!sensor_.take(frames_, timeout_ms, error)) {
         centre();  // lost sensor or silence: nothing may flap unobserved
         return false;
     }
+    toSamples(frames_, &out);
+    return true;
+}
+
+bool HardwareRig::servoOutage(int timeout_ms, QString* error)
+{
+    if (!servo_lost_) {
+        // Noticed now: stop the tail in this very read, before anything else.
+        servo_lost_ = true;
+        ++servo_losses_;
+        centre();
+        if (error)
+            *error = QStringLiteral("the servo link on %1 stopped answering (no line for %2 ms): tail commanded to stop")
+                         .arg(config_.servo.port).arg(config_.servo.dead_after_ms);
+        return false;
+    }
+    // Still silent: wait up to timeout_ms for it, dropping the sensor's frames meanwhile.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (!servo_->alive()) {
+        if (std::chrono::steady_clock::now() >= until) {
+            if (error) *error = QStringLiteral("the servo link on %1 is silent; waiting for it").arg(config_.servo.port);
+            return false;
+        }
+        frames_.clear();
+        if (sensor_.take(frames_, 20, nullptr))
+            toSamples(frames_, nullptr);
+    }
+    return true;
+}
+
+void HardwareRig::toSamples(const std::vector<Ft300Frame>& frames, std::vector<Sample>* out)
+{
     const double period = 0.01;
-    for (const Ft300Frame& f : frames_) {
+    for (const Ft300Frame& f : frames) {
         // The time since the last frame ran on the old command; a new one starts at this frame,
         // as the firmware starts it when the line arrives (within one frame of the send).
         if (!first_frame_)
@@ -147,22 +189,29 @@ bool HardwareRig::read(std::vector<Sample>& out, int timeout_ms, QString* error)
             }
         }
         last_slot_ = f.slot;
+        if (!out)
+            continue;
         Sample s;
         s.t_s = static_cast<double>(f.slot) * period;
         s.wrench = decodeWrench(f.raw);
         s.waveform = mirror_.waveform();
         s.phase_cycles = mirror_.phaseCycles();
         s.theta_deg = mirror_.thetaDeg();
-        out.push_back(s);
+        out->push_back(s);
     }
-    return true;
 }
 
 StreamHealth HardwareRig::health() const
 {
     StreamHealth h = sensor_.health();
-    if (servo_ && open_ && !servo_->alive())
+    h.servo_losses = servo_losses_.load();
+    h.servo_alive = !servo_ || !open_ || servo_->alive();
+    if (!h.servo_alive)
         h.warning = QStringLiteral("servo link on %1 is dead").arg(config_.servo.port);
+    else if (h.servo_losses > 0 && h.warning.isEmpty())
+        h.warning = QStringLiteral("the servo link on %1 stopped answering %2 time(s)").arg(config_.servo.port).arg(h.servo_losses);
+    else if (h.connected && h.sensor_losses > 0 && h.warning.isEmpty())
+        h.warning = QStringLiteral("the FT300 on %1 was lost %2 time(s) and reconnected").arg(config_.ft300.port).arg(h.sensor_losses);
     else if (servo_ && servo_->watchdogTrips() > 0 && h.warning.isEmpty())
         h.warning = QStringLiteral("the servo firmware's watchdog centred the tail %1 time(s)").arg(servo_->watchdogTrips());
     return h;

@@ -5,6 +5,14 @@
 // the commanded theta, a, b, f and phase from a host-side mirror of the oscillator the
 // firmware runs, advanced frame by frame. The tail is centred on close, on a device error and
 // when the sensor is lost.
+//
+// Outages: a lost sensor (the FT300 driver reconnects by itself) and a servo link that stopped
+// answering make read() fail, with the tail commanded to stop in the read that notices it; the
+// health says which device is out (connected, servo_alive) and counts the outages. While the
+// servo link is silent the sensor's frames are dropped: the host no longer knows what the tail
+// does, so a commanded theta in them would be a guess. When the link answers again the rig
+// confirms the stop (S, answered) before it hands out samples again, all centred: the caller
+// decides whether to flap again.
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -66,6 +74,13 @@ private:
     bool first_frame_ = true;
     std::uint64_t last_slot_ = 0;
     std::vector<Ft300Frame> frames_;
+    bool servo_lost_ = false;  // acquisition thread only
+    std::atomic<quint64> servo_losses_{0};
+
+    // Turns frames into samples through the mirror; out == nullptr drops them (the mirror still
+    // advances, so the time base stays whole).
+    void toSamples(const std::vector<Ft300Frame>& frames, std::vector<Sample>* out);
+    bool servoOutage(int timeout_ms, QString* error);
 };
 
 }  // namespace finlab

@@ -249,6 +249,13 @@ bool ServoLink::centre(QString* error)
     return transact(QStringLiteral("S"), Expect::Ack, &reply, error);
 }
 
+bool ServoLink::stopUnconfirmed()
+{
+    std::lock_guard lock(mutex_);
+    // A reply arriving later finds no caller waiting for it and is dropped as a stray line.
+    return fd_ >= 0 && sendLine(QStringLiteral("S"));
+}
+
 bool ServoLink::requestStatus(ServoStatus* status, QString* error)
 {
     QString reply;

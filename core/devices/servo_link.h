@@ -52,6 +52,9 @@ public:
     bool hold(double theta_deg, QString* error);
     bool centre(QString* error);  // S: stop and centre
     bool requestStatus(ServoStatus* status, QString* error);
+    // Sends S without waiting for a reply: for a link that stopped answering, whose firmware may
+    // still hear the host. False when the line cannot even be written.
+    bool stopUnconfirmed();
 
     QString version() const;
     ServoStatus lastStatus() const;
