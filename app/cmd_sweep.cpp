@@ -192,6 +192,9 @@ int runSweep(const QStringList& args)
                              if (recorder)
                                  recorder->record(s, {role.test < 0 ? NAN : static_cast<double>(role.test),
                                                       role.measured ? 1.0 : 0.0});
+                         },
+                         [&](const QString& why) {
+                             err() << "finlab sweep: " << why << "; the test in progress will be run again" << Qt::endl;
                          }});
     QElapsedTimer wall;
     wall.start();

@@ -50,6 +50,19 @@ void SweepRunner::fail(const QString& why)
     state_.store(State::Failed);
 }
 
+void SweepRunner::interrupt(const QString& why)
+{
+    if (finished())
+        return;
+    rig_.centre();
+    has_active_ = false;
+    warm_ups_left_ = 0;
+    state_.store(State::Paused);  // the next sample restarts, as after resume()
+    ++interruptions_;
+    if (callbacks_.interrupted)
+        callbacks_.interrupted(why);
+}
+
 bool SweepRunner::command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin)
 {
     rig_.beginTest(index);
@@ -197,6 +210,10 @@ void SweepRunner::endMeasurement(const ProcessedSample& s)
 bool SweepRunner::run(AcquisitionLoop& loop, QString* error, const std::atomic<bool>* stop)
 {
     loop.addConsumer(this);
+    OutageHandling outage;
+    outage.patience_reads = outage_patience_reads_;
+    outage.lost = [this](const QString& why) { interrupt(why); };
+    loop.setOutageHandling(outage);
     const bool ok = loop.runUntil(
         [&](const ProcessedSample&) {
             if (stop && stop->load())
@@ -205,6 +222,7 @@ bool SweepRunner::run(AcquisitionLoop& loop, QString* error, const std::atomic<b
         },
         error);
     loop.removeConsumer(this);
+    loop.setOutageHandling({});
     rig_.centre();
     if (!ok) {
         has_active_ = false;

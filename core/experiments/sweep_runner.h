@@ -13,6 +13,12 @@
 // with tests already done (a resumed session, or after a pause), it first replays the last
 // completed test, unrecorded, as a warm-up: the resumed tests equal an uninterrupted run's.
 //
+// Outages: when the rig loses a device it reconnects by itself (a pulled sensor cable, a silent
+// servo link; see OutageHandling), run() rides it out like a pause: the test in progress is
+// dropped (the rig has stopped the tail), and once samples flow again it is run again after the
+// warm-up, so no test is lost or measured twice. It gives up after outagePatienceReads() failed
+// reads in a row.
+//
 // No printing: results and progress go out through callbacks (the CLI prints, the GUI plots).
 #include <QString>
 #include <atomic>
@@ -53,6 +59,8 @@ public:
         std::function<void(const SweepProgress&)> progress;
         // Every sample, after the runner has acted on it.
         std::function<void(const ProcessedSample&, const SampleRole&)> sample;
+        // A device outage interrupted the run; the test in progress will be run again.
+        std::function<void(const QString& why)> interrupted;
     };
 
     // `done`: the tests a resumed session already completed, in order.
@@ -74,6 +82,10 @@ public:
     const std::vector<TestResult>& results() const { return results_; }
     const QString& error() const { return error_; }
     SweepProgress progress() const;
+    // Outages ridden out so far (each drops at most the one test in progress).
+    quint64 interruptions() const { return interruptions_; }
+    void setOutagePatienceReads(int reads) { outage_patience_reads_ = reads; }
+    int outagePatienceReads() const { return outage_patience_reads_; }
     // Estimated tank time of the whole design from here (before start: the total).
     double estimatedTimeLeftS() const;
 
@@ -106,6 +118,7 @@ private:
     bool command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin);
     void endMeasurement(const ProcessedSample& s);
     void fail(const QString& why);
+    void interrupt(const QString& why);
 
     Rig& rig_;
     SweepPlan plan_;
@@ -119,6 +132,8 @@ private:
     std::atomic<bool> abort_requested_{false};
     QString error_;
     double dt_;
+    quint64 interruptions_ = 0;
+    int outage_patience_reads_ = 120;  // with 1 s read timeouts: two minutes
 };
 
 }  // namespace finlab

@@ -9,15 +9,37 @@ void AcquisitionLoop::removeConsumer(SampleConsumer* c)
     consumers_.erase(std::remove(consumers_.begin(), consumers_.end(), c), consumers_.end());
 }
 
+bool isRecoverableOutage(const StreamHealth& h) { return !h.connected || !h.servo_alive; }
+
 bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>& done, QString* error,
                                int read_timeout_ms)
 {
+    int failed_reads = 0;
     for (;;) {
         if (next_ >= batch_.size()) {
             batch_.clear();
             next_ = 0;
-            if (!rig_.read(batch_, read_timeout_ms, error))
-                return false;
+            if (!rig_.read(batch_, read_timeout_ms, error)) {
+                batch_.clear();
+                if (outage_.patience_reads <= 0 || !isRecoverableOutage(rig_.health()))
+                    return false;
+                if (failed_reads == 0) {
+                    ++outages_;
+                    if (outage_.lost)
+                        outage_.lost(error ? *error : QString());
+                }
+                if (++failed_reads > outage_.patience_reads) {
+                    if (error)
+                        *error += QStringLiteral(" (gave up after %1 failed reads)").arg(failed_reads);
+                    return false;
+                }
+                continue;
+            }
+            if (failed_reads > 0) {
+                failed_reads = 0;
+                if (outage_.recovered && !outage_.recovered(error))
+                    return false;
+            }
         }
         // Samples left in a batch when `done` fires stay queued for the next run: none is lost.
         while (next_ < batch_.size()) {

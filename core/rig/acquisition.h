@@ -18,12 +18,31 @@ public:
     virtual void consume(const ProcessedSample& s) = 0;
 };
 
+// What runUntil does when a read fails because the rig lost a device it reconnects by itself
+// (the sensor lost, the servo link silent: StreamHealth::connected / servo_alive). By default
+// nothing: the run fails, as on any device error.
+struct OutageHandling {
+    // Failed reads in a row tolerated while the device is out (0: fail at once). With the
+    // loop's 1 s read timeout, 120 is two minutes on hardware.
+    int patience_reads = 0;
+    // The outage was noticed (the rig has commanded the tail to stop). `why` is the rig's error.
+    std::function<void(const QString& why)> lost;
+    // Samples flow again; called before the first of them goes to the consumers. Returning false
+    // (with *error set) ends the run as a failure.
+    std::function<bool(QString* error)> recovered;
+};
+
+// Whether a failed read was an outage the rig recovers from by itself.
+bool isRecoverableOutage(const StreamHealth& h);
+
 class AcquisitionLoop {
 public:
     AcquisitionLoop(Rig& rig, AcquisitionPipeline& pipeline) : rig_(rig), pipeline_(pipeline) {}
 
     void addConsumer(SampleConsumer* c) { consumers_.push_back(c); }
     void removeConsumer(SampleConsumer* c);
+    void setOutageHandling(OutageHandling handling) { outage_ = std::move(handling); }
+    quint64 outages() const { return outages_; }  // outages ridden out so far
 
     // Runs until `done` says so after a sample, or until the rig fails. Returns false with *error
     // set on a device failure; the caller decides what to do with the rig (normally centre()).
@@ -42,6 +61,8 @@ private:
     std::vector<Sample> batch_;
     std::size_t next_ = 0;
     ProcessedSample last_;
+    OutageHandling outage_;
+    quint64 outages_ = 0;
 };
 
 }  // namespace finlab
