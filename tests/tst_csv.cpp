@@ -56,6 +56,36 @@ private slots:
         QVERIFY(e.contains("missing.csv"));
     }
 
+    void aTornLastLineOfAFinLabFileIsLeftOutAndNoOther()
+    {
+        const QByteArray head = "# software: FinLab 0.1.0\nt_s,fx_N,fy_N\n0,1.5,2\n0.01,1.25,-3\n";
+        CsvTable t;
+        QString e;
+        // Cut anywhere in the third row: the first two read, the torn one is left out and said so.
+        const QByteArray row = "0.02,1.125,-4.0625";
+        for (int cut = 1; cut <= row.size(); ++cut) {
+            QVERIFY2(CsvTable::parse(head + row.left(cut), "x.csv", &t, &e), qPrintable(e));
+            QCOMPARE(t.rows(), std::size_t(2));
+            QVERIFY(t.torn_last_line);
+            QCOMPARE(t.values("fy_N").back(), -3.0);
+        }
+        // A whole last line is read, and nothing is torn.
+        QVERIFY(CsvTable::parse(head + row + "\n", "x.csv", &t, &e));
+        QCOMPARE(t.rows(), std::size_t(3));
+        QVERIFY(!t.torn_last_line);
+        QCOMPARE(t.values("fy_N").back(), -4.0625);
+        // Only the last line may be torn: a short line before it is still an error with its line.
+        QVERIFY(!CsvTable::parse(head + "0.02,1\n0.03,1,2", "x.csv", &t, &e));
+        QVERIFY2(e.contains("x.csv:5"), qPrintable(e));
+        // A file not written by FinLab keeps a last row without a line end (editors leave it out)...
+        QVERIFY(CsvTable::parse("t_s,fx_N\n0,1\n0.01,2", "y.csv", &t, &e));
+        QCOMPARE(t.rows(), std::size_t(2));
+        QVERIFY(!t.torn_last_line);
+        // ... and refuses one that is incomplete.
+        QVERIFY(!CsvTable::parse("t_s,fx_N\n0,1\n0.01", "y.csv", &t, &e));
+        QVERIFY2(e.contains("y.csv:3"), qPrintable(e));
+    }
+
     void sampleCsvHasThePaperColumnsAndMetadata()
     {
         QTemporaryDir dir;

@@ -41,6 +41,7 @@ bool CsvTable::parse(const QByteArray& bytes, const QString& path, CsvTable* out
     qsizetype pos = 0;
     while (pos < bytes.size()) {
         qsizetype nl = bytes.indexOf('\n', pos);
+        const bool unterminated = nl < 0;
         if (nl < 0) nl = bytes.size();
         const QByteArray line = bytes.mid(pos, nl - pos);
         pos = nl + 1;
@@ -48,6 +49,10 @@ bool CsvTable::parse(const QByteArray& bytes, const QString& path, CsvTable* out
         QByteArray trimmed = line.trimmed();
         if (trimmed.isEmpty())
             continue;
+        if (unterminated && have_header && t.meta.value(QStringLiteral("software")).startsWith(QLatin1String("FinLab "))) {
+            t.torn_last_line = true;
+            break;
+        }
         if (trimmed.startsWith('#')) {
             const QString text = QString::fromUtf8(trimmed.mid(1)).trimmed();
             const int colon = text.indexOf(QLatin1Char(':'));
