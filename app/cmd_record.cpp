@@ -9,42 +9,61 @@
 #include "rig/acquisition.h"
 #include "rig/pipeline.h"
 #include "rig_options.h"
-#include "signal/running_stats.h"
 
 namespace finlab::cli {
 
 namespace {
 
 // Mean of the mapped forces over the whole cycles of the recording (the incomplete cycles at
-// both ends are left out, as the cycle averager would).
+// both ends are left out, as the cycle averager would). Streaming: the cycles before the current
+// one are summed up, the current one is held apart until the next begins, so a recording of any
+// length keeps two running means, not its samples.
 class WholeCycleMean final : public SampleConsumer {
 public:
-    void consume(const ProcessedSample& s) override { samples_.push_back({s.raw.phase_cycles, s.forward_N, s.lateral_N}); }
+    void consume(const ProcessedSample& s) override
+    {
+        const double cycle = std::floor(s.raw.phase_cycles);
+        if (!started_) {
+            started_ = true;
+            first_ = std::ceil(s.raw.phase_cycles);
+            current_ = cycle;
+        }
+        if (cycle != current_) {
+            if (current_ >= first_) {
+                forward_.add(pending_forward_);
+                lateral_.add(pending_lateral_);
+            }
+            pending_forward_ = pending_lateral_ = Sum{};
+            current_ = cycle;
+        }
+        pending_forward_.add(s.forward_N);
+        pending_lateral_.add(s.lateral_N);
+    }
     bool compute(double* forward, double* lateral, long* cycles) const
     {
-        if (samples_.empty())
+        if (!started_)
             return false;
-        const double first = std::ceil(samples_.front().phase);
-        const double last = std::floor(samples_.back().phase);
-        *cycles = static_cast<long>(last - first);
-        if (*cycles < 1)
+        // The cycle in progress at the end is incomplete: left out.
+        *cycles = static_cast<long>(current_ - first_);
+        if (*cycles < 1 || forward_.n == 0)
             return false;
-        RunningStats f, l;
-        for (const auto& s : samples_)
-            if (s.phase >= first && s.phase < last) {
-                f.add(s.forward);
-                l.add(s.lateral);
-            }
-        *forward = f.mean();
-        *lateral = l.mean();
+        *forward = forward_.mean();
+        *lateral = lateral_.mean();
         return true;
     }
 
 private:
-    struct Point {
-        double phase, forward, lateral;
+    // Plain sums: 10^7 samples of a few newtons lose nothing at the 4 decimals printed.
+    struct Sum {
+        double sum = 0.0;
+        quint64 n = 0;
+        void add(double x) { sum += x; ++n; }
+        void add(const Sum& o) { sum += o.sum; n += o.n; }
+        double mean() const { return sum / static_cast<double>(n); }
     };
-    std::vector<Point> samples_;
+    bool started_ = false;
+    double first_ = 0.0, current_ = 0.0;
+    Sum forward_, lateral_, pending_forward_, pending_lateral_;
 };
 
 class CsvRecorder final : public SampleConsumer {

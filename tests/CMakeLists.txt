@@ -63,3 +63,6 @@ add_dependencies(tst_control_cli finlab)
 # corruption (docs/RELIABILITY.md).
 finlab_add_test(tst_reliability_limits TIMEOUT 120)
 finlab_add_test(tst_reliability_faults TIMEOUT 120)
+# Reliability: `finlab record` killed mid-run, and a soak of hours of tank time (docs/RELIABILITY.md).
+finlab_add_test(tst_reliability_recording TIMEOUT 300)
+add_dependencies(tst_reliability_recording finlab)

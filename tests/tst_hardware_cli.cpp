@@ -6,6 +6,7 @@
 #include <QtTest>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include "fake_ft300.h"
 #include "fake_servo_firmware.h"
@@ -125,6 +126,37 @@ private slots:
         QVERIFY2(r.err.contains("129 samples kept in " + csv), qPrintable(r.err));
         QCOMPARE(fw.received().filter(QRegularExpression("^[^?]")).back(), QStringLiteral("S"));
         QCOMPARE(fw.a(), 0.0);
+    }
+
+    void silentServoLinkEndsTheRecordingWithTheTailStopped()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("silent.csv");
+        QProcess p;
+        p.start(FINLAB_BIN, {"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
+                             "--f", "1", "--duration", "30", "--tare", "0.2", "--out", csv});
+        QVERIFY(p.waitForStarted());
+        for (int i = 0; i < 1000 && fw.a() != 20.0; ++i)  // flapping
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        QCOMPARE(fw.a(), 20.0);
+        fw.setSilent(true);  // it still hears the host, answers nothing
+        QVERIFY(p.waitForFinished(20000));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY2(err.contains("the servo link on " + fw.portPath() + " stopped answering (no line for 1000 ms): tail commanded to stop"),
+                 qPrintable(err));
+        QVERIFY2(err.contains("samples kept in " + csv), qPrintable(err));
+        // The stop reached the firmware though it did not answer; every row up to it was kept.
+        QCOMPARE(fw.received().filter(QRegularExpression("^[^?]")).mid(4, 2), (QStringList{"W 20 0 1", "S"}));
+        QCOMPARE(fw.a(), 0.0);
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QVERIFY(t.rows() > 50);
+        QVERIFY2(err.contains(QString("(%1 samples kept").arg(t.rows())), qPrintable(err));
     }
 
     void probeAlsoAsksTheServoFirmware()
