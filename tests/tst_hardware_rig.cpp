@@ -174,7 +174,7 @@ private slots:
         QVERIFY(ft.open(&e) && fw.open(&e));
         HardwareRigConfig c = configFor(ft, &fw);
         c.servo.keepalive_ms = 100;
-        c.servo.dead_after_ms = 600;
+        c.servo.dead_after_ms = 800;
         HardwareRig rig(c);
         QVERIFY2(rig.open(&e), qPrintable(e));
         QVERIFY(rig.setWaveform({30, 0, 1}, &e));
