@@ -155,6 +155,9 @@ int runSweep(const QStringList& args)
               << QString::number(r.lateral_N, 'f', 4) << " N; tank time " << formatDuration(pr.elapsed_s) << ", about "
               << formatDuration(pr.remaining_s) << " left" << Qt::endl;
     };
+    callbacks.interrupted = [&](const QString& why) {
+        err() << "finlab sweep: " << why << "; the test in progress will be run again" << Qt::endl;
+    };
     job.setCallbacks(callbacks);
     QElapsedTimer wall;
     wall.start();

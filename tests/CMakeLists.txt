@@ -82,3 +82,6 @@ add_dependencies(tst_gui_sessions finlab)
 # Not a test: takes docs/screenshots/sessions.png and fins.png under Xvfb (docs/GUI.md).
 add_executable(sessions_shots shots/sessions_shots.cpp)
 target_link_libraries(sessions_shots PRIVATE finlab_ui)
+# Reliability: `finlab record` killed mid-run, and a soak of hours of tank time (docs/RELIABILITY.md).
+finlab_add_test(tst_reliability_recording TIMEOUT 300)
+add_dependencies(tst_reliability_recording finlab)

@@ -75,6 +75,10 @@ bool SweepJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString
                              }
                              if (callbacks_.sample)
                                  callbacks_.sample(s, role);
+                         },
+                         [&](const QString& why) {
+                             if (callbacks_.interrupted)
+                                 callbacks_.interrupted(why);
                          }});
     const bool ok = runner.run(loop, &message, stop);
     rig.centre();

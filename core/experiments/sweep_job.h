@@ -33,6 +33,8 @@ public:
         std::function<void(const TestResult&)> test_completed;  // after its journal line is on disk
         std::function<void(const SweepProgress&)> progress;
         std::function<void(const ProcessedSample&, const SampleRole&)> sample;
+        // A device outage interrupted the run; the test in progress will be run again.
+        std::function<void(const QString& why)> interrupted;
     };
 
     // `session` is created or resumed by the caller and outlives the run.
