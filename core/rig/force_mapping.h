@@ -17,8 +17,9 @@ struct ForceMapping {
     Source source = Source::Torque;
     double bar_length_m = 0.15;
 
-    double forward(const Wrench& tared) const;
-    double lateral(const Wrench& tared) const;
+    // Inline: they run for every sample of the 100 Hz stream, in the pipeline's hot path.
+    double forward(const Wrench& tared) const { return source == Source::Torque ? -tared[My] / bar_length_m : tared[Fx]; }
+    double lateral(const Wrench& tared) const { return source == Source::Torque ? tared[Mx] / bar_length_m : tared[Fy]; }
     static QString sourceName(Source s);
     static bool parseSource(const QString& name, Source* out);
 };
@@ -27,7 +28,14 @@ struct ForceMapping {
 struct TareOffsets {
     Wrench offset{};
     bool valid = false;
-    Wrench apply(const Wrench& w) const;
+    Wrench apply(const Wrench& w) const
+    {
+        Wrench out = w;
+        if (valid)
+            for (int i = 0; i < 6; ++i)
+                out[i] -= offset[i];
+        return out;
+    }
 };
 
 // Averages wrenches taken with the tail still, channel by channel.

@@ -80,67 +80,70 @@ void CycleMeans<N>::grow()
 template <std::size_t N>
 void CycleMeans<N>::add(double t, double phase, const std::array<double, N>& x)
 {
-    std::size_t mask = ring_.size() - 1;
-    if (size_ > 0) {
-        const Point& last = ring_[(head_ + size_ - 1) & mask];
-        if (t <= last.t)  // a repeated or out-of-order time carries no width: ignore it
-            return;
-        if (size_ == ring_.size()) {
-            grow();
-            mask = ring_.size() - 1;
-        }
-        Point& p = ring_[(head_ + size_) & mask];
-        const Point& prev = ring_[(head_ + size_ - 1) & mask];
-        const double half_dt = 0.5 * (t - prev.t);
-        for (std::size_t c = 0; c < N; ++c)
-            p.integral[c] = prev.integral[c] + (prev.x[c] + x[c]) * half_dt;
-        p.t = t;
-        p.phase = phase;
-        p.x = x;
-    } else {
+    // Runs for every sample of every stream: indices and the ring's base are kept in locals so
+    // the compiler does not reload them through the vector after each store.
+    if (size_ == 0) {
         ring_[head_] = Point{t, phase, x, {}};
+        size_ = 1;
+        valid_ = false;
+        return;
     }
-    ++size_;
-    const Point& newest = ring_[(head_ + size_ - 1) & mask];
+    std::size_t mask = ring_.size() - 1;
+    if (t <= ring_[(head_ + size_ - 1) & mask].t)  // a repeated or out-of-order time carries no width: ignore it
+        return;
+    if (size_ == ring_.size()) {
+        grow();
+        mask = ring_.size() - 1;
+    }
+    Point* const ring = ring_.data();
+    std::size_t head = head_;
+    std::size_t size = size_;
+    const Point& prev = ring[(head + size - 1) & mask];
+    Point& newest = ring[(head + size) & mask];
+    const double half_dt = 0.5 * (t - prev.t);
+    for (std::size_t c = 0; c < N; ++c)
+        newest.integral[c] = prev.integral[c] + (prev.x[c] + x[c]) * half_dt;
+    newest.t = t;
+    newest.phase = phase;
+    newest.x = x;
+    ++size;
 
     // Left edge: in phase when the tail flaps, in time otherwise. The front point is kept as long
     // as the second one is still inside the window, so the edge always lies in [front, second).
-    const bool by_phase = phase > ring_[head_].phase;
+    const bool by_phase = phase > ring[head].phase;
     const double edge = by_phase ? phase - cycles_ : t - fallback_s_;
-    const Point* p0 = &ring_[head_];
-    const Point* p1 = &ring_[(head_ + 1) & mask];
     if (by_phase) {
-        while (size_ > 2 && p1->phase <= edge) {
-            head_ = (head_ + 1) & mask;
-            --size_;
-            p0 = p1;
-            p1 = &ring_[(head_ + 1) & mask];
+        while (size > 2 && ring[(head + 1) & mask].phase <= edge) {
+            head = (head + 1) & mask;
+            --size;
         }
     } else {
-        while (size_ > 2 && p1->t <= edge) {
-            head_ = (head_ + 1) & mask;
-            --size_;
-            p0 = p1;
-            p1 = &ring_[(head_ + 1) & mask];
+        while (size > 2 && ring[(head + 1) & mask].t <= edge) {
+            head = (head + 1) & mask;
+            --size;
         }
     }
-    const double c0 = by_phase ? p0->phase : p0->t;
-    const double c1 = by_phase ? p1->phase : p1->t;
-    if (size_ < 2 || c0 > edge) {
+    head_ = head;
+    size_ = size;
+    const Point& p0 = ring[head];
+    const Point& p1 = ring[(head + 1) & mask];
+    const double c0 = by_phase ? p0.phase : p0.t;
+    const double c1 = by_phase ? p1.phase : p1.t;
+    if (c0 > edge) {
         valid_ = false;
         return;
     }
     const double u = c1 > c0 ? (edge - c0) / (c1 - c0) : 0.0;
-    const double dt_edge = u * (p1->t - p0->t);
-    const double width = t - (p0->t + dt_edge);
+    const double dt_edge = u * (p1.t - p0.t);
+    const double width = t - (p0.t + dt_edge);
     if (width <= 0.0) {
         valid_ = false;
         return;
     }
     const double inv_width = 1.0 / width;
     for (std::size_t c = 0; c < N; ++c) {
-        const double x_edge = p0->x[c] + u * (p1->x[c] - p0->x[c]);
-        const double integral_edge = p0->integral[c] + 0.5 * (p0->x[c] + x_edge) * dt_edge;
+        const double x_edge = p0.x[c] + u * (p1.x[c] - p0.x[c]);
+        const double integral_edge = p0.integral[c] + 0.5 * (p0.x[c] + x_edge) * dt_edge;
         mean_[c] = (newest.integral[c] - integral_edge) * inv_width;
     }
     valid_ = true;
