@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "io/csv_table.h"
@@ -69,6 +70,57 @@ private slots:
         const QList<QPointF> pts = decimatePerColumn(x, y, 0, x.size(), 0, 4, 100);
         QCOMPARE(pts, (QList<QPointF>{{0, 1}, {2, 3}, {3, 4}}));
         QVERIFY(decimatePerColumn(x, y, 3, 3, 0, 4, 100).isEmpty());
+    }
+
+    void pyramidDecimationEqualsTheScan()
+    {
+        // Jittered times, plateaus (ties), NaN runs and a NaN prefix as cycle means have: the
+        // pyramid must pick exactly the rows the scan picks, for every range and width.
+        PlotHistory h({"t", "v", "mean"});
+        std::uint32_t seed = 12345;
+        const auto rnd = [&] { return (seed = seed * 1664525u + 1013904223u) / 4294967296.0; };
+        double t = 0;
+        for (int i = 0; i < 50003; ++i) {
+            t += 0.005 + 0.01 * rnd();
+            double v = std::round(rnd() * 20.0) / 4.0;  // few distinct values: many ties
+            if (i % 997 < 40) v = NAN;
+            if (i == 31337) v = 99.0;
+            h.append({t, v, i < 700 ? NAN : std::sin(i * 0.01)});
+        }
+        const auto& x = h.values(0);
+        QCOMPARE(h.extremes(1).indexedRows(), std::size_t(50000));  // whole blocks only
+        CsvTable table;
+        table.columns = h.columns();
+        table.data = {x, h.values(1), h.values(2)};
+        const PlotHistory copy = PlotHistory::fromTable(table);
+        int compared = 0;
+        for (int c : {1, 2})
+            for (const auto& [a, b] : {std::pair{0.0, x.back()}, {3.3, 77.7}, {0.0, 5.0}, {12.0, 250.1}, {x[49990], x.back()}})
+                for (int columns : {7, 100, 1193}) {
+                    const auto [first, last] = h.range(0, a, b);
+                    const QList<QPointF> scan = decimatePerColumn(x, h.values(c), first, last, a, b, columns);
+                    QCOMPARE(decimatePerColumn(x, h.values(c), first, last, a, b, columns, &h.extremes(c)), scan);
+                    QCOMPARE(decimatePerColumn(x, copy.values(c), first, last, a, b, columns, &copy.extremes(c)), scan);
+                    ++compared;
+                }
+        QCOMPARE(compared, 30);
+        // The spike survives a whole-history view through the pyramid.
+        const QList<QPointF> all = decimatePerColumn(x, h.values(1), 0, h.rows(), 0, x.back(), 50, &h.extremes(1));
+        QVERIFY(std::any_of(all.begin(), all.end(), [](const QPointF& p) { return p.y() == 99.0; }));
+        // Extremes of a range: the first row of the minimum and of the maximum, NaN left out.
+        const MinMaxPyramid::Extremes e = h.extremes(1).extremes(h.values(1), 100, 40000);
+        std::size_t i_min = 100, i_max = 100;
+        for (std::size_t i = 100; i < 40000; ++i) {
+            const double v = h.values(1)[i];
+            if (std::isnan(v)) continue;
+            if (std::isnan(h.values(1)[i_min]) || v < h.values(1)[i_min]) i_min = i;
+            if (std::isnan(h.values(1)[i_max]) || v > h.values(1)[i_max]) i_max = i;
+        }
+        QCOMPARE(e.i_min, i_min);
+        QCOMPARE(e.i_max, i_max);
+        QCOMPARE(h.extremes(2).extremes(h.values(2), 0, 600).i_min, MinMaxPyramid::npos);
+        h.clear();
+        QCOMPARE(h.extremes(1).indexedRows(), std::size_t(0));
     }
 
     void historyFindsTheVisibleRowsAndReadsTables()

@@ -5,8 +5,27 @@
 
 namespace finlab {
 
+namespace {
+
+// Below this many rows a pixel column is cheaper to scan than to look up.
+constexpr std::size_t kLookupRows = 2 * MinMaxPyramid::kBlock;
+
+void appendPicks(const std::vector<double>& x, const std::vector<double>& y, std::size_t i_first, std::size_t i_min,
+                 std::size_t i_max, std::size_t i_last, QList<QPointF>& out)
+{
+    const std::size_t picks[4] = {i_first, std::min(i_min, i_max), std::max(i_min, i_max), i_last};
+    std::size_t previous = MinMaxPyramid::npos;
+    for (std::size_t p : picks)
+        if (p != previous) {
+            out.append(QPointF(x[p], y[p]));
+            previous = p;
+        }
+}
+
+}  // namespace
+
 QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector<double>& y, std::size_t first,
-                                 std::size_t last, double x0, double x1, int columns)
+                                 std::size_t last, double x0, double x1, int columns, const MinMaxPyramid* y_extremes)
 {
     QList<QPointF> out;
     last = std::min({last, x.size(), y.size()});
@@ -27,6 +46,27 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
         // The right edge of the column x[i] falls in; comparing against it avoids a floor() per row.
         const double col = std::floor((x[i] - x0) / column_width);
         const double edge = x0 + (col + 1.0) * column_width;
+        if (!(x[i] < edge)) {  // rounding put x[i] on the edge, or x[i] is NaN: the row draws nothing
+            ++i;
+            continue;
+        }
+        if (y_extremes) {
+            // Rows of this column: up to the first x at or past the edge (x is non-decreasing).
+            const std::size_t end = static_cast<std::size_t>(
+                std::lower_bound(x.begin() + static_cast<std::ptrdiff_t>(i), x.begin() + static_cast<std::ptrdiff_t>(last), edge) -
+                x.begin());
+            if (end - i >= kLookupRows) {
+                const MinMaxPyramid::Extremes e = y_extremes->extremes(y, i, end);
+                if (e.i_min != MinMaxPyramid::npos) {
+                    std::size_t i_first = i, i_last = end - 1;
+                    while (std::isnan(y[i_first])) ++i_first;  // stops at e.i_min at the latest
+                    while (std::isnan(y[i_last])) --i_last;
+                    appendPicks(x, y, i_first, e.i_min, e.i_max, i_last, out);
+                }
+                i = end;
+                continue;
+            }
+        }
         std::size_t i_first = last, i_min = last, i_max = last, i_last = last;
         for (; i < last && x[i] < edge; ++i) {
             const double v = y[i];
@@ -42,13 +82,7 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
         }
         if (i_first == last)
             continue;
-        const std::size_t picks[4] = {i_first, std::min(i_min, i_max), std::max(i_min, i_max), i_last};
-        std::size_t previous = last;
-        for (std::size_t p : picks)
-            if (p != previous) {
-                out.append(QPointF(x[p], y[p]));
-                previous = p;
-            }
+        appendPicks(x, y, i_first, i_min, i_max, i_last, out);
     }
     return out;
 }

@@ -7,18 +7,26 @@
 
 namespace finlab {
 
-PlotHistory::PlotHistory(QStringList columns) : columns_(std::move(columns)), data_(columns_.size()) {}
+PlotHistory::PlotHistory(QStringList columns)
+    : columns_(std::move(columns)), data_(columns_.size()), extremes_(columns_.size())
+{
+}
 
 void PlotHistory::append(const std::vector<double>& row)
 {
     for (std::size_t c = 0; c < data_.size(); ++c)
         data_[c].push_back(row[c]);
+    if (rows() % MinMaxPyramid::kBlock == 0)  // a block just completed
+        for (std::size_t c = 0; c < data_.size(); ++c)
+            extremes_[c].update(data_[c]);
 }
 
 void PlotHistory::clear()
 {
     for (auto& d : data_)
         d.clear();
+    for (auto& e : extremes_)
+        e.clear();
 }
 
 std::pair<std::size_t, std::size_t> PlotHistory::range(int x_column, double x0, double x1) const
@@ -45,6 +53,8 @@ PlotHistory PlotHistory::fromTable(const CsvTable& table)
 {
     PlotHistory h(table.columns);
     h.data_ = table.data;
+    for (std::size_t c = 0; c < std::min(h.data_.size(), h.extremes_.size()); ++c)
+        h.extremes_[c].update(h.data_[c]);
     return h;
 }
 

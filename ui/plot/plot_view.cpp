@@ -190,7 +190,8 @@ void PlotView::refresh()
             // One point either side keeps the line running to the plot's edges.
             const std::size_t from = first > 0 ? first - 1 : first;
             const std::size_t to = std::min(last + 1, rows);
-            points = decimatePerColumn(history_->values(xc), history_->values(yc), from, to, x0_, x1_, pixel_columns);
+            points = decimatePerColumn(history_->values(xc), history_->values(yc), from, to, x0_, x1_, pixel_columns,
+                                       &history_->extremes(yc));
             // Each column's min and max survive decimation, so the points give the data's y range.
             for (const QPointF& p : points)
                 if (p.x() >= x0_ && p.x() <= x1_) {
