@@ -4,6 +4,7 @@
 #include <QString>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <vector>
 
@@ -27,11 +28,21 @@ struct BenchOptions {
 
 using Clock = std::chrono::steady_clock;
 
+// Seconds the calling thread spent on a core running f (CLOCK_THREAD_CPUTIME_ID), not wall time:
+// the machines are shared, and under load a wall clock counts the time other processes held the
+// core. The timed work all runs on the calling thread. Latencies (bench_control) stay wall time.
+inline double threadSeconds()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 inline double secondsOf(const std::function<void()>& f)
 {
-    const auto t0 = Clock::now();
+    const double t0 = threadSeconds();
     f();
-    return std::chrono::duration<double>(Clock::now() - t0).count();
+    return threadSeconds() - t0;
 }
 
 // Runs a and b alternately `rounds` times and returns the median time of each: the machine is

@@ -27,8 +27,9 @@ std::vector<Sample> flappingSamples(std::size_t n, double f)
     return v;
 }
 
-// The paper's script: n_cycle from the stream rate, the last n_cycle rows of all six channels
-// copied into a matrix, then the column means (tare and mapping as ours).
+// The paper's script (its Appendix 1, slave process): n_cycle from the stream rate, the last
+// n_cycle tared rows of all six channels kept in a matrix updated with the newest row, then the
+// mean of each column recomputed at every sample (tare and mapping as ours).
 class NaiveWindowPipeline {
 public:
     NaiveWindowPipeline(double rate, ForceMapping m, TareOffsets t) : rate_(rate), mapping_(m), tare_(t) {}
@@ -44,9 +45,12 @@ public:
         if (history_.size() > n) history_.pop_front();
         if (history_.size() == n) {
             std::vector<Wrench> matrix(history_.end() - n, history_.end());
+            // Column sums, then one division per column, as numpy's mean does: dividing every
+            // element first would cost 426 divisions per sample and flatter our ratio ~3x.
             Wrench mean{};
             for (const Wrench& row : matrix)
-                for (int c = 0; c < 6; ++c) mean[c] += row[c] / n;
+                for (int c = 0; c < 6; ++c) mean[c] += row[c];
+            for (int c = 0; c < 6; ++c) mean[c] /= static_cast<double>(n);
             p.forward_cycle_N = mapping_.forward(mean);
             p.lateral_cycle_N = mapping_.lateral(mean);
         }

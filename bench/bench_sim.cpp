@@ -1,4 +1,4 @@
-// sim_realtime_factor: simulated seconds per wall second of SimRig in virtual time.
+// sim_realtime_factor: simulated seconds per second of one core running SimRig in virtual time.
 #include "bench_metric.h"
 #include "rig/sim/sim_rig.h"
 
@@ -29,7 +29,7 @@ std::vector<Metric> simulatorMetrics(const BenchOptions& o)
     m.baseline = 1.0;
     m.ratio = m.value;
     m.target = 10000;
-    m.unit = "simulated s per wall s";
+    m.unit = "simulated s per core s";
     m.note = "SimRig::read, one sample per call, noise on, 60 deg at 1.4 Hz";
     return {m};
 }
