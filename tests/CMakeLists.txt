@@ -51,6 +51,7 @@ finlab_add_test(tst_plot_core)
 finlab_add_test(tst_rig_session TIMEOUT 120)
 finlab_add_test(tst_gui LIBS finlab_ui)
 finlab_add_test(tst_gui_latency LIBS finlab_ui)
+finlab_add_test(tst_gui_limits LIBS finlab_ui)
 finlab_add_test(tst_translations LIBS finlab_ui)
 target_compile_definitions(tst_translations PRIVATE LUPDATE_BIN="$<TARGET_FILE:Qt6::lupdate>")
 finlab_add_test(tst_plot_cli LIBS Qt6::Svg Qt6::Gui)
@@ -63,3 +64,10 @@ add_dependencies(tst_control_cli finlab)
 # corruption (docs/RELIABILITY.md).
 finlab_add_test(tst_reliability_limits TIMEOUT 120)
 finlab_add_test(tst_reliability_faults TIMEOUT 120)
+# Sessions browser, fin comparison, PDF reports and `finlab report` (issue 8).
+finlab_add_test(tst_session_info)
+finlab_add_test(tst_gui_sessions TIMEOUT 120 LIBS finlab_ui)
+add_dependencies(tst_gui_sessions finlab)
+# Not a test: takes docs/screenshots/sessions.png and fins.png under Xvfb (docs/GUI.md).
+add_executable(sessions_shots shots/sessions_shots.cpp)
+target_link_libraries(sessions_shots PRIVATE finlab_ui)
