@@ -115,7 +115,7 @@ std::vector<Metric> plotMetrics(const BenchOptions& o)
     auto* y_axis = new QValueAxis;
     chart->addAxis(x_axis, Qt::AlignBottom);
     chart->addAxis(y_axis, Qt::AlignLeft);
-    for (const QString& c : kChannels) {
+    for (qsizetype c = 0; c < kChannels.size(); ++c) {
         auto* s = new QLineSeries;
         s->setUseOpenGL(false);
         chart->addSeries(s);
