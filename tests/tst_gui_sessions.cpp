@@ -18,6 +18,7 @@
 #include "io/csv_table.h"
 #include "language.h"
 #include "main_window.h"
+#include "wizards/sweep_wizard.h"
 #include "plot/data_chart_view.h"
 #include "rig/sim/fin_preset.h"
 #include "session/fin_note.h"
@@ -234,13 +235,19 @@ private slots:
         QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell);
         QVERIFY2(w.session()->replayPath() == recording_ + "/samples.csv", qPrintable(w.statusBar()->currentMessage()));
         QCOMPARE(quint64(w.session()->history().rows()), recorded_rows_);
-        // A sweep with its samples replays them when no sweep view is connected.
-        QVERIFY(b->selectSession(sweep_acrylic_));
-        QVERIFY(b->openCurrent());
-        QCOMPARE(w.session()->replayPath(), QDir(sweep_acrylic_).absolutePath() + "/samples.csv");
-        // A sweep run with --no-samples has nothing to replay.
-        QVERIFY(b->selectSession(sweep_default_));
-        QVERIFY(!b->findChild<QPushButton*>("openSessionButton")->isEnabled());
+        // A sweep opens on the sweep wizard's results page, with or without its samples.
+        for (const QString& dir : {sweep_acrylic_, sweep_default_}) {
+            QVERIFY(b->selectSession(dir));
+            QVERIFY(b->findChild<QPushButton*>("openSessionButton")->isEnabled());
+            QVERIFY(b->openCurrent());
+            const auto wizards = w.findChildren<SweepWizard*>();
+            QVERIFY(!wizards.isEmpty());
+            SweepWizard* wizard = wizards.back();
+            QCOMPARE(wizard->currentId(), int(SweepWizard::Results));
+            QCOMPARE(wizard->state().dir, dir);
+            QVERIFY(wizard->state().results.size() > 0);
+            wizard->close();
+        }
     }
 
     void finComparisonShowsWhatAnalyseSweepGives()

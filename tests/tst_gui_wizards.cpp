@@ -31,6 +31,8 @@
 #include "session/rig_session.h"
 #include "language.h"
 #include "main_window.h"
+#include "sessions/sessions_browser.h"
+#include "sessions/sessions_window.h"
 #include "wizards/experiments_menu.h"
 #include "wizards/heatmap_view.h"
 #include "wizards/profile_params_page.h"
@@ -640,6 +642,38 @@ private slots:
         QCOMPARE(menu->title(), QString("E&xperimentos"));
         QCOMPARE(menu->stepAction()->text(), QString("Ensayo de &escalón…"));
         language.apply("en");
+    }
+
+    // A sweep session opened from the sessions browser shows on the results page, without a rig,
+    // with what its journal holds (the session of sweepWizardShowsWhatTheCoreMeasures).
+    void aSessionOpenedFromTheBrowserShowsItsResults()
+    {
+        const QString dir = tmp_.filePath("gui_sweep");
+        const std::vector<TestResult> results = readResults(dir);
+        QCOMPARE(results.size(), std::size_t(12));
+        QSettings settings(tmp_.filePath("finlab_open.ini"), QSettings::IniFormat);
+        Language language;
+        MainWindow window(simFactory(), &settings, &language);
+        window.show();
+        emit window.sessionsWindow()->browser()->openSweepRequested(dir);
+        auto* wizard = window.findChild<SweepWizard*>();
+        QVERIFY(wizard && wizard->isVisible());
+        QCOMPARE(wizard->currentId(), int(SweepWizard::Results));
+        SweepResultsPage* page = wizard->resultsPage();
+        QCOMPARE(page->table()->rowCount(), 12);
+        CsvTable csv;
+        QString error;
+        QVERIFY2(CsvTable::read(dir + "/results.csv", &csv, &error), qPrintable(error));
+        const int fwd = csv.column("forward_N");
+        for (int row = 0; row < 12; ++row)
+            QCOMPARE(page->table()->item(row, fwd)->data(Qt::UserRole).toDouble(), results[row].forward_N);
+        const SweepSummary core = analyseSweep(results);
+        QCOMPARE(page->forwardMap()->marker().value(), QPointF(core.best.waveform.f_hz, core.best.waveform.a_deg));
+        QVERIFY(page->summaryLabel()->text().contains(QString::number(core.best.forward_N, 'f', 4)));
+        // A folder that is not a sweep session is refused with the reason; no wizard stays open.
+        SweepWizard other(window.session(), tmp_.path());
+        QVERIFY(!other.openResults(tmp_.filePath("no_such_session"), &error));
+        QVERIFY2(error.contains("metadata.json"), qPrintable(error));
     }
 
     // Not a check: with FINLAB_SHOTS_DIR set (under Xvfb), the documentation's screenshots of

@@ -187,6 +187,9 @@ void MainWindow::createActions()
     menus_[5]->addAction(about_);
     // Experiments (the wizards), before Help.
     experiments_menu_ = new ExperimentsMenu(session_, settings_, this);
+    // A sweep opened from the sessions browser shows on the sweep wizard's results page.
+    connect(sessions_window_->browser(), &SessionsBrowser::openSweepRequested, experiments_menu_,
+            &ExperimentsMenu::openSweepResults);
     menuBar()->insertMenu(menus_[5]->menuAction(), experiments_menu_);
 
     // Stop stays in sight: its tool bar can be neither closed nor moved away.

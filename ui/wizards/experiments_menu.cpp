@@ -72,6 +72,19 @@ void ExperimentsMenu::openResume()
     wizard->show();
 }
 
+void ExperimentsMenu::openSweepResults(const QString& dir)
+{
+    auto* wizard = new SweepWizard(session_, dir, parentWidget());
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    QString error;
+    if (!wizard->openResults(dir, &error)) {
+        delete wizard;
+        QMessageBox::warning(parentWidget(), tr("Sweep results"), error);
+        return;
+    }
+    wizard->show();
+}
+
 void ExperimentsMenu::openModulation()
 {
     auto* wizard = new ProfileWizard(ProfileWizard::Kind::Modulation, session_, newFolder(QStringLiteral("modulate")),

@@ -25,6 +25,8 @@ public:
     void openSweep();
     // Asks for the folder and opens the sweep wizard on it; says why when it cannot be resumed.
     void openResume();
+    // The results page of the sweep session in `dir` (from the sessions browser).
+    void openSweepResults(const QString& dir);
     void openModulation();
     void openStep();
 

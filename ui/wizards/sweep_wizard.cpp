@@ -1,6 +1,9 @@
 #include "wizards/sweep_wizard.h"
 
 #include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include "experiments/session_metadata.h"
 #include "experiments/sweep_session.h"
@@ -68,6 +71,37 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
     state_.tare_s = probe.metadata().value("tare_s").toDouble(2.0);
     state_.done = probe.completed();
     plan_page_->showPlan(plan, dir, state_.tare_s);
+    return true;
+}
+
+bool SweepWizard::openResults(const QString& dir, QString* error)
+{
+    QFile file(QDir(dir).filePath(QStringLiteral("metadata.json")));
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = tr("%1: not a sweep session (%2)").arg(file.fileName(), file.errorString());
+        return false;
+    }
+    const QJsonObject metadata = QJsonDocument::fromJson(file.readAll()).object();
+    SweepPlan plan;
+    QString message;
+    // The plan as it was run: checked against the limits it was run under, not the connected rig's.
+    if (!SweepPlan::fromJson(metadata.value("plan").toObject(), RigLimits{}, &plan, &message)) {
+        *error = tr("%1: plan: %2").arg(file.fileName(), message);
+        return false;
+    }
+    std::vector<TestResult> results;
+    if (!SweepSession::readJournal(QDir(dir).filePath(QStringLiteral("journal.jsonl")), &results, &message))
+        return (*error = message), false;
+    if (results.empty()) {
+        *error = tr("%1: the session has no completed test yet").arg(dir);
+        return false;
+    }
+    state_.plan = plan;
+    state_.dir = dir;
+    state_.done = results;
+    state_.results = results;
+    state_.summary = analyseSweep(results);
+    setStartId(Results);
     return true;
 }
 

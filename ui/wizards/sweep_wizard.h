@@ -44,6 +44,9 @@ public:
     // Continue the interrupted session in `dir`: the plan comes from its metadata.json and the
     // connected rig must be the one it was started on. False with *error otherwise.
     bool openForResume(const QString& dir, QString* error);
+    // Shows the results of the session in `dir` (complete, or what an interrupted one holds) on
+    // the results page, without a rig. False with *error when the folder is not a sweep session.
+    bool openResults(const QString& dir, QString* error);
 
     RigSession* rigSession() const { return session_; }
     SweepWizardState& state() { return state_; }
