@@ -136,7 +136,9 @@ private slots:
         // Stopped before anything else (a second jam is allowed: on a loaded machine the fake may
         // still be draining its last frame when the driver listens again)...
         QVERIFY(fake.jams() >= 1);
-        QCOMPARE(fake.streamStarts(), 1);  // ...then identified and started once
+        // ...then identified and started once (the fake counts the start on its own thread).
+        QVERIFY(eventually([&] { return fake.streamStarts() >= 1; }));
+        QCOMPARE(fake.streamStarts(), 1);
         QCOMPARE(sensor.info().firmware, QStringLiteral("FTS-3.0.2"));
         const std::uint64_t first_after_start = fake.goodFrameCount();
         const std::vector<Ft300Frame> got = takeFrames(sensor, 30, &e);

@@ -123,6 +123,12 @@ private slots:
         const long late = *std::max_element(rss.end() - third, rss.end());
         qInfo("%.0f h recorded: %zu memory readings, resident %ld kB early, %ld kB late (max), %ld kB at the first reading;\n%s",
               hours, rss.size(), early, late, rss.front(), qPrintable(out.trimmed()));
+#if defined(__SANITIZE_ADDRESS__)
+        // AddressSanitizer keeps freed blocks in its quarantine (up to 256 MB) by design, so the
+        // resident memory of a sanitized binary grows whatever the recorder keeps: the flat-memory
+        // check belongs to the normal build, which `make test` runs first.
+        QSKIP("resident memory is not the recorder's under AddressSanitizer");
+#endif
         QVERIFY2(late - early < 2048, qPrintable(QString("grew from %1 to %2 kB").arg(early).arg(late)));
     }
 };
