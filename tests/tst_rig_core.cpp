@@ -112,6 +112,39 @@ private slots:
         QVERIFY(std::abs(last.lateral_cycle_N) < 1e-12);
     }
 
+    void pipelineForcesEqualTheMappingOfTheTaredWrenchToTheBit()
+    {
+        // The pipeline folds tare and mapping into one multiplier per channel; recordings and
+        // analyses that recompute a force from the raw wrench must find the same number.
+        TareOffsets tare;
+        tare.offset = {0.31, -0.27, -2.2, 0.013, -0.021, 0.004};
+        tare.valid = true;
+        for (ForceMapping::Source source : {ForceMapping::Source::Torque, ForceMapping::Source::Force}) {
+            for (double bar : {0.15, 0.1, 0.37}) {
+                ForceMapping m;
+                m.source = source;
+                m.bar_length_m = bar;
+                AcquisitionPipeline untared(m), tared(m, tare), tared_later(m);
+                tared_later.setTare(tare);
+                for (int k = 0; k < 500; ++k) {
+                    Sample s;
+                    s.t_s = k * 0.01;
+                    s.phase_cycles = 1.4 * s.t_s;
+                    for (int c = 0; c < 6; ++c)
+                        s.wrench[c] = std::sin(0.37 * k + c) * (c < 3 ? 3.0 : 0.3) - 0.05 * c;
+                    const ProcessedSample a = untared.process(s), b = tared.process(s), c = tared_later.process(s);
+                    // ==, not QCOMPARE: QCOMPARE on doubles forgives the last bits.
+                    QVERIFY(a.forward_N == m.forward(s.wrench));
+                    QVERIFY(a.lateral_N == m.lateral(s.wrench));
+                    QVERIFY(b.forward_N == m.forward(tare.apply(s.wrench)));
+                    QVERIFY(b.lateral_N == m.lateral(tare.apply(s.wrench)));
+                    QVERIFY(c.forward_N == b.forward_N && c.lateral_N == b.lateral_N);
+                    QVERIFY(b.raw.wrench == s.wrench);  // the raw wrench is kept untared
+                }
+            }
+        }
+    }
+
     void rigSpecParsesSimAndHardware()
     {
         RigSpec s;

@@ -17,9 +17,15 @@ struct ForceMapping {
     Source source = Source::Torque;
     double bar_length_m = 0.15;
 
-    // Inline: they run for every sample of the 100 Hz stream, in the pipeline's hot path.
-    double forward(const Wrench& tared) const { return source == Source::Torque ? -tared[My] / bar_length_m : tared[Fx]; }
-    double lateral(const Wrench& tared) const { return source == Source::Torque ? tared[Mx] / bar_length_m : tared[Fy]; }
+    // Torque over bar length, as a product with the reciprocal: AcquisitionPipeline folds the
+    // mapping into one multiplier per channel (no division per sample) and must agree with these
+    // to the last bit.
+    double forward(const Wrench& tared) const { return tared[forwardChannel()] * forwardScale(); }
+    double lateral(const Wrench& tared) const { return tared[lateralChannel()] * lateralScale(); }
+    WrenchChannel forwardChannel() const { return source == Source::Torque ? My : Fx; }
+    WrenchChannel lateralChannel() const { return source == Source::Torque ? Mx : Fy; }
+    double forwardScale() const { return source == Source::Torque ? -(1.0 / bar_length_m) : 1.0; }
+    double lateralScale() const { return source == Source::Torque ? 1.0 / bar_length_m : 1.0; }
     static QString sourceName(Source s);
     static bool parseSource(const QString& name, Source* out);
 };

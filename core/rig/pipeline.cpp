@@ -5,26 +5,25 @@ namespace finlab {
 AcquisitionPipeline::AcquisitionPipeline(ForceMapping mapping, TareOffsets tare)
     : mapping_(mapping), tare_(tare)
 {
+    foldTare();
+}
+
+void AcquisitionPipeline::setTare(const TareOffsets& tare)
+{
+    tare_ = tare;
+    foldTare();
+}
+
+void AcquisitionPipeline::foldTare()
+{
+    const int f = mapping_.forwardChannel(), l = mapping_.lateralChannel();
+    forward_ = {f, tare_.valid ? tare_.offset[f] : 0.0, mapping_.forwardScale()};
+    lateral_ = {l, tare_.valid ? tare_.offset[l] : 0.0, mapping_.lateralScale()};
 }
 
 void AcquisitionPipeline::resetAverages()
 {
     cycle_means_.reset();
-}
-
-ProcessedSample AcquisitionPipeline::process(const Sample& s)
-{
-    ProcessedSample p;
-    p.raw = s;
-    const Wrench tared = tare_.apply(s.wrench);
-    p.forward_N = mapping_.forward(tared);
-    p.lateral_N = mapping_.lateral(tared);
-    cycle_means_.add(s.t_s, s.phase_cycles, {p.forward_N, p.lateral_N});
-    if (cycle_means_.valid()) {
-        p.forward_cycle_N = cycle_means_.mean(0);
-        p.lateral_cycle_N = cycle_means_.mean(1);
-    }
-    return p;
 }
 
 }  // namespace finlab

@@ -8,6 +8,7 @@
 // is interpolated, so the mean is exact for piecewise-linear signals, at constant cost per sample
 // (each sample enters and leaves the window once). Channels sampled together share one window,
 // so the pipeline's forward and lateral means cost one edge search, not two.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -18,7 +19,7 @@ template <std::size_t N>
 class CycleMeans {
 public:
     explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0)
-        : cycles_(cycles), fallback_s_(fallback_window_s), ring_(64)
+        : cycles_(cycles), fallback_s_(fallback_window_s), points_(256)
     {
     }
 
@@ -26,7 +27,7 @@ public:
     void add(double t, double phase, const std::array<double, N>& x);
     void reset()
     {
-        head_ = size_ = 0;
+        head_ = end_ = 0;
         valid_ = false;
     }
 
@@ -34,21 +35,24 @@ public:
     // phase does not advance, i.e. the tail is not flapping).
     bool valid() const { return valid_; }
     double mean(std::size_t channel = 0) const { return mean_[channel]; }
-    std::size_t windowSize() const { return size_; }
+    std::size_t windowSize() const { return end_ - head_; }
 
 private:
     struct Point {
         double t, phase;
+        double inv_phase_step;  // 1 / (next point's phase - phase); 0 if it does not advance, or no next yet
         std::array<double, N> x, integral;  // integral of x dt since the oldest point ever kept
     };
-    // A ring buffer rather than std::deque: no per-block allocation and one mask per access.
-    const Point& at(std::size_t i) const { return ring_[(head_ + i) & (ring_.size() - 1)]; }
-    void grow();
+    void makeRoom();
 
     double cycles_;
     double fallback_s_;
-    std::vector<Point> ring_;  // size is a power of two
-    std::size_t head_ = 0, size_ = 0;
+    // The window is points_[head_, end_): a straight run, not a ring, so the hot path indexes
+    // without wrapping. When the run reaches the end it is moved back to the front (makeRoom),
+    // which costs one window's copy every (capacity - window) samples.
+    std::vector<Point> points_;
+    std::size_t capacity_ = 256;  // points_.size(), kept apart: the division by sizeof(Point) is not free
+    std::size_t head_ = 0, end_ = 0;
     bool valid_ = false;
     std::array<double, N> mean_{};
 };
@@ -68,72 +72,82 @@ private:
 };
 
 template <std::size_t N>
-void CycleMeans<N>::grow()
+void CycleMeans<N>::makeRoom()
 {
-    std::vector<Point> bigger(ring_.size() * 2);
-    for (std::size_t i = 0; i < size_; ++i)
-        bigger[i] = at(i);
-    ring_.swap(bigger);
+    const std::size_t size = end_ - head_;
+    // Keep at least as much room as the window holds, so the copy stays amortised O(1).
+    if (2 * size > points_.size()) {
+        points_.resize(points_.size() * 2);
+        capacity_ = points_.size();
+    }
+    std::copy(points_.begin() + static_cast<std::ptrdiff_t>(head_), points_.begin() + static_cast<std::ptrdiff_t>(end_),
+              points_.begin());
     head_ = 0;
+    end_ = size;
 }
 
 template <std::size_t N>
-void CycleMeans<N>::add(double t, double phase, const std::array<double, N>& x)
+inline void CycleMeans<N>::add(double t, double phase, const std::array<double, N>& x)
 {
-    // Runs for every sample of every stream: indices and the ring's base are kept in locals so
-    // the compiler does not reload them through the vector after each store.
-    if (size_ == 0) {
-        ring_[head_] = Point{t, phase, x, {}};
-        size_ = 1;
+    // Runs for every sample of every stream: the window's bounds are kept in locals so the
+    // compiler does not reload them after each store, and the only division on the way to the
+    // mean is 1/width: the interpolation's 1/(phase step) is taken when the step's right point
+    // arrives, about a cycle before the edge reaches it.
+    if (end_ == head_) {
+        head_ = 0;
+        points_[0] = Point{t, phase, 0.0, x, {}};
+        end_ = 1;
         valid_ = false;
         return;
     }
-    std::size_t mask = ring_.size() - 1;
-    if (t <= ring_[(head_ + size_ - 1) & mask].t)  // a repeated or out-of-order time carries no width: ignore it
+    if (t <= points_[end_ - 1].t)  // a repeated or out-of-order time carries no width: ignore it
         return;
-    if (size_ == ring_.size()) {
-        grow();
-        mask = ring_.size() - 1;
-    }
-    Point* const ring = ring_.data();
+    if (end_ == capacity_)
+        makeRoom();
+    Point* const pts = points_.data();
     std::size_t head = head_;
-    std::size_t size = size_;
-    const Point& prev = ring[(head + size - 1) & mask];
-    Point& newest = ring[(head + size) & mask];
+    const std::size_t end = end_ + 1;
+    Point& prev = pts[end - 2];
+    Point& newest = pts[end - 1];
     const double half_dt = 0.5 * (t - prev.t);
     for (std::size_t c = 0; c < N; ++c)
         newest.integral[c] = prev.integral[c] + (prev.x[c] + x[c]) * half_dt;
     newest.t = t;
     newest.phase = phase;
+    newest.inv_phase_step = 0.0;
     newest.x = x;
-    ++size;
+    prev.inv_phase_step = phase > prev.phase ? 1.0 / (phase - prev.phase) : 0.0;
+    end_ = end;
 
     // Left edge: in phase when the tail flaps, in time otherwise. The front point is kept as long
     // as the second one is still inside the window, so the edge always lies in [front, second).
-    const bool by_phase = phase > ring[head].phase;
+    const bool by_phase = phase > pts[head].phase;
     const double edge = by_phase ? phase - cycles_ : t - fallback_s_;
+    const std::size_t last_front = end - 2;  // the window keeps at least two points
     if (by_phase) {
-        while (size > 2 && ring[(head + 1) & mask].phase <= edge) {
-            head = (head + 1) & mask;
-            --size;
-        }
+        while (head < last_front && pts[head + 1].phase <= edge)
+            ++head;
     } else {
-        while (size > 2 && ring[(head + 1) & mask].t <= edge) {
-            head = (head + 1) & mask;
-            --size;
-        }
+        while (head < last_front && pts[head + 1].t <= edge)
+            ++head;
     }
     head_ = head;
-    size_ = size;
-    const Point& p0 = ring[head];
-    const Point& p1 = ring[(head + 1) & mask];
-    const double c0 = by_phase ? p0.phase : p0.t;
-    const double c1 = by_phase ? p1.phase : p1.t;
-    if (c0 > edge) {
-        valid_ = false;
-        return;
+    const Point& p0 = pts[head];
+    const Point& p1 = pts[head + 1];
+    double u;
+    if (by_phase) {
+        if (p0.phase > edge) {
+            valid_ = false;
+            return;
+        }
+        u = (edge - p0.phase) * p0.inv_phase_step;
+    } else {
+        if (p0.t > edge) {
+            valid_ = false;
+            return;
+        }
+        u = (edge - p0.t) / (p1.t - p0.t);  // the tail is still: off the fast path
     }
-    const double u = c1 > c0 ? (edge - c0) / (c1 - c0) : 0.0;
     const double dt_edge = u * (p1.t - p0.t);
     const double width = t - (p0.t + dt_edge);
     if (width <= 0.0) {
