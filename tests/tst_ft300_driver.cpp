@@ -32,6 +32,26 @@ std::vector<Ft300Frame> takeFrames(Ft300Sensor& s, std::size_t count, QString* e
     return got;
 }
 
+// The frames the driver handed out are exactly those sent whole, in order ("" if so).
+QString differenceFrom(const std::vector<Ft300Frame>& got, const std::vector<RawWrench>& sent)
+{
+    if (got.size() != sent.size())
+        return QString("%1 frames handed out, %2 sent whole").arg(got.size()).arg(sent.size());
+    for (std::size_t i = 0; i < sent.size(); ++i)
+        if (got[i].raw != sent[i])
+            return QString("frame %1 differs").arg(i);
+    return {};
+}
+
+// Every stream byte the fake wrote, parsed in one piece: the counters the driver must report.
+Ft300ParserCounters parsedInOnePiece(const FakeFt300& fake, std::vector<RawWrench>* frames)
+{
+    Ft300FrameParser reference;
+    const QByteArray wire = fake.streamBytes();
+    reference.feed(reinterpret_cast<const std::uint8_t*>(wire.constData()), static_cast<std::size_t>(wire.size()), *frames);
+    return reference.counters();
+}
+
 bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
 {
     const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
@@ -95,9 +115,8 @@ private slots:
 
         const std::vector<RawWrench> sent = fake.goodFrames();
         QCOMPARE(sent.size(), std::size_t(120));
-        QCOMPARE(got.size(), sent.size());
-        for (std::size_t i = 0; i < sent.size(); ++i)
-            QVERIFY2(got[i].raw == sent[i], qPrintable(QString("frame %1 differs").arg(i)));
+        const QString difference = differenceFrom(got, sent);
+        QVERIFY2(difference.isEmpty(), qPrintable(difference));
         QCOMPARE(fake.faultsSent(), quint64(23));
         int with_header_in_payload = 0;
         for (const Ft300Frame& f : got)
@@ -105,14 +124,12 @@ private slots:
         QCOMPARE(with_header_in_payload, 5);  // faults 4, 8, ..., 20 of 23 (every fourth)
 
         // The driver's counters are those of the bytes on the wire, parsed in one piece.
-        Ft300FrameParser reference;
         std::vector<RawWrench> frames;
-        const QByteArray wire = fake.streamBytes();
-        reference.feed(reinterpret_cast<const std::uint8_t*>(wire.constData()), wire.size(), frames);
+        const Ft300ParserCounters reference = parsedInOnePiece(fake, &frames);
         QVERIFY(frames == sent);
-        QCOMPARE(h.frames, reference.counters().frames);
-        QCOMPARE(h.crc_errors, reference.counters().crc_errors);
-        QCOMPARE(h.resyncs, reference.counters().resyncs);
+        QCOMPARE(h.frames, reference.frames);
+        QCOMPARE(h.crc_errors, reference.crc_errors);
+        QCOMPARE(h.resyncs, reference.resyncs);
         QVERIFY(h.crc_errors >= 6 + 12);  // 6 corrupted frames, 6 garbage runs with 2 false headers each
         QVERIFY(h.connected);
         QVERIFY(h.warning.isEmpty());  // a pty has no latency timer
@@ -121,6 +138,50 @@ private slots:
             QVERIFY(got[i].slot > got[i - 1].slot);
         QCOMPARE(fake.jams(), 1);  // stop() ended the stream with the 0xFF jam
         QVERIFY(!fake.streaming());
+    }
+
+    void stallsAndDroppedBytesAreCountedAndNoGoodFrameIsLost()
+    {
+        FakeFt300Options o;
+        o.fault_every = 10;  // at good frames 10, 20, ..., 90: a stall, dropped bytes, in turn
+        o.faults = {StreamFault::Stall, StreamFault::DropBytes};
+        o.stall_ms = 100;
+        o.frame_limit = 100;
+        FakeFt300 fake(o);
+        QString e;
+        QVERIFY2(fake.open(&e), qPrintable(e));
+        Ft300Sensor sensor(configFor(fake));
+        QVERIFY2(sensor.start(&e), qPrintable(e));
+        const std::vector<Ft300Frame> got = takeFrames(sensor, 100, &e);
+        const StreamHealth h = sensor.health();
+        sensor.stop();
+
+        // Every good frame, in order, none twice; the torn ones are not among them.
+        const std::vector<RawWrench> sent = fake.goodFrames();
+        QCOMPARE(sent.size(), std::size_t(100));
+        const QString difference = differenceFrom(got, sent);
+        QVERIFY2(difference.isEmpty(), qPrintable(difference));
+        QCOMPARE(fake.faultsSent(), quint64(9));  // 5 stalls, 4 torn frames
+
+        // Stalls: counted, and short of a loss (the stream was never given up).
+        QVERIFY2(h.stalls >= 5, qPrintable(QString("%1 stalls").arg(h.stalls)));
+        QCOMPARE(h.sensor_losses, quint64(0));
+        QVERIFY(h.connected);
+        int long_pauses = 0;  // a frame that arrived 90 ms or more after the one before it
+        for (std::size_t i = 1; i < got.size(); ++i)
+            long_pauses += got[i].arrival_s - got[i - 1].arrival_s >= 0.09;
+        QVERIFY2(long_pauses >= 5, qPrintable(QString::number(long_pauses)));
+
+        // Dropped bytes: each torn frame's slot is missing (counted as a gap, the slots after it
+        // skip it) and its 13 bytes were skipped to find the next frame.
+        QVERIFY2(h.gaps >= 4, qPrintable(QString("%1 gaps").arg(h.gaps)));
+        QVERIFY(got.back().slot - got.front().slot >= got.size() - 1 + 4);
+        QCOMPARE(fake.streamBytes().size(), qsizetype(100 * 16 + 4 * 13));
+        std::vector<RawWrench> frames;
+        const Ft300ParserCounters reference = parsedInOnePiece(fake, &frames);
+        QVERIFY(frames == sent);
+        QCOMPARE(h.resyncs, reference.resyncs);
+        QVERIFY(h.resyncs >= 4 * 13);
     }
 
     void sensorLeftStreamingIsStoppedFirst()

@@ -1388,7 +1388,7 @@
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="192"/>
-        <location filename="../ui/rig_panel.cpp" line="263"/>
+        <location filename="../ui/rig_panel.cpp" line="264"/>
         <source>(none)</source>
         <translation>(ninguno)</translation>
     </message>
@@ -1399,143 +1399,143 @@
     </message>
     <message>
         <location filename="../ui/rig_panel.cpp" line="205"/>
-        <source>Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps</source>
-        <translation>Flujo: %1 tramas, %2 tramas/s, %3 errores de CRC, %4 resincronizaciones, %5 huecos</translation>
+        <source>Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps, %6 stalls</source>
+        <translation>Flujo: %1 tramas, %2 tramas/s, %3 errores de CRC, %4 resincronizaciones, %5 huecos, %6 pausas</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="227"/>
+        <location filename="../ui/rig_panel.cpp" line="228"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="227"/>
+        <location filename="../ui/rig_panel.cpp" line="228"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="233"/>
+        <location filename="../ui/rig_panel.cpp" line="234"/>
         <source>Sensor and rig:</source>
         <translation>Sensor y banco:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="246"/>
+        <location filename="../ui/rig_panel.cpp" line="247"/>
         <source>Rig:</source>
         <translation>Banco:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="247"/>
+        <location filename="../ui/rig_panel.cpp" line="248"/>
         <source>Simulated tank</source>
         <translation>Tanque simulado</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="248"/>
+        <location filename="../ui/rig_panel.cpp" line="249"/>
         <source>Hardware (FT300, servo, UR5)</source>
         <translation>Hardware (FT300, servo, UR5)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="249"/>
+        <location filename="../ui/rig_panel.cpp" line="250"/>
         <source>The simulated tank rig, or the hardware on serial ports and the network</source>
         <translation>El banco de tanque simulado, o el hardware en puertos serie y en la red</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="250"/>
+        <location filename="../ui/rig_panel.cpp" line="251"/>
         <source>Simulator</source>
         <translation>Simulador</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="251"/>
+        <location filename="../ui/rig_panel.cpp" line="252"/>
         <source>Fin:</source>
         <translation>Aleta:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="252"/>
+        <location filename="../ui/rig_panel.cpp" line="253"/>
         <source>The fin design the simulated tank reproduces (the paper&apos;s fin table)</source>
         <translation>El diseño de aleta que reproduce el tanque simulado (la tabla de aletas del artículo)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="253"/>
+        <location filename="../ui/rig_panel.cpp" line="254"/>
         <source>Seed:</source>
         <translation>Semilla:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="254"/>
+        <location filename="../ui/rig_panel.cpp" line="255"/>
         <source>Seed of the simulated sensor noise: the same seed gives the same run</source>
         <translation>Semilla del ruido simulado del sensor: la misma semilla da la misma ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="255"/>
+        <location filename="../ui/rig_panel.cpp" line="256"/>
         <source>Speed:</source>
         <translation>Velocidad:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="256"/>
+        <location filename="../ui/rig_panel.cpp" line="257"/>
         <source>How much faster than real time the simulated rig runs</source>
         <translation>Cuánto más rápido que el tiempo real funciona el banco simulado</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="257"/>
+        <location filename="../ui/rig_panel.cpp" line="258"/>
         <source>Hardware</source>
         <translation>Hardware</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="258"/>
+        <location filename="../ui/rig_panel.cpp" line="259"/>
         <source>FT300 port:</source>
         <translation>Puerto del FT300:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="259"/>
+        <location filename="../ui/rig_panel.cpp" line="260"/>
         <source>Serial port of the Robotiq FT300 force-torque sensor</source>
         <translation>Puerto serie del sensor de fuerza y momento Robotiq FT300</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="260"/>
+        <location filename="../ui/rig_panel.cpp" line="261"/>
         <source>Servo port:</source>
         <translation>Puerto del servo:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="261"/>
+        <location filename="../ui/rig_panel.cpp" line="262"/>
         <source>Serial port of the Arduino driving the tail servo (none: sensor only)</source>
         <translation>Puerto serie del Arduino que mueve el servo de la cola (ninguno: solo sensor)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="264"/>
+        <location filename="../ui/rig_panel.cpp" line="265"/>
         <source>UR5 host:</source>
         <translation>Host del UR5:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="265"/>
+        <location filename="../ui/rig_panel.cpp" line="266"/>
         <source>none</source>
         <translation>ninguno</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="266"/>
+        <location filename="../ui/rig_panel.cpp" line="267"/>
         <source>Host name or address of the UR5 arm that tows the rig (empty: no tow)</source>
         <translation>Nombre o dirección del brazo UR5 que remolca el banco (vacío: sin remolque)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="267"/>
+        <location filename="../ui/rig_panel.cpp" line="268"/>
         <source>Open the rig and start acquiring, or centre the tail and close it</source>
         <translation>Abrir el banco y empezar a adquirir, o centrar la cola y cerrarlo</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="268"/>
+        <location filename="../ui/rig_panel.cpp" line="269"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="269"/>
+        <location filename="../ui/rig_panel.cpp" line="270"/>
         <source>Hold the tail still for 2 s and take the mean as the sensor&apos;s zero</source>
         <translation>Mantener la cola quieta 2 s y tomar la media como cero del sensor</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="270"/>
+        <location filename="../ui/rig_panel.cpp" line="271"/>
         <source>What the rig reports about itself; written into every recording</source>
         <translation>Lo que el banco informa de sí mismo; se escribe en cada grabación</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="271"/>
-        <source>Frames received, rate, and frames lost to CRC errors, resyncs or gaps</source>
-        <translation>Tramas recibidas, frecuencia y tramas perdidas por errores de CRC, resincronizaciones o huecos</translation>
+        <location filename="../ui/rig_panel.cpp" line="272"/>
+        <source>Frames received, rate, frames rejected by their CRC, bytes skipped to find a frame, 10 ms slots with no frame, and pauses the stream recovered from</source>
+        <translation>Tramas recibidas, tasa, tramas rechazadas por su CRC, bytes saltados para encontrar una trama, intervalos de 10 ms sin trama y pausas de las que el flujo se recuperó</translation>
     </message>
 </context>
 <context>
@@ -1773,8 +1773,13 @@
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="36"/>
-        <source>dropped %1 · CRC errors %2</source>
-        <translation>perdidas %1 · errores de CRC %2</translation>
+        <source>lost %1 · CRC errors %2 · stalls %3</source>
+        <translation>perdidas %1 · errores de CRC %2 · pausas %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/session_status_bar.cpp" line="44"/>
+        <source>Frames lost (10 ms slots with no frame), frames rejected by their CRC, and pauses the stream recovered from</source>
+        <translation>Tramas perdidas (intervalos de 10 ms sin trama), tramas rechazadas por su CRC y pausas de las que el flujo se recuperó</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="37"/>
@@ -1805,11 +1810,6 @@
         <location filename="../ui/session_status_bar.cpp" line="43"/>
         <source>Samples received per second (real time)</source>
         <translation>Muestras recibidas por segundo (tiempo real)</translation>
-    </message>
-    <message>
-        <location filename="../ui/session_status_bar.cpp" line="44"/>
-        <source>Frames lost (gaps and resyncs) and frames rejected by their CRC</source>
-        <translation>Tramas perdidas (huecos y resincronizaciones) y tramas rechazadas por su CRC</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="45"/>

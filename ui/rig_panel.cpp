@@ -202,12 +202,13 @@ void RigPanel::updateHealth()
         return;
     }
     const StreamHealth h = session_->health();
-    QString text = tr("Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps")
+    QString text = tr("Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps, %6 stalls")
                        .arg(h.frames)
                        .arg(session_->measuredRateHz(), 0, 'f', 0)
                        .arg(h.crc_errors)
                        .arg(h.resyncs)
-                       .arg(h.gaps);
+                       .arg(h.gaps)
+                       .arg(h.stalls);
     if (!h.warning.isEmpty())
         text += QStringLiteral("\n") + h.warning;
     health_->setText(text);
@@ -268,7 +269,7 @@ void RigPanel::retranslate()
     tare_->setText(tr("Tare"));
     tare_->setToolTip(tr("Hold the tail still for 2 s and take the mean as the sensor's zero"));
     identity_->setToolTip(tr("What the rig reports about itself; written into every recording"));
-    health_->setToolTip(tr("Frames received, rate, and frames lost to CRC errors, resyncs or gaps"));
+    health_->setToolTip(tr("Frames received, rate, frames rejected by their CRC, bytes skipped to find a frame, 10 ms slots with no frame, and pauses the stream recovered from"));
     updateState();
 }
 

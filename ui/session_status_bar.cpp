@@ -33,7 +33,7 @@ void SessionStatusBar::update()
     connection_->setText(on ? tr("connected") : tr("disconnected"));
     const StreamHealth h = s.health();
     rate_->setText(tr("%1 samples/s").arg(on ? s.measuredRateHz() : 0.0, 0, 'f', 0));
-    errors_->setText(tr("dropped %1 · CRC errors %2").arg(h.gaps + h.resyncs).arg(h.crc_errors));
+    errors_->setText(tr("lost %1 · CRC errors %2 · stalls %3").arg(h.gaps).arg(h.crc_errors).arg(h.stalls));
     recording_->setText(s.isRecording() ? tr("● recording (%1 samples)").arg(s.recordedRows()) : tr("not recording"));
     recording_->setStyleSheet(s.isRecording() ? "color: #b00020; font-weight: bold" : QString());
     const int secs = static_cast<int>(s.elapsedSeconds());
@@ -41,7 +41,7 @@ void SessionStatusBar::update()
     rig_->setToolTip(tr("The rig in use"));
     connection_->setToolTip(tr("Whether the rig is open and streaming"));
     rate_->setToolTip(tr("Samples received per second (real time)"));
-    errors_->setToolTip(tr("Frames lost (gaps and resyncs) and frames rejected by their CRC"));
+    errors_->setToolTip(tr("Frames lost (10 ms slots with no frame), frames rejected by their CRC, and pauses the stream recovered from"));
     recording_->setToolTip(tr("Recording state"));
     elapsed_->setToolTip(tr("Time since the recording started, or since connecting"));
 }

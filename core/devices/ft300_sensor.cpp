@@ -283,6 +283,7 @@ void Ft300Sensor::readerLoop()
     std::vector<std::uint8_t> buf(512);
     std::vector<RawWrench> frames;
     double last_good = now();
+    bool had_frame = false;  // since the stream (re)started: the wait for the first frame is no stall
     auto next_retry = steadyNow();
     while (!quit_) {
         if (fd_ < 0) {
@@ -297,6 +298,7 @@ void Ft300Sensor::readerLoop()
             if (connectAndIdentify(&info, nullptr) && startStream(nullptr)) {
                 parser_.reset();
                 last_good = now();
+                had_frame = false;
                 ++reconnects_;
                 std::lock_guard lock(mutex_);
                 info_ = info;
@@ -329,6 +331,11 @@ void Ft300Sensor::readerLoop()
                 gaps_ = clock_.gaps();
                 rate_ = clock_.framesPerSecond();
                 if (!frames.empty()) {
+                    // Five periods without a frame is no jitter; the sensor was not lost either
+                    // (that would have been noticed below), so the stream stalled and resumed.
+                    if (had_frame && (arrival - last_good) * 1000.0 > config_.stall_after_ms)
+                        ++stalls_;
+                    had_frame = true;
                     last_good = arrival;
                     ready_.notify_all();
                 }
@@ -370,6 +377,7 @@ StreamHealth Ft300Sensor::health() const
     h.crc_errors = counters_.crc_errors;
     h.resyncs = counters_.resyncs;
     h.gaps = gaps_;
+    h.stalls = stalls_;
     h.frames_per_s = rate_;
     h.connected = connected_;
     h.sensor_losses = losses_;

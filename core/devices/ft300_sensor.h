@@ -39,6 +39,7 @@ struct Ft300Config {
     QString port;
     int response_timeout_ms = 300;  // one Modbus request
     int lost_after_ms = 200;        // no good frame for this long: the sensor is lost
+    int stall_after_ms = 50;        // a shorter pause than that, then frames again: a stall (counted)
     int retry_every_ms = 500;       // reconnection attempts while lost
     QString sysfs_root = QStringLiteral("/sys/bus/usb-serial/devices");
 };
@@ -99,6 +100,7 @@ private:
     Ft300ParserCounters counters_;
     StreamClock clock_;
     std::uint64_t gaps_ = 0;
+    std::uint64_t stalls_ = 0;
     std::uint64_t losses_ = 0;
     double rate_ = 0.0;
 };

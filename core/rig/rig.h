@@ -19,6 +19,7 @@ struct StreamHealth {
     quint64 crc_errors = 0;  // frames rejected by their CRC
     quint64 resyncs = 0;     // bytes skipped to find the next frame
     quint64 gaps = 0;        // missing 10 ms slots
+    quint64 stalls = 0;      // pauses in the stream too short to lose the sensor, after which it caught up
     double frames_per_s = 0.0;
     bool connected = false;
     quint64 sensor_losses = 0;  // times the sensor was lost (cable pulled, powered off); it reconnects itself

@@ -210,7 +210,9 @@ void FakeFt300::streamStep()
     }
     if (k >= options_.frame_limit)
         return;
-    if (options_.fault_every > 0 && k > 0 && k % options_.fault_every == 0 && !options_.faults.empty()) {
+    if (options_.fault_every > 0 && k > 0 && k % options_.fault_every == 0 && k != faulted_at_ &&
+        !options_.faults.empty()) {
+        faulted_at_ = k;  // once per frame: a DropBytes leaves k where it was
         const StreamFault fault = options_.faults[next_fault_++ % options_.faults.size()];
         ++faults_sent_;
         switch (fault) {
@@ -229,6 +231,18 @@ void FakeFt300::streamStep()
         case StreamFault::HeaderInPayload:
             payload_header_next_ = true;
             break;
+        case StreamFault::Stall:
+            // The schedule runs on: after the pause the overdue slots are sent back to back, as
+            // a USB adapter releases what it held.
+            ::usleep(static_cast<useconds_t>(options_.stall_ms) * 1000);
+            break;
+        case StreamFault::DropBytes: {
+            const auto f = encodeFt300Frame(frameValues(k));
+            QByteArray torn(reinterpret_cast<const char*>(f.data()), 16);
+            torn.remove(6, 3);
+            send(torn, false);
+            return;  // this slot's frame is gone; the next slot carries the next good frame
+        }
         }
     }
     RawWrench raw = frameValues(k);

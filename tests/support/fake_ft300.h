@@ -24,11 +24,14 @@ enum class StreamFault {
     Garbage,          // bytes between frames, including a false 20 4E header
     Split,            // the next good frame written in three pieces, a few ms apart
     HeaderInPayload,  // the next good frame carries Fx = 200.00 N and Mx = 20.000 N*m (raw 0x4E20)
+    Stall,            // the line falls quiet for stall_ms, then the frames due meanwhile come at once
+    DropBytes,        // three bytes of the next frame never arrive: that frame (its slot) is lost
 };
 
 struct FakeFt300Options {
     bool start_streaming = false;  // streaming before any request (a previous program died)
     int fault_every = 0;           // a fault before every n-th good frame (0: none)
+    int stall_ms = 100;            // length of a Stall (shorter than the driver's 200 ms loss)
     std::vector<StreamFault> faults{StreamFault::CorruptCrc, StreamFault::Garbage, StreamFault::Split,
                                     StreamFault::HeaderInPayload};
     std::uint64_t frame_limit = ~0ull;  // stop sending (stay in stream mode) after this many good frames
@@ -82,6 +85,7 @@ private:
     QByteArray bytes_;
     std::uint64_t k_ = 0;             // next good frame
     std::size_t next_fault_ = 0;
+    std::uint64_t faulted_at_ = ~0ull;  // k of the last fault
     bool payload_header_next_ = false;
     bool split_next_ = false;
     double next_due_s_ = 0.0;
