@@ -17,7 +17,8 @@ namespace {
 // Mean of the mapped forces over the whole cycles of the recording (the incomplete cycles at
 // both ends are left out, as the cycle averager would). Streaming: the cycles before the current
 // one are summed up, the current one is held apart until the next begins, so a recording of any
-// length keeps two running means, not its samples.
+// length keeps two running means, not its samples. After an outage the cycle it cut is left out
+// too (interrupt()).
 class WholeCycleMean final : public SampleConsumer {
 public:
     void consume(const ProcessedSample& s) override
@@ -32,6 +33,7 @@ public:
             if (current_ >= first_) {
                 forward_.add(pending_forward_);
                 lateral_.add(pending_lateral_);
+                ++cycles_;
             }
             pending_forward_ = pending_lateral_ = Sum{};
             current_ = cycle;
@@ -39,12 +41,17 @@ public:
         pending_forward_.add(s.forward_N);
         pending_lateral_.add(s.lateral_N);
     }
+    // The samples stopped (an outage): the cycle in progress is incomplete; the next whole one
+    // after the samples resume counts again.
+    void interrupt()
+    {
+        started_ = false;
+        pending_forward_ = pending_lateral_ = Sum{};
+    }
     bool compute(double* forward, double* lateral, long* cycles) const
     {
-        if (!started_)
-            return false;
         // The cycle in progress at the end is incomplete: left out.
-        *cycles = static_cast<long>(current_ - first_);
+        *cycles = cycles_;
         if (*cycles < 1 || forward_.n == 0)
             return false;
         *forward = forward_.mean();
@@ -63,6 +70,7 @@ private:
     };
     bool started_ = false;
     double first_ = 0.0, current_ = 0.0;
+    long cycles_ = 0;
     Sum forward_, lateral_, pending_forward_, pending_lateral_;
 };
 
@@ -103,6 +111,9 @@ int runRecord(const QStringList& args)
     p.addOption({"duration", "Recording length in s (after the tare).", "S"});
     p.addOption({"tare", "Seconds of still tail averaged for the tare before flapping (default 2; 0: no tare).", "S"});
     p.addOption({"out", "Output samples CSV.", "FILE.csv"});
+    p.addOption({"ride-out", "Ride out a lost sensor or a silent servo link for up to this many seconds: the tail "
+                             "stops, and flaps again when samples return; the recording goes on (default 0: the "
+                             "recording ends at the first outage, its rows kept).", "S"});
     int code = 0;
     if (!parseOrExit(p, args, cmd,
                      "Flap the tail with theta = b + a sin(2 pi f t) and record every sensor sample.\n"
@@ -117,11 +128,13 @@ int runRecord(const QStringList& args)
 
     const bool drives_tail = rig_options.spec.simulated || !rig_options.spec.servo_port.isEmpty();
     TailWaveform w;
-    double duration = 0.0, tare_s = 2.0;
+    double duration = 0.0, tare_s = 2.0, ride_out_s = 0.0;
     if (!numberOption(p, "a", &w.a_deg, &message) || !numberOption(p, "b", &w.b_deg, &message)
         || !numberOption(p, "f", &w.f_hz, &message) || !numberOption(p, "duration", &duration, &message)
-        || !numberOption(p, "tare", &tare_s, &message))
+        || !numberOption(p, "tare", &tare_s, &message) || !numberOption(p, "ride-out", &ride_out_s, &message))
         return fail(cmd, message, kBadInput);
+    if (ride_out_s < 0.0 || ride_out_s > 86400.0)
+        return fail(cmd, "--ride-out: give 0 to 86400 s", kBadInput);
     if (drives_tail && (!p.isSet("a") || !p.isSet("f")))
         return fail(cmd, "--a and --f are required to drive the tail", kBadInput);
     if (!p.isSet("duration") || duration <= 0.0)
@@ -171,6 +184,26 @@ int runRecord(const QStringList& args)
     WholeCycleMean means;
     loop.addConsumer(&recorder);
     loop.addConsumer(&means);
+    if (ride_out_s > 0.0) {
+        // The loop reads with a 1 s timeout: one failed read per second of outage.
+        OutageHandling outage;
+        outage.patience_reads = static_cast<int>(std::ceil(ride_out_s));
+        outage.stop = &stopRequested();
+        outage.lost = [&](const QString& why) {
+            means.interrupt();
+            err() << "finlab record: " << why << "; waiting up to " << ride_out_s << " s for it to return ("
+                  << writer.rows() << " samples so far)" << Qt::endl;
+        };
+        outage.recovered = [&](QString* error) {
+            // The cycle means must not average across the outage; the rig has stopped the tail.
+            pipeline.resetAverages();
+            if (drives_tail && !rig->setWaveform(w, error))
+                return false;
+            err() << "finlab record: samples flow again; recording on" << Qt::endl;
+            return true;
+        };
+        loop.setOutageHandling(std::move(outage));
+    }
     const quint64 rows_wanted = static_cast<quint64>(std::llround(duration * rig->sampleRateHz()));
     bool interrupted = false;
     const bool ok = loop.runUntil(
@@ -197,7 +230,7 @@ int runRecord(const QStringList& args)
         out() << "no whole flapping cycle recorded: no cycle mean" << Qt::endl;
     const StreamHealth h = rig->health();
     out() << "stream: " << h.frames << " frames, " << h.crc_errors << " CRC errors, " << h.resyncs << " resyncs, "
-          << h.gaps << " gaps" << Qt::endl;
+          << h.gaps << " gaps, " << h.stalls << " stalls" << Qt::endl;
     if (!h.warning.isEmpty())
         err() << "finlab record: warning: " << h.warning << Qt::endl;
     if (interrupted) {

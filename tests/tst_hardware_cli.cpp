@@ -22,6 +22,15 @@ quint64 printed(const QString& out, const char* what)
     return m.hasMatch() ? m.captured(1).toULongLong() : ~0ull;
 }
 
+// `finlab record` flapping a = 20 deg at 1 Hz on the two fakes, after a 0.2 s tare.
+QStringList recordFlapping(const FakeFt300& fake, const FakeServoFirmware& fw, const QString& duration_s,
+                           const QString& csv, const QStringList& extra = {})
+{
+    return QStringList{"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
+                       "--f", "1", "--duration", duration_s, "--tare", "0.2", "--out", csv}
+           + extra;
+}
+
 const char* const kWrenchColumns[6] = {"fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm"};
 }  // namespace
 
@@ -114,8 +123,7 @@ private slots:
         QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
         QTemporaryDir dir;
         const QString csv = dir.filePath("lost.csv");
-        const Run r = runFinlab({"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
-                                 "--f", "1", "--duration", "5", "--tare", "0.2", "--out", csv});
+        const Run r = runFinlab(recordFlapping(fake, fw, "5", csv));
         QCOMPARE(r.code, 1);
         QVERIFY2(r.err.contains("FT300 on " + fake.portPath() + " lost: no frame for 200 ms"), qPrintable(r.err));
         QCOMPARE(r.err.trimmed().count('\n'), 0);
@@ -128,6 +136,53 @@ private slots:
         QCOMPARE(fw.a(), 0.0);
     }
 
+    void rideOutKeepsRecordingThroughALostSensor()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("rode.csv");
+        QProcess p;
+        p.start(FINLAB_BIN, recordFlapping(fake, fw, "3", csv, {"--ride-out", "20"}));
+        QVERIFY(p.waitForStarted());
+        // The cable is pulled a second into the recording; put back a second later.
+        for (int i = 0; i < 1000 && fake.goodFrameCount() < 150; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        fake.vanish();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+        const QStringList before = fw.received().filter(QRegularExpression("^[^?]"));
+        QCOMPARE(before.back(), QStringLiteral("S"));  // the tail was stopped while the sensor was out
+        QCOMPARE(fw.a(), 0.0);
+        fake.reappear();
+        QVERIFY(p.waitForFinished(30000));
+        const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+        QVERIFY2(p.exitCode() == 0, qPrintable(err));
+        QVERIFY2(err.contains("lost: no frame for 200 ms; reconnecting; waiting up to 20 s"), qPrintable(err));
+        QVERIFY2(err.contains("samples flow again; recording on"), qPrintable(err));
+        // Flapping again after the outage, then centred at the end.
+        const QStringList lines = fw.received().filter(QRegularExpression("^[^?]"));
+        QVERIFY2(lines.mid(before.size()).filter(QRegularExpression("^W 20")).size() == 1, qPrintable(lines.join(" | ")));
+        QCOMPARE(lines.back(), QStringLiteral("S"));
+        // All 300 samples, some before the outage, the rest after. The cycle means start again
+        // after it (none averages across the outage): the first row with none after rows with
+        // one is the first sample after the outage.
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(300));
+        const auto& cycle = t.values("forward_cycle_N");
+        std::size_t after = 1;
+        while (after < cycle.size() && !(std::isnan(cycle[after]) && !std::isnan(cycle[after - 1])))
+            ++after;
+        QVERIFY(after < cycle.size());
+        QVERIFY2(err.contains(QString("(%1 samples so far)").arg(after)), qPrintable(err));
+        QVERIFY(!std::isnan(cycle.back()));
+        // Slot time runs on across the outage without counting it (the hardware rig's clock).
+        const auto& ts = t.values("t_s");
+        QVERIFY(std::abs(ts[after] - ts[after - 1] - 0.01) < 1e-9);
+    }
+
     void silentServoLinkEndsTheRecordingWithTheTailStopped()
     {
         FakeFt300 fake;
@@ -137,8 +192,7 @@ private slots:
         QTemporaryDir dir;
         const QString csv = dir.filePath("silent.csv");
         QProcess p;
-        p.start(FINLAB_BIN, {"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
-                             "--f", "1", "--duration", "30", "--tare", "0.2", "--out", csv});
+        p.start(FINLAB_BIN, recordFlapping(fake, fw, "30", csv));
         QVERIFY(p.waitForStarted());
         for (int i = 0; i < 1000 && fw.a() != 20.0; ++i)  // flapping
             std::this_thread::sleep_for(std::chrono::milliseconds(10));

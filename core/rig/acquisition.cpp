@@ -28,6 +28,11 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
                     if (outage_.lost)
                         outage_.lost(error ? *error : QString());
                 }
+                if (outage_.stop && outage_.stop->load()) {
+                    if (error)
+                        *error += QStringLiteral(" (stopped while waiting for it)");
+                    return false;
+                }
                 if (++failed_reads > outage_.patience_reads) {
                     if (error)
                         *error += QStringLiteral(" (gave up after %1 failed reads)").arg(failed_reads);

@@ -4,6 +4,7 @@
 // they receive and may command the rig, so the same code runs in real time on hardware and in
 // virtual time on the simulator.
 #include <QString>
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct OutageHandling {
     // Samples flow again; called before the first of them goes to the consumers. Returning false
     // (with *error set) ends the run as a failure.
     std::function<bool(QString* error)> recovered;
+    // Set (e.g. by Ctrl-C): stop waiting for the device and fail the run at the next failed read.
+    const std::atomic<bool>* stop = nullptr;
 };
 
 // Whether a failed read was an outage the rig recovers from by itself.
