@@ -4,8 +4,10 @@
 #include <QSignalSpy>
 #include <QtTest>
 #include <atomic>
+#include <thread>
 
 #include "rig/sim/sim_rig.h"
+#include "session/acquisition_thread.h"
 #include "session/rig_session.h"
 
 using namespace finlab;
@@ -39,6 +41,71 @@ ExperimentJob flapFor(Rig** rig_out, double seconds, std::atomic<int>* samples_s
             error);
     };
 }
+// The simulator behind a sensor that is lost once `lose_at_s` of rig time has been read, as the
+// hardware rig reports it: the tail is stopped, reads fail with health().connected false, and
+// after `failed_reads` of them samples flow again (time runs on).
+class OutageRig final : public Rig {
+public:
+    OutageRig(const SimRigConfig& sim, double lose_at_s, int failed_reads)
+        : inner_(sim), lose_at_s_(lose_at_s), failed_reads_left_(failed_reads) {}
+    QString kind() const override { return inner_.kind(); }
+    QString description() const override { return inner_.description(); }
+    QJsonObject metadata() const override { return inner_.metadata(); }
+    RigLimits limits() const override { return inner_.limits(); }
+    double sampleRateHz() const override { return inner_.sampleRateHz(); }
+    bool open(QString* error) override { return inner_.open(error); }
+    void close() override { inner_.close(); }
+    bool setWaveform(const TailWaveform& w, QString* error) override
+    {
+        if (!inner_.setWaveform(w, error))
+            return false;
+        amplitude_deg_ = w.a_deg;
+        return true;
+    }
+    void centre() override
+    {
+        inner_.centre();
+        amplitude_deg_ = 0.0;
+    }
+    bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override
+    {
+        if (last_t_ >= lose_at_s_ && failed_reads_left_ > 0) {
+            if (!out_) {
+                out_ = true;
+                ++losses_;
+                centre();
+            }
+            --failed_reads_left_;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            *error = QStringLiteral("FT300 on /dev/test lost: no frame for 200 ms; reconnecting");
+            return false;
+        }
+        out_ = false;
+        const std::size_t before = out.size();
+        const bool ok = inner_.read(out, timeout_ms, error);
+        if (out.size() > before)
+            last_t_ = out.back().t_s;
+        return ok;
+    }
+    StreamHealth health() const override
+    {
+        StreamHealth h = inner_.health();
+        h.connected = !out_;
+        h.sensor_losses = losses_;
+        return h;
+    }
+    double amplitudeDeg() const { return amplitude_deg_; }  // of the last command
+
+private:
+    SimRig inner_;
+    double lose_at_s_;
+    std::atomic<int> failed_reads_left_;
+    std::atomic<bool> out_{false};
+    std::atomic<quint64> losses_{0};
+    std::atomic<double> amplitude_deg_{0.0};
+    double last_t_ = 0.0;
+};
+
 }  // namespace
 
 class TestRigSession : public QObject {
@@ -132,6 +199,88 @@ private slots:
         QVERIFY(!session.isExperimentRunning());
         QVERIFY(!session.startExperiment(flapFor(&rig_, 1.0, &seen), &error));
         QVERIFY2(error.contains("no rig"), qPrintable(error));
+    }
+
+    void aLostSensorIsWaitedOutWithTheTailStopped()
+    {
+        OutageRig* rig = nullptr;
+        RigSession session([&](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+            auto r = std::make_unique<OutageRig>(sim, 1.0, 20);
+            rig = r.get();
+            return r;
+        });
+        QString error;
+        SimRigConfig sim;
+        sim.speed = 4.0;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+        TailWaveform w;
+        w.a_deg = 30.0;
+        w.f_hz = 1.5;
+        QVERIFY2(session.setWaveform(w, &error), qPrintable(error));
+        QSignalSpy outage(&session, &RigSession::outageChanged);
+        QSignalSpy failed(&session, &RigSession::failed);
+        QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 1, 10000);
+        QCOMPARE(outage.at(0).at(0).toBool(), true);
+        QVERIFY2(outage.at(0).at(1).toString().contains("lost"), qPrintable(outage.at(0).at(1).toString()));
+        QVERIFY(session.isInOutage());
+        QVERIFY(!session.isFlapping());
+        QVERIFY(!session.health().connected);
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        const std::size_t rows_at_loss = session.history().rows();
+
+        // Samples flow again: the session is still connected, the history goes on, the tail
+        // stays centred, and the cycle means start again rather than spanning the outage.
+        QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 2, 10000);
+        QCOMPARE(outage.at(1).at(0).toBool(), false);
+        QVERIFY(!session.isInOutage());
+        QVERIFY(session.isConnected());
+        QTRY_VERIFY(session.history().rows() > rows_at_loss + 50);
+        QCOMPARE(failed.count(), 0);
+        QCOMPARE(session.health().sensor_losses, quint64(1));
+        QVERIFY(session.health().connected);
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        const PlotHistory& h = session.history();
+        QVERIFY(std::isnan(h.values(h.column("forward_cycle_N"))[rows_at_loss]));
+        QVERIFY(!std::isnan(h.values(h.column("forward_cycle_N"))[rows_at_loss - 1]));
+        // The window commands the tail again.
+        QVERIFY2(session.setWaveform(w, &error), qPrintable(error));
+        QCOMPARE(rig->amplitudeDeg(), 30.0);
+        session.disconnectRig();
+        QCOMPARE(failed.count(), 0);
+    }
+
+    void anOutageLongerThanTwoMinutesOfReadsFailsTheSession()
+    {
+        RigSession session([](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+            return std::make_unique<OutageRig>(sim, 0.5, AcquisitionThread::kOutagePatienceReads + 1);
+        });
+        QString error;
+        SimRigConfig sim;
+        sim.speed = 4.0;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+        QSignalSpy failed(&session, &RigSession::failed);
+        QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 20000);
+        QVERIFY2(failed.at(0).at(0).toString().contains("gave up after 121 failed reads"),
+                 qPrintable(failed.at(0).at(0).toString()));
+        QVERIFY(!session.isConnected());
+    }
+
+    void disconnectingDuringAnOutageIsNoFailure()
+    {
+        RigSession session([](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+            return std::make_unique<OutageRig>(sim, 0.5, 1000000);
+        });
+        QString error;
+        SimRigConfig sim;
+        sim.speed = 4.0;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+        QSignalSpy outage(&session, &RigSession::outageChanged);
+        QSignalSpy failed(&session, &RigSession::failed);
+        QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 1, 10000);
+        session.disconnectRig();
+        QVERIFY(!session.isConnected());
+        QCoreApplication::processEvents();
+        QCOMPARE(failed.count(), 0);
     }
 };
 

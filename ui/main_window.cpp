@@ -82,6 +82,10 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
     connect(session_, &RigSession::failed, this, [this](const QString& why) {
         showMessage(tr("Rig error, tail centred: %1").arg(why));
     });
+    connect(session_, &RigSession::outageChanged, this, [this](bool lost, const QString& why) {
+        showMessage(lost ? tr("Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.").arg(why)
+                         : tr("The rig is back; samples flow again. The tail stays centred until you start it."));
+    });
     connect(session_, &RigSession::connectionChanged, this, [this] { retranslate(); });
     connect(session_, &RigSession::historyReset, plots_, [this] {
         for (PlotView* p : plots_->plots())

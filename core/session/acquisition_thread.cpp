@@ -81,6 +81,7 @@ void AcquisitionThread::runPendingJob(BatchTap& tap)
         job_done_ = nullptr;
     }
     QString error;
+    loop_.setOutageHandling({});  // a job rides outages out only if it says how (a sweep does)
     const bool ok = job(loop_, job_stop_, &error);
     rig_.centre();
     tap.flush();
@@ -93,6 +94,23 @@ void AcquisitionThread::run()
 {
     BatchTap tap(rig_, deliver_);
     loop_.addConsumer(&tap);
+    // The live view waits a lost sensor or a silent servo link out: the rig has stopped the
+    // tail, the operator is told, and when samples return the history goes on (the tail stays
+    // centred until told to flap). Disconnecting ends the wait.
+    OutageHandling live_outage;
+    if (outage_notice_) {
+        live_outage.patience_reads = kOutagePatienceReads;
+        live_outage.stop = &stop_;
+        live_outage.lost = [&](const QString& why) {
+            tap.flush();
+            outage_notice_(true, why, rig_.health());
+        };
+        live_outage.recovered = [&](QString*) {
+            pipeline_.resetAverages();  // no cycle mean across the outage
+            outage_notice_(false, QString(), rig_.health());
+            return true;
+        };
+    }
     QString error;
     while (!stop_) {
         const double speed = sim_speed_.exchange(-1.0);
@@ -113,11 +131,14 @@ void AcquisitionThread::run()
             runPendingJob(tap);
             continue;
         }
+        loop_.setOutageHandling(live_outage);  // again after each job: a job may install its own
         const bool ok = loop_.runUntil(
             [&](const ProcessedSample&) {
                 return stop_ || tare_s_ > 0.0 || sim_speed_ >= 0.0 || job_active_;
             },
             &error);
+        if (!ok && stop_)
+            break;  // disconnected while waiting for the rig: not a failure
         if (!ok) {
             tap.flush();
             rig_.centre();

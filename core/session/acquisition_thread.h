@@ -27,10 +27,18 @@ public:
     // failed. The tail is centred after every job.
     using Job = std::function<bool(AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* error)>;
     using JobDone = std::function<void(bool ok, QString error)>;
+    // The rig lost a device it reconnects by itself (lost = true; the rig has stopped the tail),
+    // or samples flow again (lost = false). Called on this thread.
+    using OutageNotice = std::function<void(bool lost, QString message, StreamHealth health)>;
+    // Outside experiments, an outage is waited out for this many failed reads (1 s each) before
+    // the session fails; an experiment job handles outages its own way.
+    static constexpr int kOutagePatienceReads = 120;
 
     AcquisitionThread(Rig& rig, ForceMapping mapping, Deliver deliver, TareDone tare_done, Failed failed);
     ~AcquisitionThread() override;
 
+    // Before start(): without it, an outage fails the session at once.
+    void setOutageNotice(OutageNotice notice) { outage_notice_ = std::move(notice); }
     void requestStop();
     void requestTare(double seconds) { tare_s_ = seconds; }
     // Simulator only: the new real-time factor, applied on this thread.
@@ -55,6 +63,7 @@ private:
     Deliver deliver_;
     TareDone tare_done_;
     Failed failed_;
+    OutageNotice outage_notice_;
     std::atomic<bool> stop_{false};
     std::atomic<double> tare_s_{0.0};
     std::atomic<double> sim_speed_{-1.0};

@@ -53,6 +53,11 @@ bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QStrin
                 emit self->failed(message);
             }, Qt::QueuedConnection);
         });
+    thread_->setOutageNotice([self](bool lost, QString message, StreamHealth health) {
+        QMetaObject::invokeMethod(self, [self, lost, message, health] {
+            if (self) self->noteOutage(lost, message, health);
+        }, Qt::QueuedConnection);
+    });
     if (tare_s > 0.0) {
         // Asked before the thread starts, so no sample is taken before the tare.
         taring_ = true;
@@ -108,6 +113,7 @@ void RigSession::disconnectRig()
     taring_ = false;
     after_tare_.reset();
     health_ = StreamHealth{};
+    in_outage_ = false;
     if (flapping_) {
         flapping_ = false;
         emit flappingChanged(false);
@@ -144,6 +150,18 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
     flapping_ = w.a_deg > 0.0;
     emit flappingChanged(flapping_);
     return true;
+}
+
+void RigSession::noteOutage(bool lost, const QString& message, const StreamHealth& health)
+{
+    health_ = health;
+    in_outage_ = lost;
+    if (lost && flapping_) {  // the rig stopped the tail when it noticed
+        flapping_ = false;
+        emit flappingChanged(false);
+    }
+    emit healthUpdated();
+    emit outageChanged(lost, message);
 }
 
 void RigSession::stop()

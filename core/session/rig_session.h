@@ -62,6 +62,7 @@ public:
     void abortExperiment();
     bool isExperimentRunning() const { return experiment_running_; }
     bool isFlapping() const { return flapping_; }
+    bool isInOutage() const { return in_outage_; }  // a device is lost; waiting for it
     TailWaveform waveform() const { return waveform_; }
     // Centres the tail and averages `seconds` of still samples as the zero (on the acquisition
     // thread); flapping asked for meanwhile starts when it ends.
@@ -99,11 +100,16 @@ signals:
     // A device error or a failed write: the tail has been centred; the message says what failed.
     void failed(const QString& message);
     void experimentFinished(bool ok, const QString& message);
+    // The rig lost its sensor or servo link (lost: the tail has been stopped; `message` says
+    // what), or samples flow again (the tail stays centred). The session stays connected and
+    // waits up to two minutes before it fails.
+    void outageChanged(bool lost, const QString& message);
 
 private:
     void takeBatch(std::vector<ProcessedSample> batch, const StreamHealth& health);
     void stopAcquisition();
     void finishTare(bool ok, const TareOffsets& tare, const QString& message);
+    void noteOutage(bool lost, const QString& message, const StreamHealth& health);
 
     RigFactory factory_;
     RigSpec spec_;
@@ -114,6 +120,7 @@ private:
     StreamHealth health_;
     TailWaveform waveform_;
     bool flapping_ = false;
+    bool in_outage_ = false;
     bool taring_ = false;
     bool experiment_running_ = false;
     std::optional<TailWaveform> after_tare_;
