@@ -9,6 +9,7 @@
 #include "rig/sim/sim_rig.h"
 #include "session/acquisition_thread.h"
 #include "session/rig_session.h"
+#include "support/forwarding_rig.h"
 
 using namespace finlab;
 
@@ -44,27 +45,25 @@ ExperimentJob flapFor(Rig** rig_out, double seconds, std::atomic<int>* samples_s
 // The simulator behind a sensor that is lost once `lose_at_s` of rig time has been read, as the
 // hardware rig reports it: the tail is stopped, reads fail with health().connected false, and
 // after `failed_reads` of them samples flow again (time runs on).
-class OutageRig final : public Rig {
+struct OwnsSimRig {  // constructed before ForwardingRig, which refers to it
+    explicit OwnsSimRig(const SimRigConfig& config) : sim(config) {}
+    SimRig sim;
+};
+
+class OutageRig final : private OwnsSimRig, public testing::ForwardingRig {
 public:
-    OutageRig(const SimRigConfig& sim, double lose_at_s, int failed_reads)
-        : inner_(sim), lose_at_s_(lose_at_s), failed_reads_left_(failed_reads) {}
-    QString kind() const override { return inner_.kind(); }
-    QString description() const override { return inner_.description(); }
-    QJsonObject metadata() const override { return inner_.metadata(); }
-    RigLimits limits() const override { return inner_.limits(); }
-    double sampleRateHz() const override { return inner_.sampleRateHz(); }
-    bool open(QString* error) override { return inner_.open(error); }
-    void close() override { inner_.close(); }
+    OutageRig(const SimRigConfig& config, double lose_at_s, int failed_reads)
+        : OwnsSimRig(config), ForwardingRig(sim), lose_at_s_(lose_at_s), failed_reads_left_(failed_reads) {}
     bool setWaveform(const TailWaveform& w, QString* error) override
     {
-        if (!inner_.setWaveform(w, error))
+        if (!sim.setWaveform(w, error))
             return false;
         amplitude_deg_ = w.a_deg;
         return true;
     }
     void centre() override
     {
-        inner_.centre();
+        sim.centre();
         amplitude_deg_ = 0.0;
     }
     bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override
@@ -82,14 +81,14 @@ public:
         }
         out_ = false;
         const std::size_t before = out.size();
-        const bool ok = inner_.read(out, timeout_ms, error);
+        const bool ok = sim.read(out, timeout_ms, error);
         if (out.size() > before)
             last_t_ = out.back().t_s;
         return ok;
     }
     StreamHealth health() const override
     {
-        StreamHealth h = inner_.health();
+        StreamHealth h = sim.health();
         h.connected = !out_;
         h.sensor_losses = losses_;
         return h;
@@ -97,7 +96,6 @@ public:
     double amplitudeDeg() const { return amplitude_deg_; }  // of the last command
 
 private:
-    SimRig inner_;
     double lose_at_s_;
     std::atomic<int> failed_reads_left_;
     std::atomic<bool> out_{false};
