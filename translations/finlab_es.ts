@@ -1783,8 +1783,8 @@
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="36"/>
-        <source>lost %1 · CRC errors %2 · stalls %3</source>
-        <translation>perdidas %1 · errores de CRC %2 · pausas %3</translation>
+        <source>frames lost %1 · CRC errors %2 · stalls %3</source>
+        <translation>tramas perdidas %1 · errores de CRC %2 · pausas %3</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="44"/>

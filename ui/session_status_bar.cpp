@@ -33,7 +33,7 @@ void SessionStatusBar::update()
     connection_->setText(on ? tr("connected") : tr("disconnected"));
     const StreamHealth h = s.health();
     rate_->setText(tr("%1 samples/s").arg(on ? s.measuredRateHz() : 0.0, 0, 'f', 0));
-    errors_->setText(tr("lost %1 · CRC errors %2 · stalls %3").arg(h.gaps).arg(h.crc_errors).arg(h.stalls));
+    errors_->setText(tr("frames lost %1 · CRC errors %2 · stalls %3").arg(h.gaps).arg(h.crc_errors).arg(h.stalls));
     recording_->setText(s.isRecording() ? tr("● recording (%1 samples)").arg(s.recordedRows()) : tr("not recording"));
     recording_->setStyleSheet(s.isRecording() ? "color: #b00020; font-weight: bold" : QString());
     const int secs = static_cast<int>(s.elapsedSeconds());
