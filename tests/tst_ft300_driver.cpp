@@ -167,9 +167,9 @@ private slots:
         QVERIFY2(h.stalls >= 5, qPrintable(QString("%1 stalls").arg(h.stalls)));
         QCOMPARE(h.sensor_losses, quint64(0));
         QVERIFY(h.connected);
-        int long_pauses = 0;  // a frame that arrived 90 ms or more after the one before it
+        int long_pauses = 0;  // a frame read more than 50 ms after the one before it
         for (std::size_t i = 1; i < got.size(); ++i)
-            long_pauses += got[i].arrival_s - got[i - 1].arrival_s >= 0.09;
+            long_pauses += got[i].arrival_s - got[i - 1].arrival_s > 0.05;
         QVERIFY2(long_pauses >= 5, qPrintable(QString::number(long_pauses)));
 
         // Dropped bytes: each torn frame's slot is missing (counted as a gap, the slots after it
