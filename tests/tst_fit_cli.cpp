@@ -15,19 +15,12 @@
 #include "io/sample_csv.h"
 #include "rig/acquisition.h"
 #include "rig/sim/sim_rig.h"
+#include "support/analysis_sessions.h"
 
 using namespace finlab;
 using namespace finlab::testing;
 
 namespace {
-QJsonObject readJson(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        qFatal("cannot open %s", qPrintable(path));
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
-
 // Records `seconds` of the simulated rig to a samples CSV, commanding at every sample the
 // waveform `schedule` gives for the time since the start: the same event-driven path an
 // experiment runner takes.

@@ -27,6 +27,7 @@
 #include "rig/sim/sim_rig.h"
 #include "sessions/sessions_browser.h"
 #include "sessions/sessions_window.h"
+#include "support/analysis_sessions.h"
 #include "tuning/tuning_panel.h"
 #include "models/static_model_page.h"
 #include "models/step_model_page.h"
@@ -38,16 +39,6 @@ using namespace finlab::ui;
 using namespace finlab::testing;
 
 namespace {
-QJsonObject readJson(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        qFatal("cannot open %s", qPrintable(path));
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
-
-bool close(double a, double b) { return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
-
 // The rows of `finlab fit --compare`'s table: basket name -> its printed cells.
 QMap<QString, QStringList> printedTable(const QString& out, const QStringList& names)
 {

@@ -18,6 +18,7 @@
 #include "plot/plot_view.h"
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
+#include "support/analysis_sessions.h"
 #include "support/finlab_process.h"
 #include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
@@ -27,23 +28,6 @@ using namespace finlab::ui;
 using namespace finlab::testing;
 
 namespace {
-QJsonObject readJson(const QString& path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        qFatal("cannot open %s", qPrintable(path));
-    return QJsonDocument::fromJson(f.readAll()).object();
-}
-
-bool close(double a, double b) { return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
-
-RigFactory simFactory()
-{
-    return [](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
-        return std::make_unique<SimRig>(sim);
-    };
-}
-
 // The shown figure without its unit: "61.35 °" -> "61.35".
 QString value(const QString& shown) { return shown.section(' ', 0, 0); }
 }  // namespace

@@ -29,6 +29,7 @@
 #include "rig/pipeline.h"
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
+#include "support/analysis_sessions.h"
 #include "language.h"
 #include "main_window.h"
 #include "sessions/sessions_browser.h"
@@ -47,16 +48,10 @@
 
 using namespace finlab;
 using namespace finlab::ui;
+using namespace finlab::testing;
 
 namespace {
 constexpr int kRunTimeoutMs = 60000;
-
-RigFactory simFactory()
-{
-    return [](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
-        return std::make_unique<SimRig>(sim);
-    };
-}
 
 // 2 amplitudes x 2 offsets x 3 frequencies, all inside the limits, a few cycles each: a quick
 // sweep with a best regime.

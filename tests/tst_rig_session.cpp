@@ -7,17 +7,12 @@
 
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
+#include "support/analysis_sessions.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 
 namespace {
-RigFactory simFactory()
-{
-    return [](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
-        return std::make_unique<SimRig>(sim);
-    };
-}
-
 // Flaps at 40 deg / 1 Hz for `seconds` of rig time, or until asked to stop.
 ExperimentJob flapFor(Rig** rig_out, double seconds, std::atomic<int>* samples_seen)
 {
