@@ -178,6 +178,25 @@ bool runWizardSweep(SweepWizard& wizard)
         return false;
     return ended.wait(kRunTimeoutMs) || ended.count() > 0;
 }
+
+// Enters the small plan into `wizard`, writing to `dir`, and starts it at twenty times real time
+// (in virtual time the whole sweep is over before the window sees its first progress), waiting
+// until `tests` tests are done or the run has ended (`ended`, the run page's runEnded).
+bool startSmallSweepInRealTime(RigSession& session, SweepWizard& wizard, const QString& dir, const QSignalSpy& ended,
+                               std::size_t tests)
+{
+    wizard.show();
+    enterSmallPlan(wizard.planPage());
+    wizard.planPage()->folderEdit()->setText(dir);
+    session.setSimSpeed(20.0);
+    wizard.next();  // plan -> preview
+    wizard.next();  // preview -> run (starts)
+    if (wizard.currentId() != SweepWizard::Run) {
+        qWarning("the wizard is on page %d, not the run page", wizard.currentId());
+        return false;
+    }
+    return QTest::qWaitFor([&] { return wizard.runPage()->completedTests() >= tests || ended.count() > 0; }, kRunTimeoutMs);
+}
 }  // namespace
 
 class TestGuiWizards : public QObject {
@@ -318,17 +337,9 @@ private slots:
         const QString dir = tmp_.filePath("interrupted");
         {
             SweepWizard wizard(&session, dir);
-            wizard.show();
-            enterSmallPlan(wizard.planPage());
-            wizard.planPage()->folderEdit()->setText(dir);
             QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
-            // Twenty times real time until the abort, so that it lands mid-sweep (in virtual time
-            // the whole sweep is over before the window sees its first progress).
-            session.setSimSpeed(20.0);
-            wizard.next();
-            wizard.next();
-            QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
-            QVERIFY(QTest::qWaitFor([&] { return wizard.runPage()->completedTests() >= 4 || ended.count() > 0; }, kRunTimeoutMs));
+            // Twenty times real time until the abort, so that it lands mid-sweep.
+            QVERIFY(startSmallSweepInRealTime(session, wizard, dir, ended, 4));
             QTest::mouseClick(wizard.runPage()->abortButton(), Qt::LeftButton);
             QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
             session.setSimSpeed(0.0);
@@ -393,14 +404,8 @@ private slots:
         QVERIFY(connect(session));
         const QString dir = tmp_.filePath("paused");
         SweepWizard wizard(&session, dir);
-        wizard.show();
-        enterSmallPlan(wizard.planPage());
-        wizard.planPage()->folderEdit()->setText(dir);
         QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
-        session.setSimSpeed(20.0);
-        wizard.next();
-        wizard.next();
-        QVERIFY(QTest::qWaitFor([&] { return wizard.runPage()->completedTests() >= 2 || ended.count() > 0; }, kRunTimeoutMs));
+        QVERIFY(startSmallSweepInRealTime(session, wizard, dir, ended, 2));
         QVERIFY(ended.isEmpty());
         QTest::mouseClick(wizard.runPage()->pauseButton(), Qt::LeftButton);
         QCOMPARE(wizard.runPage()->pauseButton()->text(), QString("Resume"));
