@@ -204,19 +204,41 @@ struct Run {
     double end_s = 0.0;  // tank time at the end of the run
 };
 
+// The fault plan's runner on the simulated rig (seed 7) behind a corrupting stream, once open()
+// has opened the rig and tared it: where every case here starts.
+struct FaultySweep {
+    CorruptedStreamRig rig;
+    AcquisitionPipeline pipeline;
+    AcquisitionLoop loop{rig, pipeline};
+    const SweepPlan plan = faultPlan();
+    const std::unique_ptr<TestDesign> design = makeDesign(plan);
+    std::unique_ptr<SweepRunner> runner;
+
+    FaultySweep(double byte_error_rate, CablePulls pulls) : rig(seed7(), byte_error_rate, 99, pulls) {}
+    static SimRigConfig seed7()
+    {
+        SimRigConfig config;
+        config.seed = 7;
+        return config;
+    }
+    bool open(QString* error)
+    {
+        if (!rig.open(error) || !loop.tare(2.0, error))
+            return false;
+        runner = std::make_unique<SweepRunner>(rig, plan, *design);
+        return true;
+    }
+};
+
 Run runSweep(double byte_error_rate, CablePulls pulls = {})
 {
-    SimRigConfig config;
-    config.seed = 7;
-    CorruptedStreamRig rig(config, byte_error_rate, 99, pulls);
-    AcquisitionPipeline pipeline;
-    AcquisitionLoop loop(rig, pipeline);
+    FaultySweep sweep(byte_error_rate, pulls);
     QString error;
-    if (!rig.open(&error) || !loop.tare(2.0, &error))
+    if (!sweep.open(&error))
         qFatal("open/tare: %s", qPrintable(error));
-    const SweepPlan plan = faultPlan();
-    const auto design = makeDesign(plan);
-    SweepRunner runner(rig, plan, *design);
+    CorruptedStreamRig& rig = sweep.rig;
+    SweepRunner& runner = *sweep.runner;
+    AcquisitionLoop& loop = sweep.loop;
     if (!runner.run(loop, &error))
         qFatal("sweep: %s", qPrintable(error));
     Run r;
@@ -237,6 +259,33 @@ Run runSweep(double byte_error_rate, CablePulls pulls = {})
     r.outages = loop.outages();
     r.end_s = loop.last().raw.t_s;
     return r;
+}
+
+// Every test of the clean run once in the faulty one, in the same order (none lost, none
+// repeated), each within noise of the clean result: the standard error of a mean over the test's
+// samples, both runs. Fewer samples each, as frames were lost, but not a quarter fewer.
+void compareWithCleanRun(const std::vector<TestResult>& clean, const std::vector<TestResult>& faulty)
+{
+    QCOMPARE(faulty.size(), clean.size());
+    std::set<quint64> seen;
+    double worst_sigma = 0.0;
+    for (std::size_t i = 0; i < clean.size(); ++i) {
+        const TestResult& c = clean[i];
+        const TestResult& n = faulty[i];
+        QVERIFY(seen.insert(n.index).second);
+        QCOMPARE(n.index, quint64(i));
+        QCOMPARE(n.waveform, c.waveform);
+        QCOMPARE(n.cycles, c.cycles);
+        QVERIFY(n.samples < c.samples && n.samples > 0.75 * c.samples);
+        const double se = std::max(c.forward_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
+        const double sigma = std::abs(n.forward_N - c.forward_N) / se;
+        worst_sigma = std::max(worst_sigma, sigma);
+        QVERIFY2(sigma < 4.0, qPrintable(QStringLiteral("test %1: forward %2 vs clean %3 N (%4 standard errors)")
+                                             .arg(i).arg(n.forward_N).arg(c.forward_N).arg(sigma)));
+        const double se_lat = std::max(c.lateral_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
+        QVERIFY(std::abs(n.lateral_N - c.lateral_N) < 4.0 * se_lat);
+    }
+    qInfo("largest forward difference: %.2f standard errors", worst_sigma);
 }
 
 }  // namespace
@@ -270,26 +319,7 @@ private slots:
         QCOMPARE(noisy.wrong, quint64(0));
         QCOMPARE(clean.wrong, quint64(0));
 
-        // Every test once, in the same order, none lost and none repeated.
-        QCOMPARE(noisy.results.size(), clean.results.size());
-        double worst_sigma = 0.0;
-        for (std::size_t i = 0; i < clean.results.size(); ++i) {
-            const TestResult& c = clean.results[i];
-            const TestResult& n = noisy.results[i];
-            QCOMPARE(n.index, quint64(i));
-            QCOMPARE(n.waveform, c.waveform);
-            QCOMPARE(n.cycles, c.cycles);
-            QVERIFY(n.samples < c.samples && n.samples > 0.75 * c.samples);
-            // Within noise: the standard error of a mean over the test's samples, both runs.
-            const double se = std::max(c.forward_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
-            const double sigma = std::abs(n.forward_N - c.forward_N) / se;
-            worst_sigma = std::max(worst_sigma, sigma);
-            QVERIFY2(sigma < 4.0, qPrintable(QStringLiteral("test %1: forward %2 vs clean %3 N (%4 standard errors)")
-                                                 .arg(i).arg(n.forward_N).arg(c.forward_N).arg(sigma)));
-            const double se_lat = std::max(c.lateral_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
-            QVERIFY(std::abs(n.lateral_N - c.lateral_N) < 4.0 * se_lat);
-        }
-        qInfo("largest forward difference: %.2f standard errors", worst_sigma);
+        compareWithCleanRun(clean.results, noisy.results);
     }
 
     void aSweepUnderCorruptionAndCablePullsMatchesACleanRun()
@@ -317,45 +347,21 @@ private slots:
         QCOMPARE(faulty.wrong, std::uint64_t(0));
         QVERIFY(faulty.end_s > clean.end_s);  // the outages and the re-runs took tank time
 
-        // Every test once, in the same order: none lost, none repeated.
-        QCOMPARE(faulty.results.size(), clean.results.size());
-        std::set<quint64> seen;
-        double worst_sigma = 0.0;
-        for (std::size_t i = 0; i < clean.results.size(); ++i) {
-            const TestResult& c = clean.results[i];
-            const TestResult& n = faulty.results[i];
-            QVERIFY(seen.insert(n.index).second);
-            QCOMPARE(n.index, quint64(i));
-            QCOMPARE(n.waveform, c.waveform);
-            QCOMPARE(n.cycles, c.cycles);
-            QVERIFY(n.samples < c.samples && n.samples > 0.75 * c.samples);
-            const double se = std::max(c.forward_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
-            const double sigma = std::abs(n.forward_N - c.forward_N) / se;
-            worst_sigma = std::max(worst_sigma, sigma);
-            QVERIFY2(sigma < 4.0, qPrintable(QStringLiteral("test %1: forward %2 vs clean %3 N (%4 standard errors)")
-                                                 .arg(i).arg(n.forward_N).arg(c.forward_N).arg(sigma)));
-            const double se_lat = std::max(c.lateral_sd_N, 0.05) / std::sqrt(static_cast<double>(n.samples));
-            QVERIFY(std::abs(n.lateral_N - c.lateral_N) < 4.0 * se_lat);
-        }
-        qInfo("largest forward difference: %.2f standard errors", worst_sigma);
+        compareWithCleanRun(clean.results, faulty.results);
     }
 
     void anOutageLongerThanThePatienceFailsTheSweepWithTheTailCentred()
     {
-        SimRigConfig config;
-        config.seed = 7;
         CablePulls pulls;
         pulls.mean_interval_s = 20.0;
         pulls.min_out_s = pulls.max_out_s = 30.0;  // each longer than 10 failed 1 s reads
         pulls.not_before_s = 60.0;                  // a few tests first
-        CorruptedStreamRig rig(config, 0.0, 99, pulls);
-        AcquisitionPipeline pipeline;
-        AcquisitionLoop loop(rig, pipeline);
+        FaultySweep sweep(0.0, pulls);
         QString error;
-        QVERIFY(rig.open(&error) && loop.tare(2.0, &error));
-        const SweepPlan plan = faultPlan();
-        const auto design = makeDesign(plan);
-        SweepRunner runner(rig, plan, *design);
+        QVERIFY(sweep.open(&error));
+        CorruptedStreamRig& rig = sweep.rig;
+        SweepRunner& runner = *sweep.runner;
+        AcquisitionLoop& loop = sweep.loop;
         runner.setOutagePatienceReads(10);
         QVERIFY(!runner.run(loop, &error));
         QVERIFY2(error.contains("not connected") && error.contains("gave up after 11 failed reads"), qPrintable(error));
