@@ -2,6 +2,7 @@
 #include <QtTest>
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <thread>
 
 #include "devices/hardware_rig.h"
@@ -46,6 +47,32 @@ bool readsAgain(HardwareRig& rig, std::vector<Sample>& samples, int reads, QStri
             return true;
     return false;
 }
+
+// The simulated sensor and servo firmware, and a HardwareRig on them flapping the tail at
+// 30 deg / 1 Hz with its first samples read: where the outage tests start.
+struct FlappingRig {
+    FakeFt300 ft;
+    FakeServoFirmware fw;
+    std::unique_ptr<HardwareRig> rig;
+    std::vector<Sample> samples;
+
+    // `adjust` changes the rig's configuration before it opens.
+    bool start(QString* e, const std::function<void(HardwareRigConfig&)>& adjust = {})
+    {
+        if (!ft.open(e) || !fw.open(e))
+            return false;
+        HardwareRigConfig c = configFor(ft, &fw);
+        if (adjust)
+            adjust(c);
+        rig = std::make_unique<HardwareRig>(c);
+        if (!rig->open(e) || !rig->setWaveform({30, 0, 1}, e))
+            return false;
+        while (samples.size() < 10)
+            if (!rig->read(samples, 2000, e))
+                return false;
+        return true;
+    }
+};
 }  // namespace
 
 class TestHardwareRig : public QObject {
@@ -107,16 +134,11 @@ private slots:
 
     void lostSensorCentresTheTail()
     {
-        FakeFt300 ft;
-        FakeServoFirmware fw;
+        FlappingRig flapping;
         QString e;
-        QVERIFY(ft.open(&e) && fw.open(&e));
-        HardwareRig rig(configFor(ft, &fw));
-        QVERIFY2(rig.open(&e), qPrintable(e));
-        QVERIFY(rig.setWaveform({30, 0, 1}, &e));
-        std::vector<Sample> samples;
-        while (samples.size() < 10)
-            QVERIFY(rig.read(samples, 2000, &e));
+        QVERIFY2(flapping.start(&e), qPrintable(e));
+        auto& [ft, fw, rig_ptr, samples] = flapping;
+        HardwareRig& rig = *rig_ptr;
         QCOMPARE(fw.a(), 30.0);
         ft.vanish();
         while (rig.read(samples, 5000, &e)) {
@@ -131,16 +153,11 @@ private slots:
 
     void lostSensorComesBackAndTheRigCarriesOn()
     {
-        FakeFt300 ft;
-        FakeServoFirmware fw;
+        FlappingRig flapping;
         QString e;
-        QVERIFY(ft.open(&e) && fw.open(&e));
-        HardwareRig rig(configFor(ft, &fw));
-        QVERIFY2(rig.open(&e), qPrintable(e));
-        QVERIFY(rig.setWaveform({30, 0, 1}, &e));
-        std::vector<Sample> samples;
-        while (samples.size() < 10)
-            QVERIFY(rig.read(samples, 2000, &e));
+        QVERIFY2(flapping.start(&e), qPrintable(e));
+        auto& [ft, fw, rig_ptr, samples] = flapping;
+        HardwareRig& rig = *rig_ptr;
         ft.vanish();
         while (rig.read(samples, 5000, &e)) {
         }
@@ -168,19 +185,16 @@ private slots:
 
     void silentServoLinkStopsTheTailAndTheRigCarriesOnWhenItAnswers()
     {
-        FakeFt300 ft;
-        FakeServoFirmware fw;
+        FlappingRig flapping;
         QString e;
-        QVERIFY(ft.open(&e) && fw.open(&e));
-        HardwareRigConfig c = configFor(ft, &fw);
-        c.servo.keepalive_ms = 100;
-        c.servo.dead_after_ms = 800;
-        HardwareRig rig(c);
-        QVERIFY2(rig.open(&e), qPrintable(e));
-        QVERIFY(rig.setWaveform({30, 0, 1}, &e));
-        std::vector<Sample> samples;
-        while (samples.size() < 10)
-            QVERIFY(rig.read(samples, 2000, &e));
+        QVERIFY2(flapping.start(&e,
+                                [](HardwareRigConfig& c) {
+                                    c.servo.keepalive_ms = 100;
+                                    c.servo.dead_after_ms = 800;
+                                }),
+                 qPrintable(e));
+        auto& [ft, fw, rig_ptr, samples] = flapping;
+        HardwareRig& rig = *rig_ptr;
         QCOMPARE(fw.a(), 30.0);
         QCOMPARE(rig.health().servo_losses, quint64(0));
         const int commands_before = commandsSent(fw).size();
