@@ -7,6 +7,7 @@ add_library(finlab_cli STATIC
   cmd_tune.cpp cmd_track.cpp track_session.cpp track_auto.cpp)
 target_sources(finlab_cli PRIVATE cmd_plot.cpp)
 target_sources(finlab_cli PRIVATE cmd_report.cpp)
+target_sources(finlab_cli PRIVATE command_rig.cpp)
 target_include_directories(finlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_cli PUBLIC finlab_core)
 target_link_libraries(finlab_cli PUBLIC finlab_ui)  # finlab plot renders with the GUI's plot classes

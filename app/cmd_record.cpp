@@ -4,11 +4,9 @@
 #include <cmath>
 
 #include "command_line.h"
+#include "command_rig.h"
 #include "commands.h"
 #include "io/sample_csv.h"
-#include "rig/acquisition.h"
-#include "rig/pipeline.h"
-#include "rig_options.h"
 
 namespace finlab::cli {
 
@@ -149,38 +147,29 @@ int runRecord(const QStringList& args)
             return fail(cmd, why, kBadInput);
     }
 
-    std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
-    if (!rig)
-        return fail(cmd, message, kRuntimeFailure);
-    installStopSignals();
-    if (!rig->open(&message))
-        return fail(cmd, message, kRuntimeFailure);
-
-    AcquisitionPipeline pipeline(rig_options.mapping);
-    AcquisitionLoop loop(*rig, pipeline);
-    auto abort = [&](const QString& why) {
-        rig->close();  // centres the tail
-        return fail(cmd, why, kRuntimeFailure);
-    };
-    if (tare_s > 0.0 && !loop.tare(tare_s, &message))
-        return abort(message);
+    CommandRig device(cmd, rig_options);
+    if (const int failed = device.open(tare_s); failed != kOk)
+        return failed;
+    Rig& rig = device.rig();
+    AcquisitionPipeline& pipeline = device.pipeline();
+    AcquisitionLoop& loop = device.loop();
 
     SampleCsvHeader header;
-    header.rig = rig->metadata();
+    header.rig = rig.metadata();
     header.mapping = pipeline.mapping();
     header.tare = pipeline.tare();
     header.parameters = {{"a_deg", w.a_deg}, {"b_deg", w.b_deg}, {"f_Hz", w.f_hz}, {"duration_s", duration},
                          {"tare_s", tare_s}, {"rig_spec", rig_options.spec.toString()}};
     SampleCsvWriter writer;
     if (!writer.open(p.value("out"), header, &message))
-        return abort(message);
+        return device.abort(message);
 
-    if (drives_tail && !rig->setWaveform(w, &message))
-        return abort(message);
+    if (drives_tail && !rig.setWaveform(w, &message))
+        return device.abort(message);
 
     QElapsedTimer wall;
     wall.start();
-    CsvRecorder recorder(writer, rig->sampleRateHz());
+    CsvRecorder recorder(writer, rig.sampleRateHz());
     WholeCycleMean means;
     loop.addConsumer(&recorder);
     loop.addConsumer(&means);
@@ -197,14 +186,14 @@ int runRecord(const QStringList& args)
         outage.recovered = [&](QString* error) {
             // The cycle means must not average across the outage; the rig has stopped the tail.
             pipeline.resetAverages();
-            if (drives_tail && !rig->setWaveform(w, error))
+            if (drives_tail && !rig.setWaveform(w, error))
                 return false;
             err() << "finlab record: samples flow again; recording on" << Qt::endl;
             return true;
         };
         loop.setOutageHandling(std::move(outage));
     }
-    const quint64 rows_wanted = static_cast<quint64>(std::llround(duration * rig->sampleRateHz()));
+    const quint64 rows_wanted = static_cast<quint64>(std::llround(duration * rig.sampleRateHz()));
     bool interrupted = false;
     const bool ok = loop.runUntil(
         [&](const ProcessedSample&) {
@@ -212,7 +201,7 @@ int runRecord(const QStringList& args)
             return interrupted || recorder.failed() || writer.rows() >= rows_wanted;
         },
         &message);
-    rig->close();
+    rig.close();
     if (!writer.close(&message) || recorder.failed())
         return fail(cmd, recorder.failed() ? recorder.error() : message, kRuntimeFailure);
     if (!ok)
@@ -228,7 +217,7 @@ int runRecord(const QStringList& args)
               << QString::number(lateral, 'f', 4) << " N" << Qt::endl;
     else
         out() << "no whole flapping cycle recorded: no cycle mean" << Qt::endl;
-    const StreamHealth h = rig->health();
+    const StreamHealth h = rig.health();
     out() << "stream: " << h.frames << " frames, " << h.crc_errors << " CRC errors, " << h.resyncs << " resyncs, "
           << h.gaps << " gaps, " << h.stalls << " stalls" << Qt::endl;
     if (!h.warning.isEmpty())

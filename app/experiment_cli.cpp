@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "command_line.h"
+#include "command_rig.h"
 #include "experiments/profile_job.h"
 #include "experiments/session_metadata.h"
 #include "rig/pipeline.h"
@@ -48,24 +49,21 @@ int runProfileSession(const ProfileSession& s)
 {
     const QString& cmd = s.command;
     QString message;
-    std::unique_ptr<Rig> rig = s.rig_options.makeRig(&message);
-    if (!rig)
-        return fail(cmd, message, kRuntimeFailure);
-    installStopSignals();
-    if (!rig->open(&message))
-        return fail(cmd, message, kRuntimeFailure);
-    AcquisitionPipeline pipeline(s.rig_options.mapping);
-    AcquisitionLoop loop(*rig, pipeline);
+    CommandRig device(cmd, s.rig_options);
+    if (const int failed = device.open(0.0); failed != kOk)  // the job tares
+        return failed;
+    Rig& rig = device.rig();
+    AcquisitionLoop& loop = device.loop();
     ProfileJob job({cmd, s.dir, rigOptionsJson(s.rig_options), s.parameters, s.profile, s.duration_s, s.tare_s});
     for (SampleConsumer* m : s.meters)
         job.addConsumer(m);
     QElapsedTimer wall;
     wall.start();
     const bool ok = job.run(loop, &stopRequested(), &message);
-    rig->close();  // centres the tail
+    rig.close();  // centres the tail
     if (!ok)
         return fail(cmd, message, kRuntimeFailure);
-    out() << "recorded " << job.rows() << " samples (" << formatDuration(job.rows() / rig->sampleRateHz()) << ") to "
+    out() << "recorded " << job.rows() << " samples (" << formatDuration(job.rows() / rig.sampleRateHz()) << ") to "
           << job.samplesPath() << " in " << wall.elapsed() << " ms" << Qt::endl;
     if (job.aborted()) {
         err() << "finlab " << cmd << ": interrupted; the tail is centred and the samples so far are in "

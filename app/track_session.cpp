@@ -4,10 +4,9 @@
 #include <QElapsedTimer>
 
 #include "command_line.h"
+#include "command_rig.h"
 #include "control/tracking_job.h"
 #include "io/csv_writer.h"
-#include "rig/acquisition.h"
-#include "rig/pipeline.h"
 
 namespace finlab::cli {
 
@@ -79,20 +78,11 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     QString message;
     if (!QDir().mkpath(dir))
         return fail(cmd, QStringLiteral("%1: cannot create the folder").arg(dir), kRuntimeFailure);
-    std::unique_ptr<Rig> rig = req.rig.makeRig(&message);
-    if (!rig)
-        return fail(cmd, message, kRuntimeFailure);
-    installStopSignals();
-    if (!rig->open(&message))
-        return fail(cmd, message, kRuntimeFailure);
-    AcquisitionPipeline pipeline(req.rig.mapping);
-    AcquisitionLoop loop(*rig, pipeline);
-    auto abort = [&](const QString& why) {
-        rig->close();  // centres the tail
-        return fail(cmd, why, kRuntimeFailure);
-    };
-    if (req.tare_s > 0.0 && !loop.tare(req.tare_s, &message))
-        return abort(message);
+    CommandRig device(cmd, req.rig);
+    if (const int failed = device.open(req.tare_s); failed != kOk)
+        return failed;
+    Rig& rig = device.rig();
+    AcquisitionLoop& loop = device.loop();
 
     const TrackingConfig& c = req.config;
     const PidGains& g = c.pid.gains;
@@ -101,8 +91,8 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     CsvWriter csv;
     const QString csv_path = QDir(dir).filePath("track.csv");
     if (!csv.open(csv_path, &message))
-        return abort(message);
-    const QJsonObject rig_meta = rig->metadata();
+        return device.abort(message);
+    const QJsonObject rig_meta = rig.metadata();
     for (auto it = rig_meta.begin(); it != rig_meta.end(); ++it)
         csv.writeMeta(it.key(), it.value().toVariant().toString());
     csv.writeMeta("controller", req.controller.name);
@@ -119,13 +109,13 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     QElapsedTimer wall;
     wall.start();
     TrackingJobResult run;
-    runTracking(*rig, loop, c, req.pre_roll_s, &csv, [] { return stopRequested().load(); }, &run);
+    runTracking(rig, loop, c, req.pre_roll_s, &csv, [] { return stopRequested().load(); }, &run);
     if (req.pre_roll_s > 0.0 && c.feedforward && !run.pre_roll_done && !run.interrupted)
-        return abort(run.error);
+        return device.abort(run.error);
     const bool ok = run.device_ok;
     const bool interrupted = run.interrupted;
     message = run.error;
-    rig->close();
+    rig.close();
     QString csv_error;
     const bool csv_ok = csv.close(&csv_error);
     const TrackingMetrics m = run.metrics;

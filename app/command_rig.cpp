@@ -1,0 +1,33 @@
+#include "command_rig.h"
+
+#include "command_line.h"
+
+namespace finlab::cli {
+
+CommandRig::CommandRig(const QString& command, const RigOptions& options)
+    : command_(command), options_(options), pipeline_(options.mapping)
+{
+}
+
+int CommandRig::open(double tare_s)
+{
+    QString message;
+    rig_ = options_.makeRig(&message);
+    if (!rig_)
+        return fail(command_, message, kRuntimeFailure);
+    installStopSignals();
+    if (!rig_->open(&message))
+        return fail(command_, message, kRuntimeFailure);
+    loop_ = std::make_unique<AcquisitionLoop>(*rig_, pipeline_);
+    if (tare_s > 0.0 && !loop_->tare(tare_s, &message))
+        return abort(message);
+    return kOk;
+}
+
+int CommandRig::abort(const QString& why)
+{
+    rig_->close();  // centres the tail
+    return fail(command_, why, kRuntimeFailure);
+}
+
+}  // namespace finlab::cli

@@ -1,0 +1,37 @@
+#pragma once
+// The rig a headless command drives, from the options to a tared acquisition loop.
+#include <QString>
+#include <memory>
+
+#include "rig/acquisition.h"
+#include "rig/pipeline.h"
+#include "rig_options.h"
+
+namespace finlab::cli {
+
+// Built from the command's rig options, opened once the stop signals are installed, read through
+// an acquisition loop on the options' force mapping. A failure after the opening closes the rig
+// first, which centres the tail.
+class CommandRig {
+public:
+    CommandRig(const QString& command, const RigOptions& options);
+
+    // kOk when the rig is open and, for tare_s > 0, tared over tare_s seconds; otherwise the
+    // exit code (kRuntimeFailure), with "finlab COMMAND: why" on stderr and the tail centred.
+    int open(double tare_s);
+    // Closes the rig (the tail is centred) and fails the command with `why`: kRuntimeFailure.
+    int abort(const QString& why);
+
+    Rig& rig() { return *rig_; }
+    AcquisitionPipeline& pipeline() { return pipeline_; }
+    AcquisitionLoop& loop() { return *loop_; }
+
+private:
+    QString command_;
+    RigOptions options_;
+    std::unique_ptr<Rig> rig_;
+    AcquisitionPipeline pipeline_;
+    std::unique_ptr<AcquisitionLoop> loop_;
+};
+
+}  // namespace finlab::cli
