@@ -25,14 +25,11 @@ int runModulate(const QStringList& args)
     p.addOption({"b-mod", "amplitude-offset: offset modulation frequency in Hz (default 0.002).", "HZ"});
     p.addOption({"tare", "Seconds of still tail averaged for the tare (default 2).", "S"});
     int code = 0;
-    if (!parseOrExit(p, args, cmd, "Flap at a fixed frequency while the amplitude (and offset) follow the paper's "
-                                   "modulation profiles; record every sample.", &code))
-        return code;
     ProfileSession s;
-    s.command = cmd;
-    QString message = s.rig_options.readFrom(p);
-    if (!message.isEmpty())
-        return fail(cmd, message, kBadInput);
+    if (!beginProfileOptions(p, args, cmd, "Flap at a fixed frequency while the amplitude (and offset) follow the paper's "
+                                           "modulation profiles; record every sample.", &s, &code))
+        return code;
+    QString message;
     ModulationProfile::Kind kind;
     if (!p.isSet("profile") || !ModulationProfile::parseKind(p.value("profile"), &kind))
         return fail(cmd, "--profile: give amplitude or amplitude-offset", kBadInput);
@@ -44,16 +41,10 @@ int runModulate(const QStringList& args)
         || !numberOption(p, "a-mod", &profile.a_mod_hz, &message) || !numberOption(p, "b-amp", &profile.b_amp_deg, &message)
         || !numberOption(p, "b-mod", &profile.b_mod_hz, &message) || !numberOption(p, "tare", &s.tare_s, &message))
         return fail(cmd, message, kBadInput);
-    if (!p.isSet("out"))
-        return fail(cmd, "--out: give the output folder", kBadInput);
-    if (s.tare_s < 0.0)
-        return fail(cmd, "--tare: must not be negative", kBadInput);
-    message = profile.check(s.rig_options.limits());
-    if (!message.isEmpty())
-        return fail(cmd, message, kBadInput);
+    if (!endProfileOptions(p, profile.check(s.rig_options.limits()), &s, &code))
+        return code;
 
     FollowMeter follow;
-    s.dir = p.value("out");
     s.parameters = profile.toJson();
     s.profile = [profile](double t) { return profile.at(t); };
     s.duration_s = profile.duration_s;

@@ -24,14 +24,11 @@ int runStep(const QStringList& args)
     p.addOption({"out", "Output folder (metadata.json, samples.csv).", "DIR"});
     p.addOption({"tare", "Seconds of still tail averaged for the tare (default 2).", "S"});
     int code = 0;
-    if (!parseOrExit(p, args, cmd, "Step the amplitude or the offset at an operating point and record every sample "
-                                   "with the cycle-averaged force magnitude and angle.", &code))
-        return code;
     ProfileSession s;
-    s.command = cmd;
-    QString message = s.rig_options.readFrom(p);
-    if (!message.isEmpty())
-        return fail(cmd, message, kBadInput);
+    if (!beginProfileOptions(p, args, cmd, "Step the amplitude or the offset at an operating point and record every sample "
+                                           "with the cycle-averaged force magnitude and angle.", &s, &code))
+        return code;
+    QString message;
     StepProfile step;
     if (!p.isSet("kind") || !StepProfile::parseKind(p.value("kind"), &step.kind))
         return fail(cmd, "--kind: give amplitude or offset", kBadInput);
@@ -52,16 +49,10 @@ int runStep(const QStringList& args)
     if (repeats < 1 || repeats > 10000)
         return fail(cmd, "--repeats: must be between 1 and 10000", kBadInput);
     step.repeats = static_cast<int>(repeats);
-    if (!p.isSet("out"))
-        return fail(cmd, "--out: give the output folder", kBadInput);
-    if (s.tare_s < 0.0)
-        return fail(cmd, "--tare: must not be negative", kBadInput);
-    message = step.check(s.rig_options.limits());
-    if (!message.isEmpty())
-        return fail(cmd, message, kBadInput);
+    if (!endProfileOptions(p, step.check(s.rig_options.limits()), &s, &code))
+        return code;
 
     StepLevelMeter levels(step);
-    s.dir = p.value("out");
     s.parameters = step.toJson();
     s.profile = [step](double t) { return step.at(t); };
     s.duration_s = step.durationS();

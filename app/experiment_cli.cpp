@@ -73,6 +73,35 @@ int runProfileSession(const ProfileSession& s)
     return kOk;
 }
 
+bool beginProfileOptions(QCommandLineParser& p, const QStringList& args, const QString& command,
+                         const QString& description, ProfileSession* s, int* exit_code)
+{
+    if (!parseOrExit(p, args, command, description, exit_code))
+        return false;
+    s->command = command;
+    const QString message = s->rig_options.readFrom(p);
+    if (!message.isEmpty()) {
+        *exit_code = fail(command, message, kBadInput);
+        return false;
+    }
+    return true;
+}
+
+bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check, ProfileSession* s, int* exit_code)
+{
+    QString message = profile_check;
+    if (!p.isSet("out"))
+        message = "--out: give the output folder";
+    else if (s->tare_s < 0.0)
+        message = "--tare: must not be negative";
+    if (!message.isEmpty()) {
+        *exit_code = fail(s->command, message, kBadInput);
+        return false;
+    }
+    s->dir = p.value("out");
+    return true;
+}
+
 QString formatDuration(double seconds)
 {
     if (seconds < 60.0)
