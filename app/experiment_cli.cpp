@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "command_line.h"
+#include "command_rig.h"
 #include "experiments/profile_job.h"
 #include "experiments/session_metadata.h"
 #include "rig/pipeline.h"
@@ -48,24 +49,21 @@ int runProfileSession(const ProfileSession& s)
 {
     const QString& cmd = s.command;
     QString message;
-    std::unique_ptr<Rig> rig = s.rig_options.makeRig(&message);
-    if (!rig)
-        return fail(cmd, message, kRuntimeFailure);
-    installStopSignals();
-    if (!rig->open(&message))
-        return fail(cmd, message, kRuntimeFailure);
-    AcquisitionPipeline pipeline(s.rig_options.mapping);
-    AcquisitionLoop loop(*rig, pipeline);
+    CommandRig device(cmd, s.rig_options);
+    if (const int failed = device.open(0.0); failed != kOk)  // the job tares
+        return failed;
+    Rig& rig = device.rig();
+    AcquisitionLoop& loop = device.loop();
     ProfileJob job({cmd, s.dir, rigOptionsJson(s.rig_options), s.parameters, s.profile, s.duration_s, s.tare_s});
     for (SampleConsumer* m : s.meters)
         job.addConsumer(m);
     QElapsedTimer wall;
     wall.start();
     const bool ok = job.run(loop, &stopRequested(), &message);
-    rig->close();  // centres the tail
+    rig.close();  // centres the tail
     if (!ok)
         return fail(cmd, message, kRuntimeFailure);
-    out() << "recorded " << job.rows() << " samples (" << formatDuration(job.rows() / rig->sampleRateHz()) << ") to "
+    out() << "recorded " << job.rows() << " samples (" << formatDuration(job.rows() / rig.sampleRateHz()) << ") to "
           << job.samplesPath() << " in " << wall.elapsed() << " ms" << Qt::endl;
     if (job.aborted()) {
         err() << "finlab " << cmd << ": interrupted; the tail is centred and the samples so far are in "
@@ -73,6 +71,35 @@ int runProfileSession(const ProfileSession& s)
         return kRuntimeFailure;
     }
     return kOk;
+}
+
+bool beginProfileOptions(QCommandLineParser& p, const QStringList& args, const QString& command,
+                         const QString& description, ProfileSession* s, int* exit_code)
+{
+    if (!parseOrExit(p, args, command, description, exit_code))
+        return false;
+    s->command = command;
+    const QString message = s->rig_options.readFrom(p);
+    if (!message.isEmpty()) {
+        *exit_code = fail(command, message, kBadInput);
+        return false;
+    }
+    return true;
+}
+
+bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check, ProfileSession* s, int* exit_code)
+{
+    QString message = profile_check;
+    if (!p.isSet("out"))
+        message = "--out: give the output folder";
+    else if (s->tare_s < 0.0)
+        message = "--tare: must not be negative";
+    if (!message.isEmpty()) {
+        *exit_code = fail(s->command, message, kBadInput);
+        return false;
+    }
+    s->dir = p.value("out");
+    return true;
 }
 
 QString formatDuration(double seconds)
