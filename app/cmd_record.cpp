@@ -180,6 +180,8 @@ int runRecord(const QStringList& args)
         outage.stop = &stopRequested();
         outage.lost = [&](const QString& why) {
             means.interrupt();
+            QString ignored;  // a failing disk shows at the next flush or at close
+            writer.flush(&ignored);  // the rows so far are on disk for the whole wait
             err() << "finlab record: " << why << "; waiting up to " << ride_out_s << " s for it to return ("
                   << writer.rows() << " samples so far)" << Qt::endl;
         };

@@ -15,6 +15,8 @@ namespace finlab::cli {
 class CommandRig {
 public:
     CommandRig(const QString& command, const RigOptions& options);
+    CommandRig(const CommandRig&) = delete;  // the loop refers to this object's pipeline
+    CommandRig& operator=(const CommandRig&) = delete;
 
     // kOk when the rig is open and, for tare_s > 0, tared over tare_s seconds; otherwise the
     // exit code (kRuntimeFailure), with "finlab COMMAND: why" on stderr and the tail centred.

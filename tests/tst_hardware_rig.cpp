@@ -148,6 +148,11 @@ private slots:
         QCOMPARE(commandsSent(fw).back(), QStringLiteral("S"));
         QVERIFY(!rig.health().connected);
         QVERIFY(rig.health().warning.contains("lost"));
+        // While the sensor is out, the tail is not flapped unobserved.
+        QVERIFY(!rig.setWaveform({20, 0, 1}, &e));
+        QVERIFY2(e.contains("is lost: the tail stays centred"), qPrintable(e));
+        QCOMPARE(fw.a(), 0.0);
+        QCOMPARE(commandsSent(fw).back(), QStringLiteral("S"));
         rig.close();
     }
 

@@ -39,7 +39,7 @@ ExperimentJob flapFor(Rig** rig_out, double seconds, std::atomic<int>* samples_s
 }
 // The simulator behind a sensor that is lost once `lose_at_s` of rig time has been read, as the
 // hardware rig reports it: the tail is stopped, reads fail with health().connected false, and
-// after `failed_reads` of them samples flow again (time runs on).
+// after `failed_reads` of them, or release(), samples flow again (time runs on).
 struct OwnsSimRig {  // constructed before ForwardingRig, which refers to it
     explicit OwnsSimRig(const SimRigConfig& config) : sim(config) {}
     SimRig sim;
@@ -89,6 +89,7 @@ public:
         return h;
     }
     double amplitudeDeg() const { return amplitude_deg_; }  // of the last command
+    void release() { failed_reads_left_ = 0; }  // the sensor is back (any thread)
 
 private:
     double lose_at_s_;
@@ -198,7 +199,7 @@ private slots:
     {
         OutageRig* rig = nullptr;
         RigSession session([&](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
-            auto r = std::make_unique<OutageRig>(sim, 1.0, 20);
+            auto r = std::make_unique<OutageRig>(sim, 1.0, 1000000);
             rig = r.get();
             return r;
         });
@@ -220,6 +221,14 @@ private slots:
         QVERIFY(!session.health().connected);
         QCOMPARE(rig->amplitudeDeg(), 0.0);
         const std::size_t rows_at_loss = session.history().rows();
+        // Nothing may flap unobserved: the window's commands and experiments wait for the sensor.
+        QVERIFY(!session.setWaveform(w, &error));
+        QVERIFY2(error.contains("lost a device"), qPrintable(error));
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        std::atomic<int> seen{0};
+        QVERIFY(!session.startExperiment(flapFor(&rig_, 1.0, &seen), &error));
+        QVERIFY2(error.contains("lost a device"), qPrintable(error));
+        rig->release();
 
         // Samples flow again: the session is still connected, the history goes on, the tail
         // stays centred, and the cycle means start again rather than spanning the outage.

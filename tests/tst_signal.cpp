@@ -125,6 +125,38 @@ private slots:
         QVERIFY(widest <= 102);  // constant cost: each sample enters and leaves the window once
     }
 
+    void averagerFallsBackToATimeWindowOnceTheTailStops()
+    {
+        // Flapping at 1 Hz for 3 s, then the tail is centred (the phase stops) for 5 s with a
+        // constant force: the window is the last second of the still tail, not everything since a
+        // cycle before the stop, and it does not grow.
+        CycleAverager avg(1.0, 1.0);
+        double phase = 0.0;
+        std::size_t widest_still = 0;
+        for (int k = 0; k <= 800; ++k) {
+            const double t = k * 0.01;
+            const bool flapping = t < 3.0;
+            avg.add(t, phase, flapping ? 1.0 + std::sin(2 * std::numbers::pi * phase) : 2.0);
+            if (flapping)
+                phase += 0.01;
+            if (t > 4.5) {
+                QVERIFY(avg.valid());
+                QVERIFY2(std::abs(avg.mean() - 2.0) < 1e-12, qPrintable(QString("t=%1 mean=%2").arg(t).arg(avg.mean())));
+                widest_still = std::max(widest_still, avg.windowSize());
+            }
+        }
+        QVERIFY2(widest_still <= 102, qPrintable(QString::number(widest_still)));
+        // Flapping again: invalid until a whole new cycle is in the window, then that cycle's mean.
+        int invalid = 0;
+        for (int k = 801; k <= 1100; ++k) {
+            avg.add(k * 0.01, phase, 1.0 + std::sin(2 * std::numbers::pi * phase));
+            phase += 0.01;
+            invalid += !avg.valid();
+        }
+        QVERIFY2(invalid >= 99 && invalid <= 101, qPrintable(QString::number(invalid)));
+        QVERIFY(std::abs(avg.mean() - 1.0) < 1e-3);
+    }
+
     void averagerFallsBackToATimeWindowWhenTheTailIsStill()
     {
         CycleAverager avg(1.0, 0.5);

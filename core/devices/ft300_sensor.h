@@ -39,7 +39,7 @@ struct Ft300Config {
     QString port;
     int response_timeout_ms = 300;  // one Modbus request
     int lost_after_ms = 200;        // no good frame for this long: the sensor is lost
-    int stall_after_ms = 50;        // a shorter pause than that, then frames again: a stall (counted)
+    int stall_after_ms = 50;        // a longer pause than this (but short of a loss), then frames again: a stall
     int retry_every_ms = 500;       // reconnection attempts while lost
     QString sysfs_root = QStringLiteral("/sys/bus/usb-serial/devices");
 };

@@ -101,6 +101,16 @@ bool HardwareRig::setWaveform(const TailWaveform& w, QString* error)
         if (error) *error = QStringLiteral("no servo on this rig (--rig ...,servo:PORT): the tail cannot be driven");
         return false;
     }
+    // Nothing flaps unobserved: while the sensor is lost or the servo link silent the tail stays
+    // centred (the read that noticed it stopped the tail; this refuses a command in between).
+    if (w.a_deg > 0.0 && !sensor_.health().connected) {
+        if (error) *error = QStringLiteral("the FT300 on %1 is lost: the tail stays centred until it is back").arg(config_.ft300.port);
+        return false;
+    }
+    if (w.a_deg > 0.0 && !servo_->alive()) {
+        if (error) *error = QStringLiteral("the servo link on %1 is not answering: the tail stays centred until it does").arg(config_.servo.port);
+        return false;
+    }
     if (!servo_->setWaveform(w, error))
         return false;
     std::lock_guard lock(command_mutex_);

@@ -48,7 +48,7 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
         }
         // Samples left in a batch when `done` fires stay queued for the next run: none is lost.
         while (next_ < batch_.size()) {
-            last_ = pipeline_.process(batch_[next_++]);
+            pipeline_.process(batch_[next_++], &last_);
             for (SampleConsumer* c : consumers_)
                 c->consume(last_);
             if (done(last_))
@@ -73,7 +73,7 @@ bool AcquisitionLoop::tare(double seconds, QString* error)
             if (t_end < 0.0)
                 t_end = s.t_s + seconds;
             estimator.add(s.wrench);
-            last_ = pipeline_.process(s);
+            pipeline_.process(s, &last_);
             if (s.t_s >= t_end - 1e-9) {
                 pipeline_.setTare(estimator.result());
                 pipeline_.resetAverages();

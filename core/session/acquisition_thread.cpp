@@ -112,6 +112,7 @@ void AcquisitionThread::run()
         };
     }
     QString error;
+    bool failed = false;
     while (!stop_) {
         const double speed = sim_speed_.exchange(-1.0);
         if (speed >= 0.0 && sim_)
@@ -122,9 +123,8 @@ void AcquisitionThread::run()
             const bool ok = loop_.tare(tare_s, &error);
             tare_done_(ok, pipeline_.tare(), ok ? QString() : error);
             if (!ok) {
-                rig_.centre();
-                failed_(error);
-                return;
+                failed = true;
+                break;
             }
         }
         if (job_active_) {
@@ -140,14 +140,17 @@ void AcquisitionThread::run()
         if (!ok && stop_)
             break;  // disconnected while waiting for the rig: not a failure
         if (!ok) {
-            tap.flush();
-            rig_.centre();
-            failed_(error);
-            return;
+            failed = true;
+            break;
         }
     }
+    // Every way out: the samples read are delivered, the tail is centred on a failure, and a job
+    // queued meanwhile (e.g. during an outage) hears that it never ran.
     tap.flush();
     loop_.removeConsumer(&tap);
+    loop_.setOutageHandling({});  // its callbacks refer to this frame's tap
+    if (failed)
+        rig_.centre();
     if (job_active_) {  // queued but never started: its owner still hears the end
         JobDone done;
         {
@@ -157,8 +160,10 @@ void AcquisitionThread::run()
         }
         job_active_ = false;
         if (done)
-            done(false, QStringLiteral("acquisition stopped"));
+            done(false, failed ? error : QStringLiteral("acquisition stopped"));
     }
+    if (failed)
+        failed_(error);
 }
 
 }  // namespace finlab

@@ -112,6 +112,7 @@ void RigSession::disconnectRig()
     rig_.reset();
     taring_ = false;
     after_tare_.reset();
+    experiment_running_ = false;  // the thread has ended any job (and said so, or never started it)
     health_ = StreamHealth{};
     in_outage_ = false;
     if (flapping_) {
@@ -135,6 +136,10 @@ bool RigSession::setWaveform(const TailWaveform& w, QString* error)
         *error = QStringLiteral("an experiment is running: abort it first");
         return false;
     }
+    if (in_outage_ && w.a_deg > 0.0) {
+        *error = QStringLiteral("the rig has lost a device: the tail stays centred until it is back");
+        return false;
+    }
     // Checked here as well as in the rig: a command outside the limits never leaves the session.
     const QString why = rig_->limits().check(w);
     if (!why.isEmpty()) {
@@ -156,7 +161,8 @@ void RigSession::noteOutage(bool lost, const QString& message, const StreamHealt
 {
     health_ = health;
     in_outage_ = lost;
-    if (lost && flapping_) {  // the rig stopped the tail when it noticed
+    // The rig stopped the tail when it noticed, and it stays centred when samples return.
+    if (flapping_) {
         flapping_ = false;
         emit flappingChanged(false);
     }
@@ -198,6 +204,10 @@ bool RigSession::startExperiment(ExperimentJob job, QString* error)
     }
     if (experiment_running_) {
         *error = QStringLiteral("an experiment is already running");
+        return false;
+    }
+    if (in_outage_) {
+        *error = QStringLiteral("the rig has lost a device: wait for it to come back");
         return false;
     }
     QPointer<RigSession> self(this);

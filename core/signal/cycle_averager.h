@@ -80,8 +80,9 @@ void CycleMeans<N>::makeRoom()
         points_.resize(points_.size() * 2);
         capacity_ = points_.size();
     }
-    std::copy(points_.begin() + static_cast<std::ptrdiff_t>(head_), points_.begin() + static_cast<std::ptrdiff_t>(end_),
-              points_.begin());
+    if (head_ > 0)  // (a window that fills the whole buffer is already at the front)
+        std::copy(points_.begin() + static_cast<std::ptrdiff_t>(head_), points_.begin() + static_cast<std::ptrdiff_t>(end_),
+                  points_.begin());
     head_ = 0;
     end_ = size;
 }
@@ -119,9 +120,11 @@ inline void CycleMeans<N>::add(double t, double phase, const std::array<double, 
     prev.inv_phase_step = phase > prev.phase ? 1.0 / (phase - prev.phase) : 0.0;
     end_ = end;
 
-    // Left edge: in phase when the tail flaps, in time otherwise. The front point is kept as long
+    // Left edge: in phase while the tail flaps (the phase advanced since the last sample), in
+    // time otherwise: once the tail stops, the window becomes the last fallback_s of samples
+    // rather than everything since one cycle before the stop. The front point is kept as long
     // as the second one is still inside the window, so the edge always lies in [front, second).
-    const bool by_phase = phase > pts[head].phase;
+    const bool by_phase = phase > prev.phase;
     const double edge = by_phase ? phase - cycles_ : t - fallback_s_;
     const std::size_t last_front = end - 2;  // the window keeps at least two points
     if (by_phase) {
