@@ -7,6 +7,7 @@
 
 #include "devices/ft300_sensor.h"
 #include "fake_ft300.h"
+#include "support/eventually.h"
 
 using namespace finlab;
 using namespace finlab::testing;
@@ -52,16 +53,6 @@ Ft300ParserCounters parsedInOnePiece(const FakeFt300& fake, std::vector<RawWrenc
     return reference.counters();
 }
 
-bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
-{
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (!condition()) {
-        if (std::chrono::steady_clock::now() > end)
-            return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
-}
 }  // namespace
 
 class TestFt300Driver : public QObject {

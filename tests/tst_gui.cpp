@@ -31,8 +31,10 @@
 #include "session_status_bar.h"
 #include "stats_panel.h"
 #include "tail_panel.h"
+#include "support/find_widget.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 using namespace finlab::ui;
 
 namespace {
@@ -45,15 +47,6 @@ RigFactory simOnly()
         }
         return std::make_unique<SimRig>(sim);
     };
-}
-
-template <typename T>
-T* child(QWidget* w, const char* name)
-{
-    T* c = w->findChild<T*>(name);
-    if (!c)
-        qFatal("no widget %s", name);
-    return c;
 }
 
 double lastValue(const PlotHistory& h, const char* column) { return h.values(h.column(column)).back(); }

@@ -19,8 +19,10 @@
 #include "rig/sim/sim_rig.h"
 #include "tail_panel.h"
 #include "tst_reliability_support.h"
+#include "support/find_widget.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 using namespace finlab::ui;
 using finlab::reliability::LimitCheckingRig;
 
@@ -50,14 +52,6 @@ private:
     LimitCheckingRig check_;
 };
 
-template <typename T>
-T* child(QWidget* w, const char* name)
-{
-    T* c = w->findChild<T*>(name);
-    if (!c)
-        qFatal("no widget %s", name);
-    return c;
-}
 }  // namespace
 
 class TestGuiLimits : public QObject {

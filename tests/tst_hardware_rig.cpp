@@ -8,6 +8,7 @@
 #include "devices/hardware_rig.h"
 #include "fake_ft300.h"
 #include "fake_servo_firmware.h"
+#include "support/eventually.h"
 
 using namespace finlab;
 using namespace finlab::testing;
@@ -27,17 +28,6 @@ HardwareRigConfig configFor(const FakeFt300& ft, const FakeServoFirmware* servo)
 }
 
 QStringList commandsSent(const FakeServoFirmware& fw) { return fw.received().filter(QRegularExpression("^[^?]")); }
-
-bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
-{
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (!condition()) {
-        if (std::chrono::steady_clock::now() > end)
-            return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
-}
 
 // Reads until one read succeeds again (at most `reads` attempts), as a caller riding out an outage.
 bool readsAgain(HardwareRig& rig, std::vector<Sample>& samples, int reads, QString* e)

@@ -6,21 +6,12 @@
 
 #include "devices/servo_link.h"
 #include "fake_servo_firmware.h"
+#include "support/eventually.h"
 
 using namespace finlab;
 using namespace finlab::testing;
 
 namespace {
-bool eventually(const std::function<bool()>& condition, int timeout_ms = 5000)
-{
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (!condition()) {
-        if (std::chrono::steady_clock::now() > end)
-            return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
-}
 ServoLinkConfig configFor(const FakeServoFirmware& fw)
 {
     ServoLinkConfig c;

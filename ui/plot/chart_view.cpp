@@ -31,6 +31,21 @@ void ChartView::focusInEvent(QFocusEvent* e)
     emit activated(this);
 }
 
+// A hidden copy laid out at the wanted size, so text and lines keep their size instead of
+// being scaled with the picture.
+std::unique_ptr<ChartView> ChartView::laidOutCopy(QSize size) const
+{
+    std::unique_ptr<ChartView> copy(cloneForExport());
+    copy->setAttribute(Qt::WA_DontShowOnScreen);
+    copy->setRenderHint(QPainter::Antialiasing);
+    copy->resize(size);
+    copy->show();
+    QCoreApplication::sendPostedEvents();
+    copy->refresh();
+    QCoreApplication::sendPostedEvents();
+    return copy;
+}
+
 bool ChartView::exportImage(const QString& path, QSize size, QString* error) const
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
@@ -42,16 +57,7 @@ bool ChartView::exportImage(const QString& path, QSize size, QString* error) con
         *error = tr("%1: the size %2 x %3 is outside 16..20000 pixels").arg(path).arg(size.width()).arg(size.height());
         return false;
     }
-    // Rendered from a hidden copy laid out at the wanted size, so text and lines keep their
-    // size instead of being scaled with the picture.
-    std::unique_ptr<ChartView> copy(cloneForExport());
-    copy->setAttribute(Qt::WA_DontShowOnScreen);
-    copy->setRenderHint(QPainter::Antialiasing);
-    copy->resize(size);
-    copy->show();
-    QCoreApplication::sendPostedEvents();
-    copy->refresh();
-    QCoreApplication::sendPostedEvents();
+    const std::unique_ptr<ChartView> copy = laidOutCopy(size);
     auto paint = [&](QPaintDevice* device) {
         QPainter painter(device);
         painter.setRenderHint(QPainter::Antialiasing);
@@ -89,14 +95,7 @@ bool ChartView::exportImage(const QString& path, QSize size, QString* error) con
 
 QImage ChartView::toImage(QSize size, qreal pixel_ratio) const
 {
-    std::unique_ptr<ChartView> copy(cloneForExport());
-    copy->setAttribute(Qt::WA_DontShowOnScreen);
-    copy->setRenderHint(QPainter::Antialiasing);
-    copy->resize(size);
-    copy->show();
-    QCoreApplication::sendPostedEvents();
-    copy->refresh();
-    QCoreApplication::sendPostedEvents();
+    const std::unique_ptr<ChartView> copy = laidOutCopy(size);
     QImage image(size * pixel_ratio, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(pixel_ratio);
     image.fill(Qt::white);

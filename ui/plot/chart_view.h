@@ -5,6 +5,7 @@
 #include <QChartView>
 #include <QImage>
 #include <QSize>
+#include <memory>
 
 namespace finlab {
 class PlotHistory;
@@ -39,6 +40,9 @@ signals:
 
 protected:
     void focusInEvent(QFocusEvent* e) override;
+
+private:
+    std::unique_ptr<ChartView> laidOutCopy(QSize size) const;
 };
 
 }  // namespace finlab::ui
