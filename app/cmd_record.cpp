@@ -80,7 +80,7 @@ public:
         if (writer_.rows() == 0)
             t0_ = s.raw.t_s;
         ProcessedSample row = s;
-        row.raw.t_s = std::round((s.raw.t_s - t0_) * 1e6) / 1e6;  // to the microsecond: no float dust in the CSV
+        row.raw.t_s = toMicro(s.raw.t_s - t0_);
         writer_.write(row);
         if (writer_.rows() % flush_every_ == 0 && !writer_.flush(&error_))
             failed_ = true;

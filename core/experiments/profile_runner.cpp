@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/csv_writer.h"
+
 namespace finlab {
 
 namespace {
@@ -208,9 +210,9 @@ void StepLevelMeter::consume(const ProcessedSample& s)
     const std::vector<double> v = forceVectorColumns(s);
     if (std::isnan(v[0]))
         return;
-    // To the microsecond, as the samples CSV holds times (SampleRecorder): a sample that falls on a
-    // window's edge then lands on the same side whether the levels are taken live or from the file.
-    const double t = std::round((s.raw.t_s - t0_) * 1e6) / 1e6;
+    // As the samples CSV holds times (toMicro): a sample that falls on a window's edge then lands
+    // on the same side whether the levels are taken live or from the file.
+    const double t = toMicro(s.raw.t_s - t0_);
     for (int k = 0; k < profile_.repeats; ++k) {
         const double step = profile_.stepTimeS(k);
         const double end = step + profile_.post_s;

@@ -18,7 +18,7 @@ void SampleRecorder::record(const ProcessedSample& s, const std::vector<double>&
     if (failed_)
         return;
     ProcessedSample row = s;
-    row.raw.t_s = std::round(s.raw.t_s * 1e6) / 1e6;  // to the microsecond: no float dust in the CSV
+    row.raw.t_s = toMicro(s.raw.t_s);
     writer_.write(row, extra);
     if (writer_.rows() % flush_every_ == 0 && !writer_.flush(&error_))
         failed_ = true;

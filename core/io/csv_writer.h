@@ -4,10 +4,16 @@
 #include <QFile>
 #include <QString>
 #include <QStringList>
+#include <cmath>
 #include <string>
 #include <vector>
 
 namespace finlab {
+
+// Times and derived forces go into FinLab's CSVs to the micro-unit (µs, µN): far below what the
+// sensor resolves, no float dust, and what anything that compares live values with a file's
+// must round to as well.
+inline double toMicro(double v) { return std::round(v * 1e6) / 1e6; }
 
 class CsvWriter {
 public:

@@ -43,11 +43,6 @@ bool SampleCsvWriter::open(const QString& path, const SampleCsvHeader& header, c
     return csv_.flush(error);
 }
 
-namespace {
-// Derived forces to the micronewton: far below the sensor's 0.01 N, and half the file size.
-double micro(double v) { return std::round(v * 1e6) / 1e6; }
-}  // namespace
-
 void SampleCsvWriter::write(const ProcessedSample& s) { write(s, {}); }
 
 void SampleCsvWriter::write(const ProcessedSample& s, const std::vector<double>& extra)
@@ -55,9 +50,9 @@ void SampleCsvWriter::write(const ProcessedSample& s, const std::vector<double>&
     const Sample& r = s.raw;
     row_ = {r.t_s, r.wrench[0], r.wrench[1], r.wrench[2], r.wrench[3], r.wrench[4], r.wrench[5],
             r.theta_deg, r.waveform.a_deg, r.waveform.b_deg, r.waveform.f_hz,
-            micro(s.forward_N), micro(s.lateral_N), micro(s.forward_cycle_N), micro(s.lateral_cycle_N)};
+            toMicro(s.forward_N), toMicro(s.lateral_N), toMicro(s.forward_cycle_N), toMicro(s.lateral_cycle_N)};
     for (double v : extra)
-        row_.push_back(micro(v));
+        row_.push_back(toMicro(v));
     csv_.writeRow(row_);
     ++rows_;
 }

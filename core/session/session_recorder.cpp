@@ -42,7 +42,7 @@ bool SessionRecorder::write(const ProcessedSample& s, QString* error)
     if (writer_->rows() == 0)
         t0_ = s.raw.t_s;
     ProcessedSample row = s;
-    row.raw.t_s = std::round((s.raw.t_s - t0_) * 1e6) / 1e6;  // to the microsecond, as finlab record
+    row.raw.t_s = toMicro(s.raw.t_s - t0_);  // as finlab record
     writer_->write(row);
     return writer_->rows() % flush_every_ != 0 || writer_->flush(error);
 }
