@@ -64,6 +64,28 @@ private:
     std::deque<Wrench> history_;
 };
 
+// `repeats` replays of the block, shifted in time between replays (in place, like a read's
+// buffer that the rig refills, rather than copying every sample on the way), each sample through
+// the pipeline.
+template <class Pipeline>
+void replay(Pipeline& pipeline, const std::vector<Sample>& block0, int repeats, double shift_s, double shift_cycles)
+{
+    std::vector<Sample> block = block0;
+    double acc = 0;
+    for (int r = 0; r < repeats; ++r) {
+        if (r > 0)
+            for (Sample& s : block) {
+                s.t_s += shift_s;
+                s.phase_cycles += shift_cycles;
+            }
+        for (const Sample& s : block) {
+            const ProcessedSample p = pipeline.process(s);
+            acc += std::isnan(p.forward_cycle_N) ? p.forward_N : p.forward_cycle_N + p.lateral_cycle_N;
+        }
+    }
+    keep(acc);
+}
+
 }  // namespace
 
 std::vector<Metric> pipelineMetrics(const BenchOptions& o)
@@ -73,27 +95,17 @@ std::vector<Metric> pipelineMetrics(const BenchOptions& o)
     const std::vector<Sample> block = flappingSamples(5000, 1.4);
     const int repeats = o.quick ? 4 : 400;
     const std::size_t n = block.size() * repeats;
-    auto replay = [&](auto& pipeline) {
-        double acc = 0;
-        for (int r = 0; r < repeats; ++r)
-            for (Sample s : block) {
-                s.t_s += 50.0 * r;
-                s.phase_cycles += 70.0 * r;  // 50 s at 1.4 Hz
-                const ProcessedSample p = pipeline.process(s);
-                acc += std::isnan(p.forward_cycle_N) ? p.forward_N : p.forward_cycle_N + p.lateral_cycle_N;
-            }
-        keep(acc);
-    };
+    const double shift_s = 50.0, shift_cycles = 70.0;  // 50 s at 1.4 Hz
     TareOffsets tare;
     tare.valid = true;
     tare.offset = {0.1, 0.1, -2, 0.01, 0.01, 0};
     auto ours = [&] {
         AcquisitionPipeline p({}, tare);
-        replay(p);
+        replay(p, block, repeats, shift_s, shift_cycles);
     };
     auto naive = [&] {
         NaiveWindowPipeline p(100.0, {}, tare);
-        replay(p);
+        replay(p, block, repeats, shift_s, shift_cycles);
     };
     const auto [t_naive, t_ours] = medianPair(naive, ours, o.quick ? 1 : 5);
     Metric m;

@@ -1,11 +1,12 @@
 // finlab-bench: each performance target measured against its baseline in the same run.
-//   finlab-bench [--json FILE] [--quick]
+//   finlab-bench [--json FILE] [--quick] [--group NAME]
 #include <QApplication>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
 #include <QTextStream>
+#include <algorithm>
 #include <cstdio>
 
 #include "bench_metric.h"
@@ -20,12 +21,14 @@ int main(int argc, char** argv)
     const QStringList args = QApplication::arguments();
     QTextStream out(stdout), err(stderr);
     BenchOptions options;
-    QString json_path;
+    QString json_path, only_group;
     for (int i = 1; i < args.size(); ++i) {
         if (args[i] == "--quick") options.quick = true;
         else if (args[i] == "--json" && i + 1 < args.size()) json_path = args[++i];
+        else if (args[i] == "--group" && i + 1 < args.size()) only_group = args[++i];
         else if (args[i] == "--help" || args[i] == "-h") {
-            out << "Usage: finlab-bench [--json FILE] [--quick]\n";
+            out << "Usage: finlab-bench [--json FILE] [--quick] [--group NAME]\n"
+                   "  --group runs one group of figures: stream, pipeline, sim, plot, experiments or control\n";
             return 0;
         } else {
             err << "finlab-bench: unknown argument '" << args[i] << "' (see --help)\n";
@@ -33,8 +36,18 @@ int main(int argc, char** argv)
         }
     }
 
+    using Group = std::vector<Metric> (*)(const BenchOptions&);
+    const std::vector<std::pair<QString, Group>> groups = {
+        {"stream", streamMetrics}, {"pipeline", pipelineMetrics}, {"sim", simulatorMetrics},
+        {"plot", plotMetrics},     {"experiments", experimentMetrics}, {"control", controlMetrics}};
+    if (!only_group.isEmpty() && std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.first == only_group; })) {
+        err << "finlab-bench: --group: no group '" << only_group << "' (see --help)\n";
+        return 2;
+    }
     std::vector<Metric> all;
-    for (auto* group : {streamMetrics, pipelineMetrics, simulatorMetrics, plotMetrics, experimentMetrics, controlMetrics})
+    for (const auto& [group_name, group] : groups) {
+        if (!only_group.isEmpty() && group_name != only_group)
+            continue;
         for (const Metric& m : group(options)) {
             all.push_back(m);
             out << QString("%1 %2 %3 ratio %4 (%5 %6) %7\n")
@@ -47,6 +60,7 @@ int main(int argc, char** argv)
                        .arg(m.met() ? "met" : "MISSED");
             out.flush();
         }
+    }
 
     if (!json_path.isEmpty()) {
         QJsonObject metrics;

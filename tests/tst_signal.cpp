@@ -1,6 +1,8 @@
 // Waveform, Welford statistics and the cycle averager on signals with known answers.
 #include <QtTest>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -166,6 +168,86 @@ private slots:
         // The last 0.5 s is [0.5, 1.0]: 0 until 0.79, then a ramp to 1 at 0.80, then 1.
         QVERIFY(std::abs(avg.mean() - (0.2 + 0.005) / 0.5) < 1e-9);
         QVERIFY(avg.windowSize() <= 52);
+    }
+
+    void pairedChannelsGiveTheMeansOfEachChannelAlone()
+    {
+        // The pipeline averages forward and lateral as one pair: each lane must be, to the bit,
+        // what an averager of that channel alone gives, through fill, flapping, a stop and a
+        // restart (the buffer moves to its front many times over 4000 samples).
+        CycleMeans<2> pair;
+        CycleAverager a, b;
+        double phase = 0.0;
+        for (int k = 0; k < 4000; ++k) {
+            const double t = k * 0.01, xa = std::sin(0.37 * k), xb = 1.0 + std::cos(0.11 * k);
+            pair.add(t, phase, CycleMeans<2>::Lanes{xa, xb});
+            a.add(t, phase, xa);
+            b.add(t, phase, xb);
+            QCOMPARE(pair.valid(), a.valid());
+            if (a.valid()) {
+                QVERIFY2(pair.mean(0) == a.mean() && pair.mean(1) == b.mean(), qPrintable(QString::number(k)));
+            } else {
+                QVERIFY(std::isnan(pair.mean(0)) && std::isnan(pair.mean(1)) && std::isnan(a.mean()));
+            }
+            if (k < 1500 || k > 2500)
+                phase += 1.4 * 0.01;
+        }
+    }
+
+    void averagerIgnoresTimesThatCarryNoWidth()
+    {
+        // A NaN, repeated or earlier time is dropped: the means go on as if it never came, and a
+        // NaN first time does not hold the window back.
+        CycleAverager clean, noisy;
+        noisy.add(std::numeric_limits<double>::quiet_NaN(), 0.0, 5.0);
+        for (int k = 0; k < 500; ++k) {
+            const double t = k * 0.01, ph = 1.4 * t, x = std::sin(2 * std::numbers::pi * ph);
+            clean.add(t, ph, x);
+            noisy.add(t, ph, x);
+            if (k % 7 == 3) {
+                noisy.add(std::numeric_limits<double>::quiet_NaN(), ph, 100.0);
+                noisy.add(t, ph, -100.0);
+                noisy.add(t - 0.005, ph, 100.0);
+            }
+            QCOMPARE(noisy.valid(), clean.valid());
+            if (clean.valid())
+                QVERIFY2(noisy.mean() == clean.mean(), qPrintable(QString::number(k)));
+        }
+        QVERIFY(clean.valid());
+    }
+
+    void aCopiedAveragerGoesOnByItself()
+    {
+        // The window is held by pointers into the averager's own buffer: a copy and an
+        // assignment must each go on in a buffer of their own, whatever the original is fed
+        // after, and after it is gone. Each is checked against an averager fed the same samples
+        // from the start.
+        auto feed = [](CycleAverager& avg, int k, double amplitude) {
+            const double t = k * 0.01;
+            avg.add(t, 0.9 * t, 2.0 + amplitude * std::cos(2 * std::numbers::pi * 0.9 * t) + 0.01 * k * amplitude);
+        };
+        auto original = std::make_unique<CycleAverager>();
+        CycleAverager same_as_copy, same_as_assigned;
+        for (int k = 0; k < 700; ++k) {
+            feed(*original, k, 1.0);
+            feed(same_as_copy, k, 1.0);
+            feed(same_as_assigned, k, 1.0);
+        }
+        CycleAverager copy(*original);
+        CycleAverager assigned;
+        assigned = *original;
+        for (int k = 700; k < 1500; ++k) {
+            if (k == 1100)
+                original.reset();
+            if (original)
+                feed(*original, k, 7.0);
+            feed(copy, k, 1.0);
+            feed(same_as_copy, k, 1.0);
+            feed(assigned, k, -3.0);
+            feed(same_as_assigned, k, -3.0);
+            QVERIFY2(copy.mean() == same_as_copy.mean() && assigned.mean() == same_as_assigned.mean(), qPrintable(QString::number(k)));
+        }
+        QCOMPARE(copy.windowSize(), same_as_copy.windowSize());
     }
 };
 

@@ -16,9 +16,10 @@ void AcquisitionPipeline::setTare(const TareOffsets& tare)
 
 void AcquisitionPipeline::foldTare()
 {
-    const int f = mapping_.forwardChannel(), l = mapping_.lateralChannel();
-    forward_ = {f, tare_.valid ? tare_.offset[f] : 0.0, mapping_.forwardScale()};
-    lateral_ = {l, tare_.valid ? tare_.offset[l] : 0.0, mapping_.lateralScale()};
+    forward_index_ = mapping_.forwardChannel();
+    lateral_index_ = mapping_.lateralChannel();
+    offset_ = tare_.valid ? Pair{tare_.offset[forward_index_], tare_.offset[lateral_index_]} : Pair{0.0, 0.0};
+    scale_ = Pair{mapping_.forwardScale(), mapping_.lateralScale()};
 }
 
 void AcquisitionPipeline::resetAverages()

@@ -25,18 +25,17 @@ public:
     void resetAverages();
 
 private:
-    // Tare and mapping folded into (w[channel] - offset) * scale per output: the mapping reads
-    // one channel each, so the other four are never tared. Same numbers as
-    // mapping_.forward(tare_.apply(w)), bit for bit (an untared offset is 0, and x - 0 == x).
-    struct Channel {
-        int index;
-        double offset, scale;
-    };
+    // Tare and mapping folded into (w[channel] - offset) * scale per output, forward and
+    // lateral as one pair: the mapping reads one channel each, so the other four are never
+    // tared. Same numbers as mapping_.forward(tare_.apply(w)), bit for bit (an untared offset is
+    // 0, and x - 0 == x).
+    using Pair = CycleMeans<2>::Lanes;
     void foldTare();
 
     ForceMapping mapping_;
     TareOffsets tare_;
-    Channel forward_{}, lateral_{};
+    int forward_index_ = 0, lateral_index_ = 0;
+    Pair offset_{}, scale_{};
     CycleMeans<2> cycle_means_;  // forward, lateral
 };
 
@@ -44,13 +43,13 @@ private:
 inline void AcquisitionPipeline::process(const Sample& s, ProcessedSample* out)
 {
     out->raw = s;
-    out->forward_N = (s.wrench[forward_.index] - forward_.offset) * forward_.scale;
-    out->lateral_N = (s.wrench[lateral_.index] - lateral_.offset) * lateral_.scale;
-    cycle_means_.add(s.t_s, s.phase_cycles, {out->forward_N, out->lateral_N});
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    const bool valid = cycle_means_.valid();
-    out->forward_cycle_N = valid ? cycle_means_.mean(0) : nan;
-    out->lateral_cycle_N = valid ? cycle_means_.mean(1) : nan;
+    const Pair force = (Pair{s.wrench[forward_index_], s.wrench[lateral_index_]} - offset_) * scale_;
+    out->forward_N = force[0];
+    out->lateral_N = force[1];
+    cycle_means_.add(s.t_s, s.phase_cycles, force);
+    const Pair cycle = cycle_means_.means();  // NaN until the window holds a whole cycle
+    out->forward_cycle_N = cycle[0];
+    out->lateral_cycle_N = cycle[1];
 }
 
 }  // namespace finlab

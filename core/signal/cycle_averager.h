@@ -9,59 +9,119 @@
 // (each sample enters and leaves the window once). Channels sampled together share one window,
 // so the pipeline's forward and lateral means cost one edge search, not two.
 #include <algorithm>
-#include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace finlab {
 
+// The N channels of one sample as one value. Two channels are a pair in one SSE2 (or NEON)
+// register through the GCC/Clang vector extension, so both means cost the instructions of one;
+// element-wise arithmetic is IEEE per lane, the same results as channel by channel.
+template <std::size_t N>
+struct CycleLanes;
+template <>
+struct CycleLanes<1> {
+    using type = double;
+    static double get(double v, std::size_t) { return v; }
+};
+template <>
+struct CycleLanes<2> {
+    typedef double type __attribute__((vector_size(16)));
+    static double get(type v, std::size_t c) { return v[c]; }
+};
+
 template <std::size_t N>
 class CycleMeans {
 public:
+    using Lanes = typename CycleLanes<N>::type;
+
     explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0)
         : cycles_(cycles), fallback_s_(fallback_window_s), points_(256)
     {
+        points_[0].t = kNaN;  // the sentinel before the window: no time is after it
+        reset();
+    }
+    // The window is held by pointers into points_: a copy points into its own buffer.
+    CycleMeans(const CycleMeans& other) { *this = other; }
+    CycleMeans& operator=(const CycleMeans& other)
+    {
+        if (this != &other) {
+            cycles_ = other.cycles_;
+            fallback_s_ = other.fallback_s_;
+            points_ = other.points_;
+            head_ = points_.data() + (other.head_ - other.points_.data());
+            end_ = points_.data() + (other.end_ - other.points_.data());
+            capacity_end_ = points_.data() + points_.size();
+            valid_ = other.valid_;
+            mean_ = other.mean_;
+        }
+        return *this;
     }
 
-    // t: sample time; phase_cycles: the commanded oscillator's phase at t (non-decreasing).
-    void add(double t, double phase, const std::array<double, N>& x);
+    // t: sample time; phase: the commanded oscillator's phase at t (non-decreasing).
+    void add(double t, double phase, Lanes x);
     void reset()
     {
-        head_ = end_ = 0;
-        valid_ = false;
+        head_ = end_ = points_.data() + 1;
+        capacity_end_ = points_.data() + points_.size();
+        invalidate();
     }
 
     // True once the window holds `cycles` whole cycles (or the fallback time window when the
     // phase does not advance, i.e. the tail is not flapping).
     bool valid() const { return valid_; }
-    double mean(std::size_t channel = 0) const { return mean_[channel]; }
-    std::size_t windowSize() const { return end_ - head_; }
+    double mean(std::size_t channel = 0) const { return CycleLanes<N>::get(mean_, channel); }
+    // The means, NaN while not valid().
+    Lanes means() const { return mean_; }
+    std::size_t windowSize() const { return static_cast<std::size_t>(end_ - head_); }
 
 private:
-    struct Point {
-        double t, phase;
-        double inv_phase_step;  // 1 / (next point's phase - phase); 0 if it does not advance, or no next yet
-        std::array<double, N> x, integral;  // integral of x dt since the oldest point ever kept
+    static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    // One sample and the segment to the next one. t and phase are not neighbours: stored as one
+    // 16-byte pair, the next sample's 8-byte loads of them would have to wait for the store to
+    // retire instead of being forwarded from it, which measurably slowed the loop.
+    struct alignas(2 * sizeof(double)) Point {
+        double t;
+        double dt;  // next point's t - t (set when it arrives)
+        double phase;
+        double inv_step;  // 1 / (next point's phase - phase); 0 if it does not advance
+        Lanes x, integral;  // integral of x dt since the oldest point ever kept
     };
     void makeRoom();
+    void invalidate()
+    {
+        valid_ = false;
+        mean_ = Lanes{} + kNaN;
+    }
+    void restartAt(double t, double phase, Lanes x)
+    {
+        head_ = points_.data() + 1;
+        *head_ = Point{t, 0.0, phase, 0.0, x, Lanes{}};
+        end_ = head_ + 1;
+        invalidate();
+    }
+    void addStill(double t, const Point* prev, const Point* newest);
 
     double cycles_;
     double fallback_s_;
-    // The window is points_[head_, end_): a straight run, not a ring, so the hot path indexes
-    // without wrapping. When the run reaches the end it is moved back to the front (makeRoom),
-    // which costs one window's copy every (capacity - window) samples.
+    // The window is [head_, end_): a straight run in points_, not a ring, so the hot path
+    // indexes without wrapping. points_[0] is a sentinel whose time is NaN, so the first sample
+    // needs no test of its own. When the run reaches the end it is moved back to the front
+    // (makeRoom), which costs one window's copy every (capacity - window) samples.
     std::vector<Point> points_;
-    std::size_t capacity_ = 256;  // points_.size(), kept apart: the division by sizeof(Point) is not free
-    std::size_t head_ = 0, end_ = 0;
+    Point* head_ = nullptr;
+    Point* end_ = nullptr;
+    Point* capacity_end_ = nullptr;
     bool valid_ = false;
-    std::array<double, N> mean_{};
+    Lanes mean_{};
 };
 
 // One signal.
 class CycleAverager {
 public:
     explicit CycleAverager(double cycles = 1.0, double fallback_window_s = 1.0) : means_(cycles, fallback_window_s) {}
-    void add(double t_s, double phase_cycles, double x) { means_.add(t_s, phase_cycles, {x}); }
+    void add(double t_s, double phase_cycles, double x) { means_.add(t_s, phase_cycles, x); }
     void reset() { means_.reset(); }
     bool valid() const { return means_.valid(); }
     double mean() const { return means_.mean(0); }
@@ -74,95 +134,107 @@ private:
 template <std::size_t N>
 void CycleMeans<N>::makeRoom()
 {
-    const std::size_t size = end_ - head_;
+    const std::size_t size = windowSize();
     // Keep at least as much room as the window holds, so the copy stays amortised O(1).
-    if (2 * size > points_.size()) {
-        points_.resize(points_.size() * 2);
-        capacity_ = points_.size();
+    if (points_.size() < 1 + 2 * size) {
+        std::vector<Point> bigger(2 * points_.size());
+        bigger[0].t = kNaN;
+        std::copy(head_, end_, bigger.data() + 1);
+        points_.swap(bigger);
+    } else if (head_ != points_.data() + 1) {
+        std::copy(head_, end_, points_.data() + 1);
     }
-    if (head_ > 0)  // (a window that fills the whole buffer is already at the front)
-        std::copy(points_.begin() + static_cast<std::ptrdiff_t>(head_), points_.begin() + static_cast<std::ptrdiff_t>(end_),
-                  points_.begin());
-    head_ = 0;
-    end_ = size;
+    head_ = points_.data() + 1;
+    end_ = head_ + size;
+    capacity_end_ = points_.data() + points_.size();
 }
 
 template <std::size_t N>
-inline void CycleMeans<N>::add(double t, double phase, const std::array<double, N>& x)
+inline void CycleMeans<N>::add(double t, double phase, Lanes x)
 {
-    // Runs for every sample of every stream: the window's bounds are kept in locals so the
-    // compiler does not reload them after each store, and the only division on the way to the
-    // mean is 1/width: the interpolation's 1/(phase step) is taken when the step's right point
-    // arrives, about a cycle before the edge reaches it.
-    if (end_ == head_) {
-        head_ = 0;
-        points_[0] = Point{t, phase, 0.0, x, {}};
-        end_ = 1;
-        valid_ = false;
+    // Runs for every sample of every stream. The only division on the way to the mean is
+    // 1/width, taken in one instruction with this step's 1/(phase step), which the edge
+    // interpolation uses about a cycle later.
+    if (end_ == capacity_end_) [[unlikely]]
+        makeRoom();
+    Point* const newest = end_;
+    Point* const prev = newest - 1;
+    if (!(t > prev->t)) [[unlikely]] {
+        // Here when the window is empty (prev is the sentinel) or the time is not after the
+        // last one. The first time worth keeping starts the window; a repeated, out-of-order
+        // or NaN time carries no width: ignore it.
+        if (end_ == head_ && t == t)
+            restartAt(t, phase, x);
         return;
     }
-    if (t <= points_[end_ - 1].t)  // a repeated or out-of-order time carries no width: ignore it
-        return;
-    if (end_ == capacity_)
-        makeRoom();
-    Point* const pts = points_.data();
-    std::size_t head = head_;
-    const std::size_t end = end_ + 1;
-    Point& prev = pts[end - 2];
-    Point& newest = pts[end - 1];
-    const double half_dt = 0.5 * (t - prev.t);
-    for (std::size_t c = 0; c < N; ++c)
-        newest.integral[c] = prev.integral[c] + (prev.x[c] + x[c]) * half_dt;
-    newest.t = t;
-    newest.phase = phase;
-    newest.inv_phase_step = 0.0;
-    newest.x = x;
-    prev.inv_phase_step = phase > prev.phase ? 1.0 / (phase - prev.phase) : 0.0;
-    end_ = end;
+    end_ = newest + 1;
+    const double dt = t - prev->t;
+    prev->dt = dt;
+    newest->t = t;
+    newest->phase = phase;
+    newest->x = x;
+    newest->integral = prev->integral + (prev->x + x) * (0.5 * dt);
 
     // Left edge: in phase while the tail flaps (the phase advanced since the last sample), in
     // time otherwise: once the tail stops, the window becomes the last fallback_s of samples
     // rather than everything since one cycle before the stop. The front point is kept as long
     // as the second one is still inside the window, so the edge always lies in [front, second).
-    const bool by_phase = phase > prev.phase;
-    const double edge = by_phase ? phase - cycles_ : t - fallback_s_;
-    const std::size_t last_front = end - 2;  // the window keeps at least two points
-    if (by_phase) {
-        while (head < last_front && pts[head + 1].phase <= edge)
-            ++head;
-    } else {
-        while (head < last_front && pts[head + 1].t <= edge)
-            ++head;
-    }
-    head_ = head;
-    const Point& p0 = pts[head];
-    const Point& p1 = pts[head + 1];
-    double u;
-    if (by_phase) {
-        if (p0.phase > edge) {
-            valid_ = false;
-            return;
-        }
-        u = (edge - p0.phase) * p0.inv_phase_step;
-    } else {
-        if (p0.t > edge) {
-            valid_ = false;
-            return;
-        }
-        u = (edge - p0.t) / (p1.t - p0.t);  // the tail is still: off the fast path
-    }
-    const double dt_edge = u * (p1.t - p0.t);
-    const double width = t - (p0.t + dt_edge);
-    if (width <= 0.0) {
-        valid_ = false;
+    const double step = phase - prev->phase;
+    const double edge = phase - cycles_;
+    if (!(step > 0.0) || !(edge < phase)) [[unlikely]] {
+        prev->inv_step = step > 0.0 ? 1.0 / step : 0.0;
+        addStill(t, prev, newest);
         return;
     }
-    const double inv_width = 1.0 / width;
-    for (std::size_t c = 0; c < N; ++c) {
-        const double x_edge = p0.x[c] + u * (p1.x[c] - p0.x[c]);
-        const double integral_edge = p0.integral[c] + 0.5 * (p0.x[c] + x_edge) * dt_edge;
-        mean_[c] = (newest.integral[c] - integral_edge) * inv_width;
+    // newest->phase > edge, so the search stops at prev at the latest.
+    Point* h = head_;
+    while (h[1].phase <= edge)
+        ++h;
+    head_ = h;
+    if (h->phase > edge) [[unlikely]] {  // less than a whole window yet
+        prev->inv_step = 1.0 / step;
+        invalidate();
+        return;
     }
+    const double u = (edge - h->phase) * (h == prev ? 1.0 / step : h->inv_step);
+    const double dt_edge = u * h->dt;
+    const double width = t - (h->t + dt_edge);
+    if (!(width > 0.0)) [[unlikely]] {
+        prev->inv_step = 1.0 / step;
+        invalidate();
+        return;
+    }
+    using Pair = typename CycleLanes<2>::type;
+    const Pair inv = Pair{1.0, 1.0} / Pair{step, width};
+    prev->inv_step = inv[0];
+    const Lanes x_edge = h->x + u * (h[1].x - h->x);
+    const Lanes integral_edge = h->integral + (h->x + x_edge) * (0.5 * dt_edge);
+    mean_ = (newest->integral - integral_edge) * inv[1];
+    valid_ = true;
+}
+
+template <std::size_t N>
+inline void CycleMeans<N>::addStill(double t, const Point* prev, const Point* newest)
+{
+    const double edge = t - fallback_s_;
+    Point* h = head_;
+    while (h < prev && h[1].t <= edge)
+        ++h;
+    head_ = h;
+    if (h->t > edge) {
+        invalidate();
+        return;
+    }
+    const double u = (edge - h->t) / h->dt;
+    const double dt_edge = u * h->dt;
+    const double width = t - (h->t + dt_edge);
+    if (!(width > 0.0)) {
+        invalidate();
+        return;
+    }
+    const Lanes x_edge = h->x + u * (h[1].x - h->x);
+    const Lanes integral_edge = h->integral + (h->x + x_edge) * (0.5 * dt_edge);
+    mean_ = (newest->integral - integral_edge) * (1.0 / width);
     valid_ = true;
 }
 
