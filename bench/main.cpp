@@ -28,7 +28,13 @@ int main(int argc, char** argv)
         else if (args[i] == "--group" && i + 1 < args.size()) only_group = args[++i];
         else if (args[i] == "--help" || args[i] == "-h") {
             out << "Usage: finlab-bench [--json FILE] [--quick] [--group NAME]\n"
-                   "  --group runs one group of figures: stream, pipeline, sim, plot, experiments or control\n";
+                   "  --group runs one group of figures:\n"
+                   "    stream       pipeline_realtime_factor\n"
+                   "    pipeline     pipeline_vs_naive_window\n"
+                   "    sim          sim_realtime_factor\n"
+                   "    plot         plot_decimated_vs_all, plot_1h_vs_10s, memory_per_sample_ratio\n"
+                   "    experiments  adaptive_test_share\n"
+                   "    control      tracking_rmse_ratio, latency_p99_share\n";
             return 0;
         } else {
             err << "finlab-bench: unknown argument '" << args[i] << "' (see --help)\n";

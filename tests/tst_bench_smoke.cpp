@@ -35,6 +35,25 @@ private slots:
         QVERIFY(p.waitForFinished(10000));
         QCOMPARE(p.exitCode(), 2);
     }
+
+    void aGroupRunsOnlyItsFigures()
+    {
+        QTemporaryDir dir;
+        const QString json = dir.filePath("bench.json");
+        QProcess p;
+        p.start(FINLAB_BENCH_BIN, {"--quick", "--group", "pipeline", "--json", json});
+        QVERIFY(p.waitForFinished(60000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        QFile f(json);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject metrics = QJsonDocument::fromJson(f.readAll()).object().value("metrics").toObject();
+        QCOMPARE(metrics.keys(), QStringList{"pipeline_vs_naive_window"});
+
+        p.start(FINLAB_BENCH_BIN, {"--group", "plots"});
+        QVERIFY(p.waitForFinished(10000));
+        QCOMPARE(p.exitCode(), 2);
+        QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("no group 'plots'"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestBenchSmoke)
