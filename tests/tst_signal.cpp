@@ -173,13 +173,19 @@ private slots:
     void pairedChannelsGiveTheMeansOfEachChannelAlone()
     {
         // The pipeline averages forward and lateral as one pair: each lane must be, to the bit,
-        // what an averager of that channel alone gives, through fill, flapping, a stop and a
-        // restart (the buffer moves to its front many times over 4000 samples).
+        // what an averager of that channel alone gives, through fill, flapping, a stop, a
+        // restart, a reset and a slow stretch whose window outgrows the buffer (which also
+        // moves to its front many times over 6000 samples).
         CycleMeans<2> pair;
         CycleAverager a, b;
         double phase = 0.0;
-        for (int k = 0; k < 4000; ++k) {
+        for (int k = 0; k < 6000; ++k) {
             const double t = k * 0.01, xa = std::sin(0.37 * k), xb = 1.0 + std::cos(0.11 * k);
+            if (k == 3000) {
+                pair.reset();
+                a.reset();
+                b.reset();
+            }
             pair.add(t, phase, CycleMeans<2>::Lanes{xa, xb});
             a.add(t, phase, xa);
             b.add(t, phase, xb);
@@ -190,8 +196,9 @@ private slots:
                 QVERIFY(std::isnan(pair.mean(0)) && std::isnan(pair.mean(1)) && std::isnan(a.mean()));
             }
             if (k < 1500 || k > 2500)
-                phase += 1.4 * 0.01;
+                phase += (k < 4000 ? 1.4 : 0.2) * 0.01;  // 0.2 Hz: a 500-point window
         }
+        QVERIFY(pair.windowSize() > 400);
     }
 
     void averagerIgnoresTimesThatCarryNoWidth()
@@ -222,9 +229,9 @@ private slots:
         // assignment must each go on in a buffer of their own, whatever the original is fed
         // after, and after it is gone. Each is checked against an averager fed the same samples
         // from the start.
-        auto feed = [](CycleAverager& avg, int k, double amplitude) {
+        auto feed = [](CycleAverager& avg, int k, double amplitude) {  // 0.3 Hz: a 334-point window
             const double t = k * 0.01;
-            avg.add(t, 0.9 * t, 2.0 + amplitude * std::cos(2 * std::numbers::pi * 0.9 * t) + 0.01 * k * amplitude);
+            avg.add(t, 0.3 * t, 2.0 + amplitude * std::cos(2 * std::numbers::pi * 0.3 * t) + 0.01 * k * amplitude);
         };
         auto original = std::make_unique<CycleAverager>();
         CycleAverager same_as_copy, same_as_assigned;
@@ -248,6 +255,8 @@ private slots:
             QVERIFY2(copy.mean() == same_as_copy.mean() && assigned.mean() == same_as_assigned.mean(), qPrintable(QString::number(k)));
         }
         QCOMPARE(copy.windowSize(), same_as_copy.windowSize());
+        QCOMPARE(assigned.windowSize(), same_as_assigned.windowSize());
+        QVERIFY(copy.windowSize() > 300);  // a buffer grown past its first 256 points was copied
     }
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Means of N signals over the last whole flapping cycle(s), updated at every sample.
+// Means of N signals (N = 1 or 2) over the last whole flapping cycle(s), updated at every sample.
 //
 // The window is defined in phase, not in samples: it spans exactly `cycles` cycles of the
 // commanded oscillator, so it stays one flapping cycle long when f changes, and a cycle that is
@@ -7,7 +7,8 @@
 // period. Signals are integrated as piecewise linear (trapezoids) and the left edge of the window
 // is interpolated, so the mean is exact for piecewise-linear signals, at constant cost per sample
 // (each sample enters and leaves the window once). Channels sampled together share one window,
-// so the pipeline's forward and lateral means cost one edge search, not two.
+// so the pipeline's forward and lateral means cost one edge search, not two. `cycles` must be
+// positive: with cycles <= 0, or a phase that is not finite, the window is the time window.
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -33,6 +34,8 @@ struct CycleLanes<2> {
 
 template <std::size_t N>
 class CycleMeans {
+    static_assert(N == 1 || N == 2, "CycleLanes holds one channel or a pair");
+
 public:
     using Lanes = typename CycleLanes<N>::type;
 
@@ -152,9 +155,9 @@ void CycleMeans<N>::makeRoom()
 template <std::size_t N>
 inline void CycleMeans<N>::add(double t, double phase, Lanes x)
 {
-    // Runs for every sample of every stream. The only division on the way to the mean is
-    // 1/width, taken in one instruction with this step's 1/(phase step), which the edge
-    // interpolation uses about a cycle later.
+    // Runs for every sample of every stream. While the tail flaps, the only division on the way
+    // to the mean is 1/width, taken in one instruction with this step's 1/(phase step), which
+    // the edge interpolation uses about a cycle later.
     if (end_ == capacity_end_) [[unlikely]]
         makeRoom();
     Point* const newest = end_;
