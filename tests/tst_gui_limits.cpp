@@ -20,6 +20,7 @@
 #include "tail_panel.h"
 #include "tst_reliability_support.h"
 #include "support/find_widget.h"
+#include "support/forwarding_rig.h"
 
 using namespace finlab;
 using namespace finlab::testing;
@@ -27,29 +28,18 @@ using namespace finlab::ui;
 using finlab::reliability::LimitCheckingRig;
 
 namespace {
-// The session owns the rig it is given; the checker needs the simulator to outlive it.
-class CheckedSimRig final : public Rig {
-public:
-    explicit CheckedSimRig(const SimRigConfig& c) : sim_(c), check_(sim_) {}
-    QString kind() const override { return check_.kind(); }
-    QString description() const override { return check_.description(); }
-    QJsonObject metadata() const override { return check_.metadata(); }
-    RigLimits limits() const override { return check_.limits(); }
-    double sampleRateHz() const override { return check_.sampleRateHz(); }
-    bool open(QString* error) override { return check_.open(error); }
-    void close() override { check_.close(); }
-    bool setWaveform(const TailWaveform& w, QString* error) override { return check_.setWaveform(w, error); }
-    void centre() override { check_.centre(); }
-    bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override
-    {
-        return check_.read(out, timeout_ms, error);
-    }
-    StreamHealth health() const override { return check_.health(); }
-    const LimitCheckingRig& checker() const { return check_; }
+// The session owns the rig it is given; the checker needs the simulator to outlive it. Both are
+// held by a base constructed before the forwarding one that hands every call to the checker.
+struct SimAndChecker {
+    explicit SimAndChecker(const SimRigConfig& c) : sim(c), check(sim) {}
+    SimRig sim;
+    LimitCheckingRig check;
+};
 
-private:
-    SimRig sim_;
-    LimitCheckingRig check_;
+class CheckedSimRig final : private SimAndChecker, public ForwardingRig {
+public:
+    explicit CheckedSimRig(const SimRigConfig& c) : SimAndChecker(c), ForwardingRig(static_cast<Rig&>(check)) {}
+    const LimitCheckingRig& checker() const { return check; }
 };
 
 }  // namespace

@@ -8,6 +8,10 @@ namespace finlab::testing {
 class ForwardingRig : public Rig {
 public:
     explicit ForwardingRig(Rig& inner) : inner_(inner) {}
+    // Not copyable: ForwardingRig(other_decorator) would pick the copy and forward to the
+    // decorator's inner rig, skipping the decorator. Wrap one with ForwardingRig(static_cast<Rig&>(d)).
+    ForwardingRig(const ForwardingRig&) = delete;
+    ForwardingRig& operator=(const ForwardingRig&) = delete;
 
     QString kind() const override { return inner_.kind(); }
     QString description() const override { return inner_.description(); }
