@@ -63,7 +63,15 @@ public:
     }
 
     // t: sample time; phase: the commanded oscillator's phase at t (non-decreasing).
-    void add(double t, double phase, Lanes x);
+    void add(double t, double phase, Lanes x)
+    {
+        insert(t, phase, x);
+        // Room for the next sample is made after this one, when no value of the hot path is
+        // still needed: a call before it would make the compiler keep t, phase and x in memory
+        // across it on every sample, not only on the rare sample that makes room.
+        if (end_ == capacity_end_) [[unlikely]]
+            makeRoom();
+    }
     void reset()
     {
         head_ = end_ = points_.data() + 1;
@@ -92,6 +100,7 @@ private:
         Lanes x, integral;  // integral of x dt since the oldest point ever kept
     };
     void makeRoom();
+    void insert(double t, double phase, Lanes x);  // there is room for one more point
     void invalidate()
     {
         valid_ = false;
@@ -153,13 +162,11 @@ void CycleMeans<N>::makeRoom()
 }
 
 template <std::size_t N>
-inline void CycleMeans<N>::add(double t, double phase, Lanes x)
+inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
 {
     // Runs for every sample of every stream. While the tail flaps, the only division on the way
     // to the mean is 1/width, taken in one instruction with this step's 1/(phase step), which
     // the edge interpolation uses about a cycle later.
-    if (end_ == capacity_end_) [[unlikely]]
-        makeRoom();
     Point* const newest = end_;
     Point* const prev = newest - 1;
     if (!(t > prev->t)) [[unlikely]] {
