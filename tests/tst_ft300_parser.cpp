@@ -195,10 +195,20 @@ private slots:
         QCOMPARE(held.gaps(), quint64(0));
         QCOMPARE(held.onFrames(t + 0.23, 1), quint64(23));  // ...and they do not come
         QCOMPARE(held.gaps(), quint64(3));
-        // After a restart the outage is not counted; slots keep increasing.
+        // After a restart (a reconnect) the slots skip the time the outage lasted, counted from
+        // the last frame before it (slot 17 at t + 0.17): the slots between are outage slots,
+        // not gaps, and the schedule starts over from there.
         c.restart();
-        QCOMPARE(c.onFrame(t + 50.0), quint64(18));
+        QCOMPARE(c.onFrame(t + 50.0), quint64(5000));
         QCOMPARE(c.gaps(), quint64(2));
+        QCOMPARE(c.outageSlots(), quint64(4982));
+        QCOMPARE(c.onFrame(t + 50.01), quint64(5001));
+        QCOMPARE(c.onFrames(t + 50.05, 4), quint64(5002));  // a held-up read, not a gap
+        QCOMPARE(c.gaps(), quint64(2));
+        // A reconnect quicker than the frames it brings: every frame still gets its own slot.
+        c.restart();
+        QCOMPARE(c.onFrames(t + 50.06, 3), quint64(5006));
+        QCOMPARE(c.outageSlots(), quint64(4982));
     }
 
     void identityStrings()

@@ -150,13 +150,17 @@ private slots:
         // The cable is pulled a second into the recording; put back a second later.
         for (int i = 0; i < 1000 && fake.goodFrameCount() < 150; ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        QElapsedTimer wall;
+        wall.start();
         fake.vanish();
         std::this_thread::sleep_for(std::chrono::milliseconds(1000));
         const QStringList before = fw.received().filter(QRegularExpression("^[^?]"));
         QCOMPARE(before.back(), QStringLiteral("S"));  // the tail was stopped while the sensor was out
         QCOMPARE(fw.a(), 0.0);
+        const double out_for_s = wall.elapsed() / 1000.0;
         fake.reappear();
         QVERIFY(p.waitForFinished(30000));
+        const double finished_after_s = wall.elapsed() / 1000.0;
         const QString err = QString::fromLocal8Bit(p.readAllStandardError());
         QVERIFY2(p.exitCode() == 0, qPrintable(err));
         QVERIFY2(err.contains("lost: no frame for 200 ms; reconnecting; waiting up to 20 s"), qPrintable(err));
@@ -178,9 +182,12 @@ private slots:
         QVERIFY(after < cycle.size());
         QVERIFY2(err.contains(QString("(%1 samples so far)").arg(after)), qPrintable(err));
         QVERIFY(!std::isnan(cycle.back()));
-        // Slot time runs on across the outage without counting it (the hardware rig's clock).
+        // The CSV's time shows the outage: the first row after it is as far on as the sensor was
+        // away (the hardware rig's slot clock skips the slots of the outage).
         const auto& ts = t.values("t_s");
-        QVERIFY(std::abs(ts[after] - ts[after - 1] - 0.01) < 1e-9);
+        const double jump_s = ts[after] - ts[after - 1];
+        QVERIFY2(jump_s > out_for_s - 0.05 && jump_s < finished_after_s,
+                 qPrintable(QString("t_s jumped %1 s over an outage of %2-%3 s").arg(jump_s).arg(out_for_s).arg(finished_after_s)));
     }
 
     void silentServoLinkEndsTheRecordingWithTheTailStopped()

@@ -153,6 +153,8 @@ private slots:
         QVERIFY2(flapping.start(&e), qPrintable(e));
         auto& [ft, fw, rig_ptr, samples] = flapping;
         HardwareRig& rig = *rig_ptr;
+        QElapsedTimer wall;
+        wall.start();
         ft.vanish();
         while (rig.read(samples, 5000, &e)) {
         }
@@ -163,14 +165,23 @@ private slots:
         QCOMPARE(fw.a(), 0.0);
         const std::size_t before = samples.size();
         const double t_before = samples.back().t_s;
+        QTest::qWait(1500);
+        const double out_for_s = wall.elapsed() / 1000.0;  // at least: the frames stopped at vanish()
         ft.reappear();
         QVERIFY2(readsAgain(rig, samples, 40, &e), qPrintable(e));
+        const double back_after_s = wall.elapsed() / 1000.0;  // at most: the frames are back by now
         const StreamHealth h = rig.health();
         QVERIFY(h.connected);
         QCOMPARE(h.sensor_losses, quint64(1));
         QVERIFY2(h.warning.contains("was lost 1 time(s)"), qPrintable(h.warning));
         QVERIFY(samples.size() > before);
-        QVERIFY(samples[before].t_s > t_before);  // time runs on across the outage
+        // Sample time shows the outage: the first sample after it is as far on as the sensor
+        // was away, not the next 10 ms slot.
+        const double jump_s = samples[before].t_s - t_before;
+        QVERIFY2(jump_s > out_for_s - 0.05 && jump_s < back_after_s + 0.05,
+                 qPrintable(QString("t_s jumped %1 s over an outage of %2-%3 s").arg(jump_s).arg(out_for_s).arg(back_after_s)));
+        for (std::size_t i = before + 1; i < samples.size(); ++i)
+            QVERIFY(samples[i].t_s > samples[i - 1].t_s);
         QCOMPARE(samples[before].waveform.a_deg, 0.0);  // centred, until told to flap again
         QVERIFY2(rig.setWaveform({20, 0, 1}, &e), qPrintable(e));
         QCOMPARE(fw.a(), 20.0);

@@ -11,8 +11,17 @@ std::uint64_t StreamClock::onFrames(double arrival_s, std::uint64_t count)
         return slot_ + 1;
     frames_ += count;
     if (!anchored_) {
-        const std::uint64_t first = started_ ? slot_ + 1 : 0;
+        std::uint64_t first = 0;
+        if (started_) {
+            // After an outage: as many slots on from the last frame as periods have passed
+            // since it arrived (at least one per frame of this chunk).
+            const double periods = std::round((arrival_s - last_arrival_s_) / period_);
+            const auto passed = periods > static_cast<double>(count) ? static_cast<std::uint64_t>(periods) : count;
+            outage_slots_ += passed - count;
+            first = slot_ + 1 + (passed - count);
+        }
         slot_ = first + count - 1;
+        last_arrival_s_ = arrival_s;
         started_ = anchored_ = true;
         anchor_s_ = arrival_s;
         anchor_slot_ = slot_;
@@ -41,6 +50,7 @@ std::uint64_t StreamClock::onFrames(double arrival_s, std::uint64_t count)
         suspect_ = 0;
     }
     slot_ = last;
+    last_arrival_s_ = arrival_s;
 
     window_frames_ += count;
     const double span = arrival_s - window_start_s_;

@@ -24,11 +24,13 @@ public:
     // first; the others follow it slot by slot.
     std::uint64_t onFrames(double arrival_s, std::uint64_t count);
     std::uint64_t onFrame(double arrival_s) { return onFrames(arrival_s, 1); }
-    // Forget the schedule (after a reconnect); the next frame continues at the next slot,
-    // without counting the outage as gaps. Counters stay.
+    // Forget the schedule (after a reconnect). The next frames take the slots their arrival
+    // implies, counted from the last frame before the outage, so sample times show how long it
+    // lasted; those slots count as outage slots, not gaps. Counters stay.
     void restart() { anchored_ = false; suspect_ = 0; }
 
     std::uint64_t gaps() const { return gaps_; }
+    std::uint64_t outageSlots() const { return outage_slots_; }
     std::uint64_t frames() const { return frames_; }
     double period() const { return period_; }
     // Frames per second over the last completed window of about one second; 0 before.
@@ -42,7 +44,9 @@ private:
     double anchor_s_ = 0.0;      // time of slot `anchor_slot_` on the schedule
     std::uint64_t anchor_slot_ = 0;
     std::uint64_t slot_ = 0;     // slot of the last frame
+    double last_arrival_s_ = 0.0;
     std::uint64_t gaps_ = 0;
+    std::uint64_t outage_slots_ = 0;
     std::uint64_t suspect_ = 0;  // slots the last read seemed to miss, not yet counted
     std::uint64_t frames_ = 0;
     double window_start_s_ = 0.0;
