@@ -251,6 +251,41 @@ private slots:
         QCOMPARE(failed.count(), 0);
     }
 
+    void aSensorLostDuringTheTareIsWaitedOutAndTheTareStartsAgain()
+    {
+        OutageRig* rig = nullptr;
+        RigSession session([&](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+            auto r = std::make_unique<OutageRig>(sim, 0.5, 30);  // lost 0.5 s into the 2 s tare
+            rig = r.get();
+            return r;
+        });
+        QSignalSpy tared(&session, &RigSession::tareFinished);
+        QSignalSpy outage(&session, &RigSession::outageChanged);
+        QSignalSpy failed(&session, &RigSession::failed);
+        QString error;
+        SimRigConfig sim;
+        sim.speed = 8.0;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 2.0), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(tared.count(), 1, 10000);
+        QVERIFY2(tared.at(0).at(0).toBool(), qPrintable(tared.at(0).at(1).toString()));
+        QCOMPARE(outage.count(), 2);  // lost, then back: the operator was told both
+        QCOMPARE(outage.at(0).at(0).toBool(), true);
+        QCOMPARE(outage.at(1).at(0).toBool(), false);
+        QCOMPARE(rig->health().sensor_losses, quint64(1));
+        QVERIFY(session.isConnected());
+        QVERIFY(!session.isTaring());
+        QVERIFY(session.tareOffsets().valid);
+        // The tare started again after the outage and took its 2 s: the history's first sample is
+        // the one that ended the wait, the next one comes after the tare's samples.
+        QTRY_VERIFY(session.history().rows() > 10);
+        const PlotHistory& h = session.history();
+        const auto& t = h.values(h.column("t_s"));
+        QVERIFY2(t[0] >= 0.5 && t[1] - t[0] >= 2.0 - 0.011, qPrintable(QString("%1, %2").arg(t[0]).arg(t[1])));
+        QCOMPARE(failed.count(), 0);
+        session.disconnectRig();
+        QCOMPARE(failed.count(), 0);
+    }
+
     void anOutageLongerThanTwoMinutesOfReadsFailsTheSession()
     {
         RigSession session([](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
