@@ -5,7 +5,7 @@
 
 #include "command_line.h"
 #include "command_rig.h"
-#include "control/tracking_job.h"
+#include "control/tracking_files.h"
 #include "io/csv_writer.h"
 
 namespace finlab::cli {
@@ -86,25 +86,12 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
 
     const TrackingConfig& c = req.config;
     const PidGains& g = c.pid.gains;
-    const QString form = "parallel, seconds: a = ff + Kp (b r - y) + Ki integral(r - y) dt + Kd s/(Tf s + 1) (c r - y), "
-                         "bounded to [0, a_max(b, f)]";
+    const TrackingRunInfo info{rig.metadata(), req.controller.name, req.gains_source, req.pre_roll_s};
     CsvWriter csv;
     const QString csv_path = QDir(dir).filePath("track.csv");
     if (!csv.open(csv_path, &message))
         return device.abort(message);
-    const QJsonObject rig_meta = rig.metadata();
-    for (auto it = rig_meta.begin(); it != rig_meta.end(); ++it)
-        csv.writeMeta(it.key(), it.value().toVariant().toString());
-    csv.writeMeta("controller", req.controller.name);
-    csv.writeMeta("gains", QStringLiteral("Kp %1 deg/N, Ki %2 deg/(N s), Kd %3 deg s/N (%4)")
-                               .arg(g.Kp).arg(g.Ki).arg(g.Kd).arg(req.gains_source));
-    csv.writeMeta("form", form);
-    csv.writeMeta("reference", c.reference.spec());
-    csv.writeMeta("estimator", thrustEstimateName(c.estimate));
-    if (c.feedforward)
-        csv.writeMeta("feedforward", QStringLiteral("%1, preview %2 s, lag %3 s").arg(c.feedforward->description()).arg(c.preview_s).arg(c.ff_lag_s));
-    if (c.smith)
-        csv.writeMeta("smith_predictor", QStringLiteral("K %1, tau %2 s, L %3 s").arg(c.smith->K).arg(c.smith->tau_s).arg(c.smith->L_s));
+    writeTrackingCsvMeta(csv, info, c);
 
     QElapsedTimer wall;
     wall.start();
@@ -121,22 +108,7 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     const TrackingMetrics m = run.metrics;
     outcome->metrics = m;
 
-    QJsonObject json = metricsJson(m);
-    json.insert("controller", req.controller.name);
-    json.insert("gains", gainsJson(g));
-    json.insert("gains_source", req.gains_source);
-    json.insert("form", form);
-    json.insert("reference", c.reference.spec());
-    json.insert("duration_s", c.duration_s);
-    json.insert("b_deg", c.b_deg);
-    json.insert("f_Hz", c.f_hz);
-    json.insert("estimator", thrustEstimateName(c.estimate));
-    json.insert("preview_s", c.preview_s);
-    json.insert("ff_lag_s", c.ff_lag_s);
-    json.insert("pre_roll_s", req.pre_roll_s);
-    json.insert("rig", rig_meta);
-    json.insert("completed", run.completed);
-    if (!writeJsonFile(QDir(dir).filePath("metrics.json"), json, &message))
+    if (!writeJsonFile(QDir(dir).filePath("metrics.json"), trackingMetricsJson(info, c, m, run.completed), &message))
         return fail(cmd, message, kRuntimeFailure);
     if (!csv_ok)
         return fail(cmd, csv_error, kRuntimeFailure);

@@ -1,5 +1,7 @@
 #include "control/tracking_job.h"
 
+#include "control/tracking_files.h"
+
 namespace finlab {
 
 QString referenceOutOfReach(const TrackingConfig& c, const Feedforward* model, const FopdtPlant* fopdt)
@@ -51,7 +53,7 @@ bool runTracking(Rig& rig, AcquisitionLoop& loop, const TrackingConfig& c, doubl
         r.pre_roll_done = true;
         r.pre_roll_a_deg = a0;
         if (csv)
-            csv->writeMeta("pre_roll", QStringLiteral("%1 s at a = %2 deg before t = 0").arg(pre_roll_s).arg(a0));
+            csv->writeMeta("pre_roll", trackingPreRollNote(pre_roll_s, a0));
     }
     TrackingRunner runner(rig, c);
     if (csv)

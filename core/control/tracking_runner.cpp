@@ -11,6 +11,12 @@ QStringList trackingCsvColumns()
             "saturated"};
 }
 
+void trackingCsvRow(const TrackingRow& row, std::vector<double>* values)
+{
+    *values = {toMicro(row.t_s), row.reference_N, row.forward_cycle_N, row.estimate_N, row.a_deg,
+               row.ff_deg,       row.fb_deg,      row.b_deg,           row.f_hz,       row.saturated ? 1.0 : 0.0};
+}
+
 TrackingRunner::TrackingRunner(Rig& rig, TrackingConfig config)
     : rig_(rig), c_(std::move(config)), pid_(c_.pid), estimator_(c_.estimate)
 {
@@ -100,8 +106,7 @@ void TrackingRunner::consume(const ProcessedSample& s)
     const TrackingRow row{t, c_.reference.at(t), s.forward_cycle_N, y, a_cmd_, ff_, fb_, c_.b_deg, c_.f_hz, saturated_};
     rows_.push_back(row);
     if (csv_) {
-        csv_row_ = {toMicro(t), row.reference_N, row.forward_cycle_N, row.estimate_N, row.a_deg,
-                    row.ff_deg, row.fb_deg, row.b_deg, row.f_hz, row.saturated ? 1.0 : 0.0};
+        trackingCsvRow(row, &csv_row_);
         csv_->writeRow(csv_row_);
         if (rows_.size() % 100 == 0 && !csv_->flush(&error_))
             failed_ = true;

@@ -58,6 +58,8 @@ struct TrackingMetrics {
 };
 
 QStringList trackingCsvColumns();
+// One row in trackingCsvColumns() order, into `values` (kept by the caller: no allocation).
+void trackingCsvRow(const TrackingRow& row, std::vector<double>* values);
 
 class TrackingRunner final : public SampleConsumer {
 public:
