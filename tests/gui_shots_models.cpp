@@ -7,6 +7,7 @@
 #include <QEventLoop>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QTableWidget>
 #include <QTimer>
 #include <QTextStream>
 
@@ -15,6 +16,7 @@
 #include "models/step_model_page.h"
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
+#include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
 
 using namespace finlab;
@@ -102,6 +104,7 @@ int main(int argc, char** argv)
     }
     panel.setFeedforward(false);
     panel.setRule("amigo");
+    panel.comparison()->table()->setCurrentCell(3, RunComparison::Name);  // the best run, ready to save
     shoot(&panel, QDir(out).filePath("tuning.png"));
     session.disconnectRig();
     return 0;

@@ -4,6 +4,7 @@
 // gives the metrics the core computes from its samples, and the tail is centred after.
 #include <QApplication>
 #include <QDoubleSpinBox>
+#include <QPushButton>
 #include <QJsonDocument>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -13,11 +14,14 @@
 #include <cmath>
 
 #include "control/loop_analysis.h"
+#include "control/tracking_files.h"
 #include "control/tuning.h"
 #include "identification/model_files.h"
+#include "io/csv_table.h"
 #include "plot/plot_view.h"
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
+#include "session/session_info.h"
 #include "support/analysis_sessions.h"
 #include "support/finlab_process.h"
 #include "tuning/run_comparison.h"
@@ -190,6 +194,47 @@ private slots:
         QCOMPARE(c->overlayPlot()->series().size(), 3);
         for (qsizetype points : c->overlayPlot()->drawnPointCounts()) QVERIFY(points > 100);
 
+        // Saved, a run is a tracking session as `finlab track --out` writes one: every row, the
+        // metrics the table shows, the controller, the gains and where they came from.
+        QPushButton* save = c->findChild<QPushButton*>("saveRun");
+        QVERIFY(save);
+        c->table()->setCurrentCell(0, RunComparison::Name);
+        QVERIFY(save->isEnabled());
+        for (int i = 0; i < 2; ++i) {
+            const QString run_dir = dir_.filePath(QString("saved/run%1").arg(i));
+            QVERIFY2(c->saveRun(i, run_dir, &error), qPrintable(error));
+            const TrackingRunRecord& run = c->runs()[i];
+            CsvTable t;
+            QVERIFY2(CsvTable::read(run_dir + "/track.csv", &t, &error), qPrintable(error));
+            QCOMPARE(t.columns, trackingCsvColumns());
+            QCOMPARE(t.rows(), run.result.rows.size());
+            QCOMPARE(t.values("forward_cycle_N").back(), run.result.rows.back().forward_cycle_N);
+            QCOMPARE(t.values("a_deg")[700], run.result.rows[700].a_deg);
+            QCOMPARE(t.meta.value("controller"), QString("pi"));
+            QCOMPARE(t.meta.value("reference"), reference);
+            QVERIFY2(t.meta.value("gains").contains(i == 0 ? "(amigo on the FOPDT)" : "(paper)"), qPrintable(t.meta.value("gains")));
+            QCOMPARE(t.meta.value("rig"), QString("sim"));
+            const QJsonObject m = QJsonDocument::fromJson([&] {
+                                      QFile f(run_dir + "/metrics.json");
+                                      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+                                  }()).object();
+            QCOMPARE(m.value("rmse_N").toDouble(), run.result.metrics.rmse_N);
+            QCOMPARE(m.value("gains").toObject().value("Kp").toDouble(), run.gains.Kp);
+            QCOMPARE(m.value("completed").toBool(), true);
+            QCOMPARE(m.value("duration_s").toDouble(), 15.0);
+            SessionInfo info;
+            QVERIFY2(readSessionInfo(run_dir, &info, &error), qPrintable(error));
+            QCOMPARE(info.kind, SessionKind::Tracking);
+            QCOMPARE(info.status, SessionStatus::Complete);
+        }
+        // A folder that cannot be made is an error that names it.
+        QFile blocker(dir_.filePath("blocker"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        QVERIFY(!c->saveRun(0, dir_.filePath("blocker/run"), &error));
+        QVERIFY2(error.contains("blocker/run: cannot create the folder"), qPrintable(error));
+        QVERIFY(!c->saveRun(2, dir_.filePath("saved/none"), &error));
+
         // Centred after: the samples after the run command theta = 0.
         const std::size_t rows_at_end = session.history().rows();
         QTRY_VERIFY(session.history().rows() > rows_at_end + 50);
@@ -225,6 +270,16 @@ private slots:
         QVERIFY(!c->runs()[0].result.completed);
         QVERIFY(c->runs()[0].result.rows.size() >= 100);  // every sample of the run so far is kept
         QVERIFY(c->table()->item(0, RunComparison::Name)->text().contains("stopped"));
+        // Saved, it is an interrupted tracking session with every row it has.
+        const QString run_dir = dir_.filePath("saved/stopped");
+        QVERIFY2(c->saveRun(0, run_dir, &error), qPrintable(error));
+        SessionInfo info;
+        QVERIFY2(readSessionInfo(run_dir, &info, &error), qPrintable(error));
+        QCOMPARE(info.kind, SessionKind::Tracking);
+        QCOMPARE(info.status, SessionStatus::Interrupted);
+        CsvTable t;
+        QVERIFY2(CsvTable::read(run_dir + "/track.csv", &t, &error), qPrintable(error));
+        QCOMPARE(t.rows(), c->runs()[0].result.rows.size());
         const std::size_t rows_at_end = session.history().rows();
         QTRY_VERIFY(session.history().rows() > rows_at_end + 20);
         QCOMPARE(session.history().values(session.history().column("theta_deg")).back(), 0.0);

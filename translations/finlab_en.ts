@@ -4,17 +4,17 @@
 <context>
     <name>finlab::ui::ChartView</name>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="38"/>
+        <location filename="../ui/plot/chart_view.cpp" line="53"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: the file name must end in .png, .svg or .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="42"/>
+        <location filename="../ui/plot/chart_view.cpp" line="57"/>
         <source>%1: the size %2 x %3 is outside 16..20000 pixels</source>
         <translation>%1: the size %2 x %3 is outside 16..20000 pixels</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="86"/>
+        <location filename="../ui/plot/chart_view.cpp" line="92"/>
         <source>%1: cannot write the image</source>
         <translation>%1: cannot write the image</translation>
     </message>
@@ -1566,82 +1566,82 @@
         <translation>The %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="123"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="125"/>
         <source>Running %1 on %2 for %3 s…</source>
         <translation>Running %1 on %2 for %3 s…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="138"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="140"/>
         <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
         <translation>%1: RMSE %2 N, max |error| after the first cycle %3 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="141"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="143"/>
         <source>%1 ended early: %2; the tail is centred</source>
         <translation>%1 ended early: %2; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="155"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
         <source>Run on the rig</source>
         <translation>Run on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="156"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
         <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
         <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
         <source>Offset b</source>
         <translation>Offset b</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
         <source>Frequency f</source>
         <translation>Frequency f</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
         <source>Run on rig</source>
         <translation>Run on rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
         <source>Tracking time on the rig</source>
         <translation>Tracking time on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
         <source>Tail offset held during the run</source>
         <translation>Tail offset held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
         <source>Flapping frequency held during the run</source>
         <translation>Flapping frequency held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="168"/>
         <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
         <translation>Track the reference on the connected rig with the controller shown, as finlab track</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="169"/>
         <source>Abort the run; the tail is centred</source>
         <translation>Abort the run; the tail is centred</translation>
     </message>
@@ -1649,97 +1649,132 @@
 <context>
     <name>finlab::ui::RunComparison</name>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="74"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="88"/>
         <source>%1 (stopped)</source>
         <translation>%1 (stopped)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="124"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="138"/>
         <source>reference (%1)</source>
         <translation>reference (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="142"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="142"/>
         <source>forward cycle mean (N)</source>
         <translation>forward cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
+        <source>There is no run %1</source>
+        <translation>There is no run %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="173"/>
+        <source>Save %1 into a folder</source>
+        <translation>Save %1 into a folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="178"/>
+        <source>Replace the run?</source>
+        <translation>Replace the run?</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="179"/>
+        <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
+        <translation>%1 already holds a tracking run. Replace its track.csv and metrics.json?</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="184"/>
+        <source>Saved %1 to %2</source>
+        <translation>Saved %1 to %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>run</source>
         <translation>run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>controller</source>
         <translation>controller</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>reference</source>
         <translation>reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>max |e| after 1st cycle</source>
         <translation>max |e| after 1st cycle</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="208"/>
         <source>RMSE after 1st cycle</source>
         <translation>RMSE after 1st cycle</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="208"/>
         <source>saturated (s)</source>
         <translation>saturated (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="155"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="209"/>
         <source>Remove run</source>
         <translation>Remove run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="156"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="210"/>
         <source>Remove the selected run from the comparison</source>
         <translation>Remove the selected run from the comparison</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="157"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="211"/>
+        <source>Save run…</source>
+        <translation>Save run…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="212"/>
+        <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
+        <translation>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="214"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>The reference and the measured cycle-mean forward force of every ticked run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="158"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="215"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Runs on the rig: reference and measured force</translation>
     </message>
@@ -3247,198 +3282,198 @@
         <translation>%1 by hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="392"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="396"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="407"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
         <source>Open a FOPDT model</source>
         <translation>Open a FOPDT model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="407"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
         <source>Model JSON (*.json)</source>
         <translation>Model JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
         <source>Open a static model</source>
         <translation>Open a static model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="430"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="434"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Model K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="432"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="436"/>
         <source>No model</source>
         <translation>No model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="433"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>Load FOPDT model…</source>
         <translation>Load FOPDT model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="434"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="438"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controller (parallel form, seconds)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="435"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="439"/>
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="436"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="440"/>
         <source>Tuning</source>
         <translation>Tuning</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (deg/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (deg/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (deg s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="439"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Feedforward (static model inverse)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="440"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Load static model…</source>
         <translation>Load static model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="442"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="447"/>
         <source>Loop on the model</source>
         <translation>Loop on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Phase margin</source>
         <translation>Phase margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Gain margin</source>
         <translation>Gain margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Crossover</source>
         <translation>Crossover</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Ultimate gain</source>
         <translation>Ultimate gain</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Ultimate period</source>
         <translation>Ultimate period</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Step overshoot</source>
         <translation>Step overshoot</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Step rise (10–90 %)</source>
         <translation>Step rise (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
         <source>Step settling (2 %)</source>
         <translation>Step settling (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
         <source>Half-sine RMSE</source>
         <translation>Half-sine RMSE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="453"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
         <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="451"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="455"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="453"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Proportional gain, deg of amplitude per N of error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Integral gain, deg per N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="455"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="459"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Derivative gain, deg·s per N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Derivative filter time constant (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="461"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Closed-loop step response simulated on the model, delay exact</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="462"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>

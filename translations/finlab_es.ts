@@ -4,17 +4,17 @@
 <context>
     <name>finlab::ui::ChartView</name>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="38"/>
+        <location filename="../ui/plot/chart_view.cpp" line="53"/>
         <source>%1: the file name must end in .png, .svg or .pdf</source>
         <translation>%1: el nombre del archivo debe terminar en .png, .svg o .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="42"/>
+        <location filename="../ui/plot/chart_view.cpp" line="57"/>
         <source>%1: the size %2 x %3 is outside 16..20000 pixels</source>
         <translation>%1: el tamaño %2 x %3 está fuera de 16..20000 píxeles</translation>
     </message>
     <message>
-        <location filename="../ui/plot/chart_view.cpp" line="86"/>
+        <location filename="../ui/plot/chart_view.cpp" line="92"/>
         <source>%1: cannot write the image</source>
         <translation>%1: no se puede escribir la imagen</translation>
     </message>
@@ -1566,82 +1566,82 @@
         <translation>No se puede: %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="123"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="125"/>
         <source>Running %1 on %2 for %3 s…</source>
         <translation>Ejecutando %1 sobre %2 durante %3 s…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="138"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="140"/>
         <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
         <translation>%1: RMSE %2 N, |error| máximo tras el primer ciclo %3 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="141"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="143"/>
         <source>%1 ended early: %2; the tail is centred</source>
         <translation>%1 terminó antes: %2; la cola está centrada</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="155"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
         <source>Run on the rig</source>
         <translation>Ejecutar en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="156"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
         <source>Reference</source>
         <translation>Referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
         <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
         <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:ARCHIVO</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
         <source>Duration</source>
         <translation>Duración</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
         <source>Offset b</source>
         <translation>Desplazamiento b</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
         <source>Frequency f</source>
         <translation>Frecuencia f</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
         <source>Run on rig</source>
         <translation>Ejecutar en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
         <source>Tracking time on the rig</source>
         <translation>Tiempo de seguimiento en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
         <source>Tail offset held during the run</source>
         <translation>Desplazamiento de la cola mantenido durante la ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
         <source>Flapping frequency held during the run</source>
         <translation>Frecuencia de oscilación mantenida durante la ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="168"/>
         <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
         <translation>Seguir la referencia en el banco conectado con el controlador mostrado, como finlab track</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="169"/>
         <source>Abort the run; the tail is centred</source>
         <translation>Abortar la ejecución; la cola se centra</translation>
     </message>
@@ -1649,97 +1649,132 @@
 <context>
     <name>finlab::ui::RunComparison</name>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="74"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="88"/>
         <source>%1 (stopped)</source>
         <translation>%1 (detenida)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="124"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="138"/>
         <source>reference (%1)</source>
         <translation>referencia (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="142"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="128"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="142"/>
         <source>forward cycle mean (N)</source>
         <translation>media por ciclo de avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
+        <source>There is no run %1</source>
+        <translation>No hay ninguna ejecución %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="173"/>
+        <source>Save %1 into a folder</source>
+        <translation>Guardar %1 en una carpeta</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="178"/>
+        <source>Replace the run?</source>
+        <translation>¿Reemplazar la ejecución?</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="179"/>
+        <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
+        <translation>%1 ya contiene una ejecución de seguimiento. ¿Reemplazar su track.csv y su metrics.json?</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="184"/>
+        <source>Saved %1 to %2</source>
+        <translation>%1 guardada en %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>run</source>
         <translation>ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>controller</source>
         <translation>controlador</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>reference</source>
         <translation>referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>max |e| after 1st cycle</source>
         <translation>máx |e| tras el 1.er ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="208"/>
         <source>RMSE after 1st cycle</source>
         <translation>RMSE tras el 1.er ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="208"/>
         <source>saturated (s)</source>
         <translation>saturado (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="155"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="209"/>
         <source>Remove run</source>
         <translation>Quitar ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="156"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="210"/>
         <source>Remove the selected run from the comparison</source>
         <translation>Quitar la ejecución elegida de la comparación</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="157"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="211"/>
+        <source>Save run…</source>
+        <translation>Guardar ejecución…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="212"/>
+        <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
+        <translation>Escribe la ejecución seleccionada en una carpeta como lo hace finlab track --out (track.csv, metrics.json); el explorador de sesiones y finlab report la abren</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="214"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>La referencia y la fuerza de avance media por ciclo medida de cada ejecución marcada</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="158"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="215"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Ejecuciones en el banco: referencia y fuerza medida</translation>
     </message>
@@ -3247,198 +3282,198 @@
         <translation>%1 a mano</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="392"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="396"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>La prealimentación necesita un modelo estático: cargue un JSON de finlab fit</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="407"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
         <source>Open a FOPDT model</source>
         <translation>Abrir un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="407"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
         <source>Model JSON (*.json)</source>
         <translation>JSON de modelo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
         <source>Open a static model</source>
         <translation>Abrir un modelo estático</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="430"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="434"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Modelo K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="432"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="436"/>
         <source>No model</source>
         <translation>Sin modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="433"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>Load FOPDT model…</source>
         <translation>Cargar modelo FOPDT…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="434"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="438"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controlador (forma paralela, segundos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="435"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="439"/>
         <source>Type</source>
         <translation>Tipo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="436"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="440"/>
         <source>Tuning</source>
         <translation>Ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (grados/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (grados/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (grados s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="439"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Prealimentación (inversa del modelo estático)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="440"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
         <source>Load static model…</source>
         <translation>Cargar modelo estático…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="442"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>En el banco la prealimentación invierte un modelo de finlab fit; sobre el modelo simulado es r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="447"/>
         <source>Loop on the model</source>
         <translation>Lazo sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Phase margin</source>
         <translation>Margen de fase</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Gain margin</source>
         <translation>Margen de ganancia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Crossover</source>
         <translation>Cruce</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Ultimate gain</source>
         <translation>Ganancia última</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Ultimate period</source>
         <translation>Periodo último</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Step overshoot</source>
         <translation>Sobreimpulso al escalón</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="445"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Step rise (10–90 %)</source>
         <translation>Subida al escalón (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
         <source>Step settling (2 %)</source>
         <translation>Establecimiento al escalón (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
         <source>Half-sine RMSE</source>
         <translation>RMSE del semiseno</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Leer un modelo FOPDT: el JSON de finlab fit-step o de la vista de modelos</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="453"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI o PID, forma paralela: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
         <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>Las reglas de ajuste de finlab tune, las ganancias del artículo, o manual (editar las ganancias)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="451"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="455"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Sumar a la orden la inversa del modelo estático (los controladores ff- de finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Leer un modelo estático (JSON de finlab fit) para la prealimentación en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="453"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Ganancia proporcional, grados de amplitud por N de error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Ganancia integral, grados por N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="455"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="459"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Ganancia derivativa, grados·s por N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Constante de tiempo del filtro derivativo (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="461"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Respuesta al escalón en lazo cerrado simulada sobre el modelo, con el retardo exacto</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="462"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Respuesta en lazo cerrado a la referencia semiseno simulada sobre el modelo</translation>
     </message>

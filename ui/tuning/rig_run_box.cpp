@@ -118,6 +118,8 @@ bool RigRunBox::runOnRig(const QString& reference, double duration_s, double b_d
     pending_record_.controller = controller.controller;
     pending_record_.gains = controller.gains;
     pending_record_.reference = c.reference.spec();
+    pending_record_.info = TrackingRunInfo{session_->rigMetadata(), controller.controller, controller.gains_source, 0.0};
+    pending_record_.config = c;
     run_->setEnabled(false);
     stop_->setEnabled(true);
     status_->setText(tr("Running %1 on %2 for %3 s…").arg(controller.name, c.reference.spec()).arg(duration_s));

@@ -1,8 +1,12 @@
 #include "tuning/run_comparison.h"
 
+#include <QDir>
 #include <QEvent>
+#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
@@ -29,14 +33,20 @@ RunComparison::RunComparison(QWidget* parent) : QWidget(parent)
     plot_->setWindowSeconds(0.0);
     remove_ = new QPushButton(this);
     remove_->setObjectName("removeRun");
+    save_ = new QPushButton(this);
+    save_->setObjectName("saveRun");
+    status_ = new QLabel(this);
+    status_->setObjectName("runComparisonStatus");
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     auto* table_box = new QWidget(this);
     auto* table_layout = new QVBoxLayout(table_box);
     table_layout->setContentsMargins(0, 0, 0, 0);
     table_layout->addWidget(table_, 1);
     auto* buttons = new QHBoxLayout;
+    buttons->addWidget(save_);
     buttons->addWidget(remove_);
-    buttons->addStretch(1);
+    buttons->addWidget(status_, 1);
     table_layout->addLayout(buttons);
     auto* split = new QSplitter(Qt::Vertical, this);
     split->addWidget(plot_);
@@ -52,7 +62,10 @@ RunComparison::RunComparison(QWidget* parent) : QWidget(parent)
             updateOverlay();
     });
     connect(remove_, &QPushButton::clicked, this, [this] { removeSelected(); });
+    connect(save_, &QPushButton::clicked, this, [this] { saveSelected(); });
+    connect(table_, &QTableWidget::currentCellChanged, this, [this] { updateButtons(); });
     retranslate();
+    updateButtons();
 }
 
 void RunComparison::addRun(TrackingRunRecord run)
@@ -64,6 +77,7 @@ void RunComparison::addRun(TrackingRunRecord run)
     fillRow(row);
     table_->blockSignals(false);
     updateOverlay();
+    updateButtons();
 }
 
 void RunComparison::fillRow(int row)
@@ -138,6 +152,46 @@ void RunComparison::removeSelected()
     runs_.erase(runs_.begin() + row);
     table_->removeRow(row);
     updateOverlay();
+    updateButtons();
+}
+
+bool RunComparison::saveRun(std::size_t index, const QString& dir, QString* error) const
+{
+    if (index >= runs_.size()) {
+        *error = tr("There is no run %1").arg(index + 1);
+        return false;
+    }
+    const TrackingRunRecord& r = runs_[index];
+    return saveTrackingRun(dir, r.info, r.config, r.result, error);
+}
+
+void RunComparison::saveSelected()
+{
+    const int row = table_->currentRow();
+    if (row < 0 || row >= int(runs_.size()))
+        return;
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Save %1 into a folder").arg(runs_[row].name));
+    if (dir.isEmpty())
+        return;
+    const QDir d(dir);
+    if ((d.exists("track.csv") || d.exists("metrics.json")) &&
+        QMessageBox::question(this, tr("Replace the run?"),
+                              tr("%1 already holds a tracking run. Replace its track.csv and metrics.json?").arg(dir)) !=
+            QMessageBox::Yes)
+        return;
+    QString error;
+    if (saveRun(std::size_t(row), dir, &error))
+        status_->setText(tr("Saved %1 to %2").arg(runs_[row].name, QDir::toNativeSeparators(dir)));
+    else
+        status_->setText(error);
+}
+
+void RunComparison::updateButtons()
+{
+    const int row = table_->currentRow();
+    const bool selected = row >= 0 && row < int(runs_.size());
+    save_->setEnabled(selected);
+    remove_->setEnabled(selected);
 }
 
 void RunComparison::changeEvent(QEvent* e)
@@ -154,6 +208,9 @@ void RunComparison::retranslate()
                                        tr("RMSE after 1st cycle"), tr("saturated (s)")});
     remove_->setText(tr("Remove run"));
     remove_->setToolTip(tr("Remove the selected run from the comparison"));
+    save_->setText(tr("Save run…"));
+    save_->setToolTip(tr("Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); "
+                         "the Sessions browser and finlab report open it"));
     plot_->setToolTip(tr("The reference and the measured cycle-mean forward force of every ticked run"));
     plot_->setTitle(tr("Runs on the rig: reference and measured force"));
 }

@@ -3,6 +3,7 @@
 #include <QString>
 
 #include "control/pid_controller.h"
+#include "control/tracking_files.h"
 #include "control/tracking_job.h"
 
 namespace finlab::ui {
@@ -13,6 +14,10 @@ struct TrackingRunRecord {
     PidGains gains;
     QString reference;   // the ForceReference spec
     TrackingJobResult result;
+    // What saving the run writes besides its rows: the rig, the source of the gains, and the
+    // configuration it ran with.
+    TrackingRunInfo info;
+    TrackingConfig config;
 };
 
 }  // namespace finlab::ui

@@ -384,6 +384,10 @@ bool TuningPanel::currentController(const RigLimits& limits, RigRunController* o
     c.name = kPaperPresets.contains(rule_name)      ? rule_name
              : rule_name == QLatin1String("manual") ? tr("%1 by hand").arg(c.controller)
                                                     : QStringLiteral("%1 %2").arg(c.controller, rule_name);
+    // In the saved run's files, as `finlab track` words its own.
+    c.gains_source = kPaperPresets.contains(rule_name)      ? QStringLiteral("paper")
+                     : rule_name == QLatin1String("manual") ? QStringLiteral("set by hand")
+                                                            : rule_name + QStringLiteral(" on the FOPDT");
     c.gains = gains_;
     c.Tf_s = Tf_s_;
     c.plant = plant_;
