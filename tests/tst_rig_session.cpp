@@ -264,7 +264,7 @@ private slots:
         QSignalSpy failed(&session, &RigSession::failed);
         QString error;
         SimRigConfig sim;
-        sim.speed = 8.0;
+        sim.speed = 2.0;  // a read holds what came due since the last: the tare spans several
         QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 2.0), qPrintable(error));
         QTRY_COMPARE_WITH_TIMEOUT(tared.count(), 1, 10000);
         QVERIFY2(tared.at(0).at(0).toBool(), qPrintable(tared.at(0).at(1).toString()));
@@ -275,15 +275,51 @@ private slots:
         QVERIFY(session.isConnected());
         QVERIFY(!session.isTaring());
         QVERIFY(session.tareOffsets().valid);
-        // The tare started again after the outage and took its 2 s: the history's first sample is
-        // the one that ended the wait, the next one comes after the tare's samples.
-        QTRY_VERIFY(session.history().rows() > 10);
+        // The tare started again after the outage and took its 2 s: the history starts with the
+        // first read after the outage (the samples that ended the wait, all handed out), then
+        // skips the new tare's 2 s, which no consumer sees.
         const PlotHistory& h = session.history();
+        QTRY_VERIFY(h.rows() > 0 && h.values(h.column("t_s")).back() - h.values(h.column("t_s")).front() > 2.5);
         const auto& t = h.values(h.column("t_s"));
-        QVERIFY2(t[0] >= 0.5 && t[1] - t[0] >= 2.0 - 0.011, qPrintable(QString("%1, %2").arg(t[0]).arg(t[1])));
+        std::size_t first_after = 1;  // the first sample after the tare
+        while (first_after < t.size() && t[first_after] - t[first_after - 1] < 1.0)
+            ++first_after;
+        QVERIFY(first_after < t.size());
+        QVERIFY2(t[0] >= 0.5 && t[first_after] - t[first_after - 1] >= 2.0 - 0.011,
+                 qPrintable(QString("%1 .. %2, %3").arg(t[0]).arg(t[first_after - 1]).arg(t[first_after])));
         QCOMPARE(failed.count(), 0);
         session.disconnectRig();
         QCOMPARE(failed.count(), 0);
+    }
+
+    void aTareThatAnOutageInterruptsLeavesTheTailCentred()
+    {
+        OutageRig* rig = nullptr;
+        RigSession session([&](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+            auto r = std::make_unique<OutageRig>(sim, 3.0, 30);  // lost 3 s in: during the tare below
+            rig = r.get();
+            return r;
+        });
+        QString error;
+        SimRigConfig sim;
+        sim.speed = 2.0;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+        TailWaveform w;
+        w.a_deg = 30.0;
+        w.f_hz = 1.5;
+        QVERIFY2(session.setWaveform(w, &error), qPrintable(error));
+        // The 2 s tare must start between 1 s and 3 s of rig time to take in the loss at 3 s.
+        QTRY_VERIFY(session.history().rows() > 0 && session.history().values(session.history().column("t_s")).back() >= 1.2);
+        QVERIFY(session.history().values(session.history().column("t_s")).back() < 2.5);
+        QSignalSpy tared(&session, &RigSession::tareFinished);
+        QSignalSpy outage(&session, &RigSession::outageChanged);
+        session.tare(2.0);  // a tare while flapping flaps again after it, unless an outage came between
+        QTRY_COMPARE_WITH_TIMEOUT(tared.count(), 1, 10000);
+        QVERIFY(tared.at(0).at(0).toBool());
+        QCOMPARE(outage.count(), 2);
+        QVERIFY(!session.isFlapping());
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        session.disconnectRig();
     }
 
     void anOutageLongerThanTwoMinutesOfReadsFailsTheSession()

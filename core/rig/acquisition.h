@@ -56,6 +56,8 @@ public:
     bool tare(double seconds, QString* error);
 
     const ProcessedSample& last() const { return last_; }
+    // Samples of the last read that runUntil has not handed out yet.
+    bool hasQueuedSamples() const { return next_ < batch_.size(); }
     // For experiment jobs that receive only the loop (RigSession::startExperiment): they command
     // the tail through the rig it reads.
     Rig& rig() const { return rig_; }

@@ -128,7 +128,8 @@ void AcquisitionThread::run()
                                   isRecoverableOutage(rig_.health());
                  ++attempt) {
                 loop_.setOutageHandling(live_outage);
-                if (!loop_.runUntil([](const ProcessedSample&) { return true; }, &error))
+                // Until the first read after it is handed out: those samples reach the history.
+                if (!loop_.runUntil([this](const ProcessedSample&) { return !loop_.hasQueuedSamples(); }, &error))
                     break;  // gave up waiting, or disconnected meanwhile
                 tap.flush();
                 error.clear();

@@ -161,7 +161,9 @@ void RigSession::noteOutage(bool lost, const QString& message, const StreamHealt
 {
     health_ = health;
     in_outage_ = lost;
-    // The rig stopped the tail when it noticed, and it stays centred when samples return.
+    // The rig stopped the tail when it noticed, and it stays centred when samples return, also
+    // after a tare the outage interrupted (which would otherwise flap again once it is done).
+    after_tare_.reset();
     if (flapping_) {
         flapping_ = false;
         emit flappingChanged(false);
