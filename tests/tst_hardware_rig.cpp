@@ -165,6 +165,7 @@ private slots:
         QCOMPARE(fw.a(), 0.0);
         const std::size_t before = samples.size();
         const double t_before = samples.back().t_s;
+        const double phase_before = samples.back().phase_cycles;
         QTest::qWait(1500);
         const double out_for_s = wall.elapsed() / 1000.0;  // at least: the frames stopped at vanish()
         ft.reappear();
@@ -182,6 +183,11 @@ private slots:
                  qPrintable(QString("t_s jumped %1 s over an outage of %2-%3 s").arg(jump_s).arg(out_for_s).arg(back_after_s)));
         for (std::size_t i = before + 1; i < samples.size(); ++i)
             QVERIFY(samples[i].t_s > samples[i - 1].t_s);
+        // The commanded phase ran on only until the tail was centred, when the loss was noticed
+        // (200 ms without a frame), not through the whole outage at 1 Hz; centred, it stands.
+        const double phase_jump = samples[before].phase_cycles - phase_before;
+        QVERIFY2(phase_jump >= 0.15 && phase_jump < 0.5, qPrintable(QString("phase ran %1 cycles").arg(phase_jump)));
+        QCOMPARE(samples.back().phase_cycles, samples[before].phase_cycles);
         QCOMPARE(samples[before].waveform.a_deg, 0.0);  // centred, until told to flap again
         QVERIFY2(rig.setWaveform({20, 0, 1}, &e), qPrintable(e));
         QCOMPARE(fw.a(), 20.0);

@@ -1,6 +1,8 @@
 #include "devices/hardware_rig.h"
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 
 namespace finlab {
 
@@ -86,8 +88,14 @@ void HardwareRig::close()
         servo_->close();  // centres
     sensor_.stop();
     std::lock_guard lock(command_mutex_);
-    pending_ = TailWaveform{};
+    setPending(TailWaveform{});
+}
+
+void HardwareRig::setPending(const TailWaveform& w)
+{
+    pending_ = w;
     has_pending_ = true;
+    pending_at_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 bool HardwareRig::setWaveform(const TailWaveform& w, QString* error)
@@ -114,8 +122,7 @@ bool HardwareRig::setWaveform(const TailWaveform& w, QString* error)
     if (!servo_->setWaveform(w, error))
         return false;
     std::lock_guard lock(command_mutex_);
-    pending_ = w;
-    has_pending_ = true;
+    setPending(w);
     return true;
 }
 
@@ -126,8 +133,7 @@ void HardwareRig::centre()
     else if (servo_)
         servo_->stopUnconfirmed();  // the firmware may still hear us; else its watchdog centres the tail
     std::lock_guard lock(command_mutex_);
-    pending_ = TailWaveform{};
-    has_pending_ = true;
+    setPending(TailWaveform{});
 }
 
 bool HardwareRig::read(std::vector<Sample>& out, int timeout_ms, QString* error)
@@ -187,18 +193,30 @@ void HardwareRig::toSamples(const std::vector<Ft300Frame>& frames, std::vector<S
     const double period = 0.01;
     for (const Ft300Frame& f : frames) {
         // The time since the last frame ran on the old command; a new one starts at this frame,
-        // as the firmware starts it when the line arrives (within one frame of the send).
-        if (!first_frame_)
-            mirror_.advance(static_cast<double>(f.slot - last_slot_) * period);
-        first_frame_ = false;
+        // as the firmware starts it when the line arrives (within one frame of the send). Across
+        // a gap of several slots (an outage: the tail was centred when the loss was noticed) the
+        // old command ran only until the new one was sent.
+        const std::uint64_t passed = first_frame_ ? 0 : f.slot - last_slot_;  // slots since the last frame
+        std::uint64_t old_slots = passed;  // of those, the slots the mirror's waveform ran for
+        std::optional<TailWaveform> next;
         {
             std::lock_guard lock(command_mutex_);
             if (has_pending_) {
                 has_pending_ = false;
-                mirror_.setWaveform(pending_);
+                next = pending_;
+                if (passed > 1) {
+                    const double ran = std::round((pending_at_s_ - last_arrival_s_) / period);
+                    old_slots = ran <= 0.0 ? 0 : std::min(passed, static_cast<std::uint64_t>(ran));
+                }
             }
         }
+        mirror_.advance(static_cast<double>(old_slots) * period);
+        if (next)
+            mirror_.setWaveform(*next);
+        mirror_.advance(static_cast<double>(passed - old_slots) * period);
+        first_frame_ = false;
         last_slot_ = f.slot;
+        last_arrival_s_ = f.arrival_s;
         if (!out)
             continue;
         Sample s;

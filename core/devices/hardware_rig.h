@@ -69,10 +69,13 @@ private:
     std::mutex command_mutex_;
     TailWaveform pending_;  // sent to the firmware; the mirror takes it at the next frame
     bool has_pending_ = false;
+    double pending_at_s_ = 0.0;  // steady clock when it was sent
+    void setPending(const TailWaveform& w);  // under command_mutex_
 
     TailOscillator mirror_;  // acquisition thread only
     bool first_frame_ = true;
     std::uint64_t last_slot_ = 0;
+    double last_arrival_s_ = 0.0;  // of the last frame, steady clock
     std::vector<Ft300Frame> frames_;
     bool servo_lost_ = false;  // acquisition thread only
     std::atomic<quint64> servo_losses_{0};

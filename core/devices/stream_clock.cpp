@@ -14,14 +14,15 @@ std::uint64_t StreamClock::onFrames(double arrival_s, std::uint64_t count)
         std::uint64_t first = 0;
         if (started_) {
             // After an outage: as many slots on from the last frame as periods have passed
-            // since it arrived (at least one per frame of this chunk).
-            const double periods = std::round((arrival_s - last_arrival_s_) / period_);
+            // since it was due on the schedule (its arrival may have been held up), at least
+            // one per frame of this chunk.
+            const double last_due_s = anchor_s_ + static_cast<double>(slot_ - anchor_slot_) * period_;
+            const double periods = std::round((arrival_s - last_due_s) / period_);
             const auto passed = periods > static_cast<double>(count) ? static_cast<std::uint64_t>(periods) : count;
             outage_slots_ += passed - count;
             first = slot_ + 1 + (passed - count);
         }
         slot_ = first + count - 1;
-        last_arrival_s_ = arrival_s;
         started_ = anchored_ = true;
         anchor_s_ = arrival_s;
         anchor_slot_ = slot_;
@@ -50,7 +51,6 @@ std::uint64_t StreamClock::onFrames(double arrival_s, std::uint64_t count)
         suspect_ = 0;
     }
     slot_ = last;
-    last_arrival_s_ = arrival_s;
 
     window_frames_ += count;
     const double span = arrival_s - window_start_s_;

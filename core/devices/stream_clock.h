@@ -25,8 +25,8 @@ public:
     std::uint64_t onFrames(double arrival_s, std::uint64_t count);
     std::uint64_t onFrame(double arrival_s) { return onFrames(arrival_s, 1); }
     // Forget the schedule (after a reconnect). The next frames take the slots their arrival
-    // implies, counted from the last frame before the outage, so sample times show how long it
-    // lasted; those slots count as outage slots, not gaps. Counters stay.
+    // implies, counted from the time the last frame before the outage was due, so sample times
+    // show how long it lasted; those slots count as outage slots, not gaps. Counters stay.
     void restart() { anchored_ = false; suspect_ = 0; }
 
     std::uint64_t gaps() const { return gaps_; }
@@ -44,7 +44,6 @@ private:
     double anchor_s_ = 0.0;      // time of slot `anchor_slot_` on the schedule
     std::uint64_t anchor_slot_ = 0;
     std::uint64_t slot_ = 0;     // slot of the last frame
-    double last_arrival_s_ = 0.0;
     std::uint64_t gaps_ = 0;
     std::uint64_t outage_slots_ = 0;
     std::uint64_t suspect_ = 0;  // slots the last read seemed to miss, not yet counted
