@@ -234,6 +234,8 @@ private slots:
         QVERIFY(!c->saveRun(0, dir_.filePath("blocker/run"), &error));
         QVERIFY2(error.contains("blocker/run: cannot create the folder"), qPrintable(error));
         QVERIFY(!c->saveRun(2, dir_.filePath("saved/none"), &error));
+        QCOMPARE(error, QString("There is no run 3"));
+        QVERIFY(!QDir(dir_.filePath("saved/none")).exists());
 
         // Centred after: the samples after the run command theta = 0.
         const std::size_t rows_at_end = session.history().rows();
