@@ -87,6 +87,8 @@ int main(int argc, char** argv)
     }
     while (session.isTaring()) settle(50);
     TuningPanel panel(&session);
+    const QString sessions = tmp.filePath("FinLab");
+    panel.comparison()->setSessionsFolder([sessions] { return sessions; });  // as the window does
     panel.setModel(model);
     panel.loadStaticModel(static_path, &error);
     const QString reference = "half-sine:min=0.15,max=0.4,period=10";

@@ -6,6 +6,9 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QJsonDocument>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTimer>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -24,6 +27,9 @@
 #include "session/session_info.h"
 #include "support/analysis_sessions.h"
 #include "support/finlab_process.h"
+#include "language.h"
+#include "main_window.h"
+#include "recording_panel.h"
 #include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
 
@@ -40,6 +46,7 @@ class TestGuiTuning : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
     QString model_path_;
+    TrackingRunRecord first_run_;  // the tuned PI's run on the simulated rig, unsaved, for later cases
 
 private slots:
     void initTestCase()
@@ -146,6 +153,8 @@ private slots:
         QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.5), qPrintable(error));
         QTRY_VERIFY(!session.isTaring());
         TuningPanel panel(&session);
+        const QString sessions = dir_.filePath("sessions");
+        panel.comparison()->setSessionsFolder([sessions] { return sessions; });
         QVERIFY(panel.loadModel(model_path_, &error));
         panel.setControllerType("pi");
         QVERIFY(panel.setRule("amigo"));
@@ -170,7 +179,7 @@ private slots:
             const TrackingRunRecord& run = c->runs()[i];
             QVERIFY(run.result.completed);
             QVERIFY(run.result.rows.size() >= 1400);  // 15 s at 100 Hz
-            QCOMPARE(run.reference, reference);
+            QCOMPARE(run.config.reference.spec(), reference);
             // RMSE from the recorded samples, over every row with a cycle mean.
             double sq = 0.0;
             std::size_t n = 0;
@@ -186,7 +195,7 @@ private slots:
         }
         QCOMPARE(c->runs()[0].name, QString("pi amigo"));
         QCOMPARE(c->runs()[1].name, QString("paper-pi"));
-        QCOMPARE(c->runs()[1].gains.Kp, 80.0);
+        QCOMPARE(c->runs()[1].config.pid.gains.Kp, 80.0);
         // The tuned PI follows the reference better than the paper's.
         QVERIFY(c->runs()[0].result.metrics.rmse_N < c->runs()[1].result.metrics.rmse_N);
         // Overlay: the reference and both runs.
@@ -194,8 +203,28 @@ private slots:
         QCOMPARE(c->overlayPlot()->series().size(), 3);
         for (qsizetype points : c->overlayPlot()->drawnPointCounts()) QVERIFY(points > 100);
 
-        // Saved, a run is a tracking session as `finlab track --out` writes one: every row, the
-        // metrics the table shows, the controller, the gains and where they came from.
+        // Each run was saved as it ended, in a session folder of its own under the sessions
+        // folder, where the Sessions browser finds it: nothing is lost when the window closes.
+        QCOMPARE(c->unsavedRuns(), 0);
+        QVERIFY2(c->statusText().startsWith("paper-pi saved in " + sessions + "/track-"), qPrintable(c->statusText()));
+        QVERIFY(c->runs()[0].saved_dir != c->runs()[1].saved_dir);
+        for (const TrackingRunRecord& run : c->runs()) {
+            QVERIFY2(run.saved_dir.startsWith(sessions + "/track-"), qPrintable(run.saved_dir));
+            SessionInfo info;
+            QVERIFY2(readSessionInfo(run.saved_dir, &info, &error), qPrintable(error));
+            QCOMPARE(info.kind, SessionKind::Tracking);
+            QCOMPARE(info.status, SessionStatus::Complete);
+            CsvTable t;
+            QVERIFY2(CsvTable::read(run.saved_dir + "/track.csv", &t, &error), qPrintable(error));
+            QCOMPARE(t.rows(), run.result.rows.size());
+            QCOMPARE(t.values("forward_cycle_N")[900], run.result.rows[900].forward_cycle_N);
+        }
+        QVERIFY(c->table()->item(0, RunComparison::Name)->toolTip().contains(c->runs()[0].saved_dir));
+        first_run_ = c->runs()[0];
+        first_run_.saved_dir.clear();  // as a run comes in from the rig
+
+        // Saved by hand, a run is a tracking session as `finlab track --out` writes one: every
+        // row, the metrics the table shows, the controller, the gains and where they came from.
         QPushButton* save = c->findChild<QPushButton*>("saveRun");
         QVERIFY(save);
         c->table()->setCurrentCell(0, RunComparison::Name);
@@ -219,7 +248,7 @@ private slots:
                                       return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
                                   }()).object();
             QCOMPARE(m.value("rmse_N").toDouble(), run.result.metrics.rmse_N);
-            QCOMPARE(m.value("gains").toObject().value("Kp").toDouble(), run.gains.Kp);
+            QCOMPARE(m.value("gains").toObject().value("Kp").toDouble(), run.config.pid.gains.Kp);
             QCOMPARE(m.value("completed").toBool(), true);
             QCOMPARE(m.value("duration_s").toDouble(), 15.0);
             SessionInfo info;
@@ -236,6 +265,17 @@ private slots:
         QVERIFY(!c->saveRun(2, dir_.filePath("saved/none"), &error));
         QCOMPARE(error, QString("There is no run 3"));
         QVERIFY(!QDir(dir_.filePath("saved/none")).exists());
+        // A run that cannot be saved where runs go says so, is counted as unsaved, and can be
+        // saved elsewhere.
+        const QString blocked = dir_.filePath("blocker");
+        c->setSessionsFolder([blocked] { return blocked; });
+        c->addRun(first_run_);
+        QCOMPARE(c->unsavedRuns(), 1);
+        QVERIFY2(c->statusText().contains("pi amigo is not saved: " + blocked + "/track-"), qPrintable(c->statusText()));
+        QVERIFY2(c->statusText().contains("cannot create the folder"), qPrintable(c->statusText()));
+        QCOMPARE(c->table()->item(2, RunComparison::Name)->toolTip(), QString("Not saved"));
+        QVERIFY2(c->saveRun(2, dir_.filePath("saved/again"), &error), qPrintable(error));
+        QCOMPARE(c->unsavedRuns(), 0);
 
         // Centred after: the samples after the run command theta = 0.
         const std::size_t rows_at_end = session.history().rows();
@@ -253,6 +293,8 @@ private slots:
         QString error;
         QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
         TuningPanel panel(&session);
+        const QString sessions = dir_.filePath("sessions_stopped");
+        panel.comparison()->setSessionsFolder([sessions] { return sessions; });
         QVERIFY(panel.loadModel(model_path_, &error));
         panel.setControllerType("pi");
         QVERIFY(panel.setRule("simc"));
@@ -272,9 +314,9 @@ private slots:
         QVERIFY(!c->runs()[0].result.completed);
         QVERIFY(c->runs()[0].result.rows.size() >= 100);  // every sample of the run so far is kept
         QVERIFY(c->table()->item(0, RunComparison::Name)->text().contains("stopped"));
-        // Saved, it is an interrupted tracking session with every row it has.
-        const QString run_dir = dir_.filePath("saved/stopped");
-        QVERIFY2(c->saveRun(0, run_dir, &error), qPrintable(error));
+        // Saved as it ended, it is an interrupted tracking session with every row it has.
+        const QString run_dir = c->runs()[0].saved_dir;
+        QVERIFY2(run_dir.startsWith(sessions + "/track-"), qPrintable(run_dir));
         SessionInfo info;
         QVERIFY2(readSessionInfo(run_dir, &info, &error), qPrintable(error));
         QCOMPARE(info.kind, SessionKind::Tracking);
@@ -297,6 +339,73 @@ private slots:
         QVERIFY(!panel.runOnRig("step:to=0.3", 5.0, 0.0, 1.4, &error));
         QVERIFY2(error.contains("Connect"), qPrintable(error));
         QVERIFY(!panel.loadModel(dir_.filePath("missing.json"), &error));
+    }
+
+    // The window saves the panel's runs in its sessions folder (the Recording panel's), and asks
+    // before closing only when a run could not be saved and would be lost.
+    void closingTheWindowAsksOnlyWhenARunWouldBeLost()
+    {
+        QVERIFY(!first_run_.result.rows.empty());
+        QSettings settings(dir_.filePath("close.ini"), QSettings::IniFormat);
+        Language language;
+        MainWindow window(simFactory(), &settings, &language);
+        window.show();
+        RunComparison* c = window.tuningPanel()->comparison();
+        window.recordingPanel()->setBaseFolder(dir_.filePath("window_sessions"));
+        c->addRun(first_run_);
+        QVERIFY2(c->runs()[0].saved_dir.startsWith(dir_.filePath("window_sessions") + "/track-"),
+                 qPrintable(c->runs()[0].saved_dir));
+        window.recordingPanel()->setBaseFolder(dir_.filePath("blocker"));  // a file: no folder there
+        c->addRun(first_run_);
+        QCOMPARE(c->unsavedRuns(), 1);
+
+        QString asked;
+        auto answer = [&asked](QMessageBox::StandardButton button) {
+            auto* poll = new QTimer;
+            QObject::connect(poll, &QTimer::timeout, poll, [poll, &asked, button] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                if (!box)
+                    return;
+                asked = box->text();
+                box->button(button)->click();
+                poll->deleteLater();
+            });
+            poll->start(10);
+        };
+        answer(QMessageBox::Cancel);
+        QVERIFY(!window.close());
+        QVERIFY(window.isVisible());
+        QVERIFY2(asked.startsWith("Rig runs of the tuning panel that could not be saved: 1."), qPrintable(asked));
+
+        // Saved by hand, nothing would be lost: it closes without asking, and a run still going
+        // on the rig is stopped, kept and saved as a stopped run.
+        QString error;
+        QVERIFY2(c->saveRun(1, dir_.filePath("saved/by_hand"), &error), qPrintable(error));
+        QCOMPARE(c->unsavedRuns(), 0);
+        window.recordingPanel()->setBaseFolder(dir_.filePath("window_sessions"));
+        SimRigConfig sim;
+        sim.speed = 1.0;  // real time: the run would take a minute
+        QVERIFY2(window.session()->connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+        TuningPanel* panel = window.tuningPanel();
+        QVERIFY(panel->loadModel(model_path_, &error));
+        panel->setControllerType("pi");
+        QVERIFY(panel->setRule("simc"));
+        QVERIFY2(panel->runOnRig("step:to=0.3", 60.0, 0.0, 1.4, &error), qPrintable(error));
+        const std::size_t rows_at_start = window.session()->history().rows();
+        QTRY_VERIFY(window.session()->history().rows() > rows_at_start + 150);
+        asked.clear();
+        QVERIFY(window.close());
+        QVERIFY(asked.isEmpty());
+        QVERIFY(!window.isVisible());
+        QVERIFY(!window.session()->isConnected());
+        QCOMPARE(int(c->runs().size()), 3);
+        const TrackingRunRecord& stopped = c->runs()[2];
+        QVERIFY(!stopped.result.completed);
+        QVERIFY(stopped.result.rows.size() >= 100);
+        QVERIFY2(stopped.saved_dir.startsWith(dir_.filePath("window_sessions") + "/track-"), qPrintable(stopped.saved_dir));
+        SessionInfo info;
+        QVERIFY2(readSessionInfo(stopped.saved_dir, &info, &error), qPrintable(error));
+        QCOMPARE(info.status, SessionStatus::Interrupted);
     }
 };
 

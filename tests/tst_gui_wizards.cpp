@@ -18,6 +18,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "experiments/session_metadata.h"
@@ -32,6 +33,7 @@
 #include "support/analysis_sessions.h"
 #include "language.h"
 #include "main_window.h"
+#include "recording_panel.h"
 #include "sessions/sessions_browser.h"
 #include "sessions/sessions_window.h"
 #include "wizards/experiments_menu.h"
@@ -638,6 +640,16 @@ private slots:
         // The new session goes under the sessions folder.
         QVERIFY(sweep->planPage()->folderEdit()->text().startsWith(tmp_.filePath("sessions") + "/sweep-"));
         QCOMPARE(window.findChildren<ProfileWizard*>().size(), 2);
+        // A sessions folder changed in the Recording panel holds the next experiment at once,
+        // beside the recordings the Sessions browser lists from it.
+        window.recordingPanel()->setBaseFolder(tmp_.filePath("elsewhere"));
+        menu->stepAction()->trigger();
+        QList<ProfileWizard*> profiles = window.findChildren<ProfileWizard*>();
+        QCOMPARE(profiles.size(), 3);
+        auto newest = std::find_if(profiles.begin(), profiles.end(), [&](ProfileWizard* w) {
+            return w->paramsPage()->folderEdit()->text().startsWith(tmp_.filePath("elsewhere") + "/step-");
+        });
+        QVERIFY(newest != profiles.end());
         language.apply("es");
         QCOMPARE(menu->title(), QString("E&xperimentos"));
         QCOMPARE(menu->stepAction()->text(), QString("Ensayo de &escalón…"));

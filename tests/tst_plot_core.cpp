@@ -11,6 +11,7 @@
 #include "plot/decimation.h"
 #include "plot/plot_history.h"
 #include "plot/window_stats.h"
+#include "session/session_folder.h"
 #include "session/session_recorder.h"
 
 using namespace finlab;
@@ -219,6 +220,19 @@ private slots:
         QVERIFY(rec.start(dir.path(), header, "", &error));
         QVERIFY(rec.stop("", &error));
         QCOMPARE(QDir(dir.path()).entryList(QDir::Dirs | QDir::NoDotAndDotDot).size(), 2);
+    }
+
+    void newSessionFoldersAreNamedAfterKindAndTimeAndNeverReused()
+    {
+        QTemporaryDir dir;
+        const QDateTime when(QDate(2026, 12, 14), QTime(10, 15, 0));
+        QCOMPARE(newSessionFolder(dir.path(), "track", when), dir.filePath("track-20261214-101500"));
+        QCOMPARE(newSessionFolder(dir.path(), QString(), when), dir.filePath("20261214-101500"));
+        QVERIFY(QDir(dir.path()).mkdir("track-20261214-101500"));
+        QCOMPARE(newSessionFolder(dir.path(), "track", when), dir.filePath("track-20261214-101500-2"));
+        QVERIFY(QDir(dir.path()).mkdir("track-20261214-101500-2"));
+        QCOMPARE(newSessionFolder(dir.path(), "track", when), dir.filePath("track-20261214-101500-3"));
+        QCOMPARE(newSessionFolder(dir.path(), "sweep", when), dir.filePath("sweep-20261214-101500"));
     }
 };
 

@@ -22,42 +22,42 @@
 <context>
     <name>finlab::ui::ExperimentsMenu</name>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="36"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="34"/>
         <source>E&amp;xperiments</source>
         <translation>E&amp;xperiments</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="37"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="35"/>
         <source>&amp;Sweep…</source>
         <translation>&amp;Sweep…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="38"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="36"/>
         <source>&amp;Resume a session…</source>
         <translation>&amp;Resume a session…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="39"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="37"/>
         <source>&amp;Modulated sweep…</source>
         <translation>&amp;Modulated sweep…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="40"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="38"/>
         <source>S&amp;tep test…</source>
         <translation>S&amp;tep test…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="60"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="55"/>
         <source>Resume a sweep session</source>
         <translation>Resume a sweep session</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="69"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="64"/>
         <source>Resume a session</source>
         <translation>Resume a session</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="82"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="77"/>
         <source>Sweep results</source>
         <translation>Sweep results</translation>
     </message>
@@ -306,290 +306,300 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="83"/>
+        <location filename="../ui/main_window.cpp" line="85"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="86"/>
+        <location filename="../ui/main_window.cpp" line="88"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="87"/>
+        <location filename="../ui/main_window.cpp" line="89"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>The rig is back; samples flow again. The tail stays centred until you start it.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="222"/>
+        <location filename="../ui/main_window.cpp" line="224"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="250"/>
-        <location filename="../ui/main_window.cpp" line="263"/>
+        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="265"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
-        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="254"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="301"/>
-        <location filename="../ui/main_window.cpp" line="384"/>
+        <location filename="../ui/main_window.cpp" line="303"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="302"/>
+        <location filename="../ui/main_window.cpp" line="304"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
+        <source>Close FinLab?</source>
+        <translation>Close FinLab?</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="350"/>
+        <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
+        <translation>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="360"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="378"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="378"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="378"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="378"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="361"/>
+        <location filename="../ui/main_window.cpp" line="378"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="364"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="372"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="372"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="373"/>
+        <location filename="../ui/main_window.cpp" line="390"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="373"/>
+        <location filename="../ui/main_window.cpp" line="390"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="375"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="375"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="394"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="394"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="395"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="395"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="384"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="385"/>
+        <location filename="../ui/main_window.cpp" line="402"/>
         <source>Sessions…</source>
         <translation>Sessions…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="385"/>
+        <location filename="../ui/main_window.cpp" line="402"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="59"/>
+        <location filename="../ui/main_window_analysis.cpp" line="63"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analysis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="60"/>
+        <location filename="../ui/main_window_analysis.cpp" line="64"/>
         <source>Models…</source>
         <translation>Models…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="61"/>
+        <location filename="../ui/main_window_analysis.cpp" line="65"/>
         <source>Fitted static and FOPDT models of a session folder</source>
         <translation>Fitted static and FOPDT models of a session folder</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="62"/>
+        <location filename="../ui/main_window_analysis.cpp" line="66"/>
         <source>Controller tuning…</source>
         <translation>Controller tuning…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="63"/>
+        <location filename="../ui/main_window_analysis.cpp" line="67"/>
         <source>Tune a controller on a FOPDT model and run it on the rig</source>
         <translation>Tune a controller on a FOPDT model and run it on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="64"/>
+        <location filename="../ui/main_window_analysis.cpp" line="68"/>
         <source>FinLab — Models</source>
         <translation>FinLab — Models</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="65"/>
+        <location filename="../ui/main_window_analysis.cpp" line="69"/>
         <source>FinLab — Controller tuning</source>
         <translation>FinLab — Controller tuning</translation>
     </message>
@@ -1566,82 +1576,82 @@
         <translation>The %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="125"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="122"/>
         <source>Running %1 on %2 for %3 s…</source>
         <translation>Running %1 on %2 for %3 s…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="140"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="137"/>
         <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
         <translation>%1: RMSE %2 N, max |error| after the first cycle %3 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="143"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="140"/>
         <source>%1 ended early: %2; the tail is centred</source>
         <translation>%1 ended early: %2; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="154"/>
         <source>Run on the rig</source>
         <translation>Run on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="155"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="156"/>
         <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
         <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
         <source>Offset b</source>
         <translation>Offset b</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
         <source>Frequency f</source>
         <translation>Frequency f</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
         <source>Run on rig</source>
         <translation>Run on rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
         <source>Tracking time on the rig</source>
         <translation>Tracking time on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
         <source>Tail offset held during the run</source>
         <translation>Tail offset held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
         <source>Flapping frequency held during the run</source>
         <translation>Flapping frequency held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="168"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
         <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
         <translation>Track the reference on the connected rig with the controller shown, as finlab track</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="169"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
         <source>Abort the run; the tail is centred</source>
         <translation>Abort the run; the tail is centred</translation>
     </message>
@@ -1649,132 +1659,153 @@
 <context>
     <name>finlab::ui::RunComparison</name>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="88"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="87"/>
+        <source>%1 saved in %2</source>
+        <translation>%1 saved in %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="89"/>
+        <source>%1 is not saved: %2. Use Save run… to write it elsewhere.</source>
+        <translation>%1 is not saved: %2. Use Save run… to write it elsewhere.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="106"/>
         <source>%1 (stopped)</source>
         <translation>%1 (stopped)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="138"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="125"/>
+        <source>Not saved</source>
+        <translation>Not saved</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="125"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="194"/>
+        <source>Saved in %1</source>
+        <translation>Saved in %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="157"/>
         <source>reference (%1)</source>
         <translation>reference (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="142"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="142"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
         <source>forward cycle mean (N)</source>
         <translation>forward cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="185"/>
         <source>There is no run %1</source>
         <translation>There is no run %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="173"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
         <source>Save %1 into a folder</source>
         <translation>Save %1 into a folder</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="178"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="211"/>
         <source>Replace the run?</source>
         <translation>Replace the run?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="179"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="212"/>
         <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
         <translation>%1 already holds a tracking run. Replace its track.csv and metrics.json?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="184"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="217"/>
         <source>Saved %1 to %2</source>
         <translation>Saved %1 to %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
         <source>run</source>
         <translation>run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
         <source>controller</source>
         <translation>controller</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
         <source>reference</source>
         <translation>reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="240"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="240"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="240"/>
         <source>max |e| after 1st cycle</source>
         <translation>max |e| after 1st cycle</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="208"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="241"/>
         <source>RMSE after 1st cycle</source>
         <translation>RMSE after 1st cycle</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="208"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="241"/>
         <source>saturated (s)</source>
         <translation>saturated (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="209"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="242"/>
         <source>Remove run</source>
         <translation>Remove run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="210"/>
-        <source>Remove the selected run from the comparison</source>
-        <translation>Remove the selected run from the comparison</translation>
+        <location filename="../ui/tuning/run_comparison.cpp" line="243"/>
+        <source>Remove the selected run from the comparison; its session folder stays</source>
+        <translation>Remove the selected run from the comparison; its session folder stays</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="211"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="244"/>
         <source>Save run…</source>
         <translation>Save run…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="212"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="245"/>
         <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
         <translation>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="214"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="247"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>The reference and the measured cycle-mean forward force of every ticked run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="215"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="248"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Runs on the rig: reference and measured force</translation>
     </message>

@@ -14,7 +14,7 @@ add_library(finlab_ui STATIC
 target_include_directories(finlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(finlab_ui PUBLIC finlab_core Qt6::Widgets Qt6::Charts Qt6::Svg)
 
-# English is the source language (finlab_en.ts holds plural forms only); Spanish is complete.
+# English is the source language (finlab_en.ts repeats the source strings); Spanish is complete.
 # Both are compiled to .qm and embedded under :/i18n/.
 qt_add_translations(finlab_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/finlab_en.ts ${PROJECT_SOURCE_DIR}/translations/finlab_es.ts

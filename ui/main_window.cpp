@@ -30,6 +30,8 @@
 #include "sessions/sessions_window.h"
 #include "stats_panel.h"
 #include "tail_panel.h"
+#include "tuning/run_comparison.h"
+#include "tuning/tuning_panel.h"
 #include "wizards/experiments_menu.h"
 
 // resources/finlab.qrc is compiled into this static library: its initialiser must be called
@@ -190,7 +192,7 @@ void MainWindow::createActions()
     menus_[4]->addActions({lang_system_, lang_en_, lang_es_});
     menus_[5]->addAction(about_);
     // Experiments (the wizards), before Help.
-    experiments_menu_ = new ExperimentsMenu(session_, settings_, this);
+    experiments_menu_ = new ExperimentsMenu(session_, [this] { return recording_panel_->baseFolder(); }, this);
     // A sweep opened from the sessions browser shows on the sweep wizard's results page.
     connect(sessions_window_->browser(), &SessionsBrowser::openSweepRequested, experiments_menu_,
             &ExperimentsMenu::openSweepResults);
@@ -339,11 +341,28 @@ void MainWindow::saveSettings() const
     settings_->sync();
 }
 
+bool MainWindow::mayClose()
+{
+    const int unsaved = tuning_panel_ ? tuning_panel_->comparison()->unsavedRuns() : 0;
+    if (unsaved == 0)
+        return true;
+    return QMessageBox::question(this, tr("Close FinLab?"),
+                                 tr("Rig runs of the tuning panel that could not be saved: %1. Closing loses them. "
+                                    "Close anyway?").arg(unsaved),
+                                 QMessageBox::Close | QMessageBox::Cancel, QMessageBox::Cancel) == QMessageBox::Close;
+}
+
 void MainWindow::closeEvent(QCloseEvent* e)
 {
+    if (!mayClose()) {
+        e->ignore();
+        return;
+    }
     if (session_->isRecording())
         recording_panel_->stopRecording();
-    session_->disconnectRig();  // centres the tail
+    // Centres the tail. The experiment it ends is reported before it returns, so a tuning run
+    // going on is kept and saved as a stopped run.
+    session_->disconnectRig();
     saveSettings();
     e->accept();
 }

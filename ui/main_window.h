@@ -74,6 +74,8 @@ private:
     void createActions();
     void retranslate();
     void loadSettings();
+    // False when the operator keeps the window open: asked only if closing would lose a rig run.
+    bool mayClose();
     void showMessage(const QString& text);
     void showAbout();
     void exportImageDialog();

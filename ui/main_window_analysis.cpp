@@ -5,8 +5,10 @@
 
 #include "main_window.h"
 #include "models/model_view.h"
+#include "recording_panel.h"
 #include "sessions/sessions_browser.h"
 #include "sessions/sessions_window.h"
+#include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
 
 namespace finlab::ui {
@@ -19,6 +21,8 @@ void MainWindow::createAnalysisViews()
     tuning_panel_ = new TuningPanel(session_, this);
     tuning_panel_->setWindowFlag(Qt::Window);
     tuning_panel_->resize(1500, 950);
+    // Its rig runs are saved as they end, beside the window's recordings and experiments.
+    tuning_panel_->comparison()->setSessionsFolder([this] { return recording_panel_->baseFolder(); });
     connect(model_view_, &ModelView::tuneRequested, this, [this](const FopdtModel& m) {
         tuning_panel_->setModel(m);
         tuning_panel_->show();

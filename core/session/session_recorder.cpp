@@ -1,9 +1,10 @@
 #include "session/session_recorder.h"
 
-#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <cmath>
+
+#include "session/session_folder.h"
 
 namespace finlab {
 
@@ -14,16 +15,12 @@ bool SessionRecorder::start(const QString& base_dir, const SampleCsvHeader& head
         *error = QStringLiteral("a recording is already running in %1").arg(folder_);
         return false;
     }
-    QDir base(base_dir);
-    const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
-    QString name = stamp;
-    for (int n = 2; base.exists(name); ++n)
-        name = QStringLiteral("%1-%2").arg(stamp).arg(n);
-    if (!base.mkpath(name)) {
-        *error = QStringLiteral("%1: cannot create the session folder").arg(base.filePath(name));
+    const QString folder = newSessionFolder(base_dir, QString());
+    if (!QDir().mkpath(folder)) {
+        *error = QStringLiteral("%1: cannot create the session folder").arg(folder);
         return false;
     }
-    folder_ = base.filePath(name);
+    folder_ = folder;
     const double rate = header.rig.value("sample_rate_Hz").toDouble(100.0);
     flush_every_ = static_cast<quint64>(std::max(1.0, rate));
     writer_ = std::make_unique<SampleCsvWriter>();

@@ -115,9 +115,6 @@ bool RigRunBox::runOnRig(const QString& reference, double duration_s, double b_d
     f_->setValue(f_hz);
     pending_record_ = TrackingRunRecord{};
     pending_record_.name = controller.name;
-    pending_record_.controller = controller.controller;
-    pending_record_.gains = controller.gains;
-    pending_record_.reference = c.reference.spec();
     pending_record_.info = TrackingRunInfo{session_->rigMetadata(), controller.controller, controller.gains_source, 0.0};
     pending_record_.config = c;
     run_->setEnabled(false);

@@ -3,18 +3,22 @@
 #include <QDir>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "plot/plot_view.h"
 #include "plot/series_overlay.h"
+#include "session/session_folder.h"
 
 namespace finlab::ui {
 
@@ -68,9 +72,22 @@ RunComparison::RunComparison(QWidget* parent) : QWidget(parent)
     updateButtons();
 }
 
+void RunComparison::setSessionsFolder(std::function<QString()> sessions_folder)
+{
+    sessions_folder_ = std::move(sessions_folder);
+}
+
 void RunComparison::addRun(TrackingRunRecord run)
 {
     runs_.push_back(std::move(run));
+    if (sessions_folder_ && runs_.back().saved_dir.isEmpty()) {
+        const QString dir = newSessionFolder(sessions_folder_(), QStringLiteral("track"));
+        QString error;
+        if (saveRun(runs_.size() - 1, dir, &error))
+            status_->setText(tr("%1 saved in %2").arg(runs_.back().name, QDir::toNativeSeparators(dir)));
+        else
+            status_->setText(tr("%1 is not saved: %2. Use Save run… to write it elsewhere.").arg(runs_.back().name, error));
+    }
     const int row = table_->rowCount();
     table_->blockSignals(true);
     table_->setRowCount(row + 1);
@@ -85,14 +102,15 @@ void RunComparison::fillRow(int row)
     const TrackingRunRecord& r = runs_[row];
     const TrackingMetrics& m = r.result.metrics;
     auto f4 = [](double v) { return std::isfinite(v) ? QString::number(v, 'f', 4) : QStringLiteral("–"); };
+    const PidGains& gains = r.config.pid.gains;
     const QString name = r.result.completed ? r.name : tr("%1 (stopped)").arg(r.name);
     const std::pair<QString, double> cells[ColumnCount] = {
         {name, NAN},
-        {r.controller, NAN},
-        {QString::number(r.gains.Kp, 'g', 4), r.gains.Kp},
-        {QString::number(r.gains.Ki, 'g', 4), r.gains.Ki},
-        {QString::number(r.gains.Kd, 'g', 4), r.gains.Kd},
-        {r.reference, NAN},
+        {r.info.controller, NAN},
+        {QString::number(gains.Kp, 'g', 4), gains.Kp},
+        {QString::number(gains.Ki, 'g', 4), gains.Ki},
+        {QString::number(gains.Kd, 'g', 4), gains.Kd},
+        {r.config.reference.spec(), NAN},
         {f4(m.rmse_N), m.rmse_N},
         {f4(m.iae_Ns), m.iae_Ns},
         {f4(m.max_abs_error_N), m.max_abs_error_N},
@@ -104,6 +122,7 @@ void RunComparison::fillRow(int row)
         if (c == Name) {
             item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
             item->setCheckState(Qt::Checked);
+            item->setToolTip(r.saved_dir.isEmpty() ? tr("Not saved") : tr("Saved in %1").arg(QDir::toNativeSeparators(r.saved_dir)));
         } else if (c != Controller && c != Reference) {
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         }
@@ -135,7 +154,7 @@ void RunComparison::updateOverlay()
             ref.y.push_back(row.reference_N);
         }
         series.insert(series.begin(), std::move(ref));
-        specs.prepend({QStringLiteral("reference"), tr("reference (%1)").arg(runs_[reference_run].reference)});
+        specs.prepend({QStringLiteral("reference"), tr("reference (%1)").arg(runs_[reference_run].config.reference.spec())});
     }
     history_ = overlaySeries(QStringLiteral("t_s"), series);
     plot_->setSource(&history_, QStringLiteral("t_s"), specs);
@@ -155,22 +174,36 @@ void RunComparison::removeSelected()
     updateButtons();
 }
 
-bool RunComparison::saveRun(std::size_t index, const QString& dir, QString* error) const
+int RunComparison::unsavedRuns() const
+{
+    return int(std::count_if(runs_.begin(), runs_.end(), [](const TrackingRunRecord& r) { return r.saved_dir.isEmpty(); }));
+}
+
+bool RunComparison::saveRun(std::size_t index, const QString& dir, QString* error)
 {
     if (index >= runs_.size()) {
         *error = tr("There is no run %1").arg(index + 1);
         return false;
     }
-    const TrackingRunRecord& r = runs_[index];
-    return saveTrackingRun(dir, r.info, r.config, r.result, error);
+    TrackingRunRecord& r = runs_[index];
+    if (!saveTrackingRun(dir, r.info, r.config, r.result, error))
+        return false;
+    r.saved_dir = dir;
+    const QSignalBlocker quiet(table_);  // a tooltip changes no plot
+    if (QTableWidgetItem* item = table_->item(int(index), Name))
+        item->setToolTip(tr("Saved in %1").arg(QDir::toNativeSeparators(dir)));
+    return true;
 }
+
+QString RunComparison::statusText() const { return status_->text(); }
 
 void RunComparison::saveSelected()
 {
     const int row = table_->currentRow();
     if (row < 0 || row >= int(runs_.size()))
         return;
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Save %1 into a folder").arg(runs_[row].name));
+    const QString start = runs_[row].saved_dir.isEmpty() ? QString() : QFileInfo(runs_[row].saved_dir).path();
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Save %1 into a folder").arg(runs_[row].name), start);
     if (dir.isEmpty())
         return;
     const QDir d(dir);
@@ -207,7 +240,7 @@ void RunComparison::retranslate()
                                        tr("RMSE (N)"), tr("IAE (N s)"), tr("max |e| after 1st cycle"),
                                        tr("RMSE after 1st cycle"), tr("saturated (s)")});
     remove_->setText(tr("Remove run"));
-    remove_->setToolTip(tr("Remove the selected run from the comparison"));
+    remove_->setToolTip(tr("Remove the selected run from the comparison; its session folder stays"));
     save_->setText(tr("Save run…"));
     save_->setToolTip(tr("Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); "
                          "the Sessions browser and finlab report open it"));

@@ -2,9 +2,12 @@
 // The rig runs of the tuning panel side by side: a table of each run's controller, gains and
 // tracking metrics (as `finlab track` reports them, computed by the core's TrackingRunner), and
 // the reference with the measured cycle-mean force of every ticked run overlaid in one plot.
-// *Save run…* writes the selected run into a folder as `finlab track --out` does (track.csv and
-// metrics.json), so the Sessions browser and `finlab report` open it.
+// Every run that comes in is written at once into a session folder of its own under the sessions
+// folder ("track-<time>", track.csv and metrics.json as `finlab track --out` writes them), so the
+// Sessions browser and `finlab report` open it and closing the window loses nothing. *Save run…*
+// writes the selected run into another folder.
 #include <QWidget>
+#include <functional>
 #include <vector>
 
 #include "plot/plot_history.h"
@@ -25,10 +28,18 @@ public:
 
     explicit RunComparison(QWidget* parent = nullptr);
 
+    // Where new runs are saved: the window's sessions folder at the time a run comes in. Unset,
+    // runs are only kept here (until saved by hand).
+    void setSessionsFolder(std::function<QString()> sessions_folder);
+    // Keeps the run and, with a sessions folder, saves it (unless it is saved already) into a
+    // new session folder there.
     void addRun(TrackingRunRecord run);
     const std::vector<TrackingRunRecord>& runs() const { return runs_; }
+    // Runs that are in no folder: no sessions folder was set, or saving failed.
+    int unsavedRuns() const;
     // Run `index` into `dir` (created if needed; its track.csv and metrics.json are replaced).
-    bool saveRun(std::size_t index, const QString& dir, QString* error) const;
+    bool saveRun(std::size_t index, const QString& dir, QString* error);
+    QString statusText() const;
     QTableWidget* table() const { return table_; }
     PlotView* overlayPlot() const { return plot_; }
 
@@ -43,6 +54,7 @@ private:
     void saveSelected();
     void updateButtons();
 
+    std::function<QString()> sessions_folder_;
     std::vector<TrackingRunRecord> runs_;
     QTableWidget* table_;
     PlotView* plot_;

@@ -4,7 +4,7 @@
 // hand; the loop's margins and Ms and the simulated step and half-sine responses on the model
 // follow every change (core/control, as `finlab tune` computes them). "Run on rig" tracks a
 // reference on the connected rig through RigSession::startExperiment, as `finlab track` does;
-// every run is kept for comparison.
+// every run is kept for comparison and saved in the sessions folder (RunComparison).
 #include <QWidget>
 #include <memory>
 #include <optional>

@@ -1,20 +1,18 @@
 #include "wizards/experiments_menu.h"
 
-#include <QDateTime>
-#include <QDir>
 #include <QEvent>
 #include <QFileDialog>
 #include <QMessageBox>
-#include <QSettings>
 
 #include "session/rig_session.h"
+#include "session/session_folder.h"
 #include "wizards/profile_wizard.h"
 #include "wizards/sweep_wizard.h"
 
 namespace finlab::ui {
 
-ExperimentsMenu::ExperimentsMenu(RigSession* session, QSettings* settings, QWidget* parent)
-    : QMenu(parent), session_(session), settings_(settings)
+ExperimentsMenu::ExperimentsMenu(RigSession* session, std::function<QString()> sessions_folder, QWidget* parent)
+    : QMenu(parent), session_(session), sessions_folder_(std::move(sessions_folder))
 {
     sweep_ = addAction(QString(), this, &ExperimentsMenu::openSweep);
     resume_ = addAction(QString(), this, &ExperimentsMenu::openResume);
@@ -42,10 +40,7 @@ void ExperimentsMenu::retranslate()
 
 QString ExperimentsMenu::newFolder(const QString& kind) const
 {
-    QString base = settings_ ? settings_->value(QStringLiteral("record/folder")).toString() : QString();
-    if (base.isEmpty())
-        base = QDir::home().filePath(QStringLiteral("FinLab"));
-    return QDir(base).filePath(kind + QDateTime::currentDateTime().toString(QStringLiteral("-yyyyMMdd-HHmmss")));
+    return newSessionFolder(sessions_folder_(), kind);
 }
 
 void ExperimentsMenu::openSweep()
@@ -58,7 +53,7 @@ void ExperimentsMenu::openSweep()
 void ExperimentsMenu::openResume()
 {
     const QString dir = QFileDialog::getExistingDirectory(parentWidget(), tr("Resume a sweep session"),
-                                                          QFileInfo(newFolder(QString())).path());
+                                                          sessions_folder_());
     if (dir.isEmpty())
         return;
     auto* wizard = new SweepWizard(session_, dir, parentWidget());

@@ -3,8 +3,7 @@
 // opens its wizard on the window's rig session; the wizards run their experiment through
 // RigSession::startExperiment.
 #include <QMenu>
-
-class QSettings;
+#include <functional>
 
 namespace finlab {
 class RigSession;
@@ -15,7 +14,9 @@ namespace finlab::ui {
 class ExperimentsMenu : public QMenu {
     Q_OBJECT
 public:
-    ExperimentsMenu(RigSession* session, QSettings* settings, QWidget* parent);
+    // sessions_folder: the window's sessions folder at the time a wizard opens (the Recording
+    // panel's), so experiments and recordings land side by side in the Sessions browser.
+    ExperimentsMenu(RigSession* session, std::function<QString()> sessions_folder, QWidget* parent);
 
     QAction* sweepAction() const { return sweep_; }
     QAction* resumeAction() const { return resume_; }
@@ -39,7 +40,7 @@ private:
     QString newFolder(const QString& kind) const;
 
     RigSession* session_;
-    QSettings* settings_;
+    std::function<QString()> sessions_folder_;
     QAction* sweep_;
     QAction* resume_;
     QAction* modulation_;
