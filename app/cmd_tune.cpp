@@ -46,17 +46,23 @@ int runTune(const QStringList& args)
     p.addOption({"N", "Derivative filter: Tf = Td / N (default 10).", "N"});
     p.addOption({"a-max", "Largest amplitude of the simulated responses, deg (default 60: the limit at b = 0, 1.4 Hz).", "DEG"});
     p.addOption({"duration", "Length of each simulated response in s (default 20).", "S"});
+    p.addOption({"smith", "Smith predictor on the model (finlab track's smith-* controllers): the figures and responses are\n"
+                          "those of the loop with the predictor. Without --rule the gains are IMC on the delay-free model\n"
+                          "(rule smith-imc: Kp = tau / (K lambda), Ti = tau; lambda from --lambda, default L)."});
     p.addOption({"json", "Write the gains, figures and responses to this JSON file.", "OUT.json"});
     p.addOption({"responses", "Also write the simulated responses to this CSV.", "FILE.csv"});
     int code = 0;
     if (!parseOrExit(p, args, cmd,
                      "Tune a P/PI/PID (parallel form, seconds: u = Kp e + Ki integral(e) dt + Kd de/dt) on a FOPDT\n"
                      "model K e^(-L s) / (tau s + 1), and report phase margin, gain margin, Ms and crossover on the\n"
-                     "exact loop, the model's ultimate gain and period, and closed-loop step and half-sine responses.",
+                     "exact loop, the model's ultimate gain and period, and closed-loop step and half-sine responses.\n"
+                     "With --smith, a Smith predictor on the model compensates its dead time.",
                      &code))
         return code;
     if (!p.isSet("model"))
         return fail(cmd, "--model: give the FOPDT JSON of finlab fit-step", kBadInput);
+    const bool smith = p.isSet("smith");
+    const bool smith_imc = smith && !p.isSet("rule");  // --smith alone: its own gains
     TuningRule rule;
     if (!parseTuningRule(p.value("rule"), &rule))
         return fail(cmd, QStringLiteral("--rule: unknown rule '%1' (one of: %2)").arg(p.value("rule"), tuningRuleNames().join(", ")), kBadInput);
@@ -88,14 +94,21 @@ int runTune(const QStringList& args)
     if (!FopdtPlant::readJson(p.value("model"), &model, &message))
         return fail(cmd, message, kBadInput);
     TuningResult r;
-    if (!tune(model, rule, type, o, &r, &message))
+    if (smith_imc) {
+        r.gains = smithGains(model, type, o.lambda_s);
+        r.ultimate = ultimatePoint(model);
+    } else if (!tune(model, rule, type, o, &r, &message)) {
         return fail(cmd, QStringLiteral("%1 (model %2)").arg(message, p.value("model")), kBadInput);
+    }
+    if (smith)  // the margins of the loop the predictor closes
+        r.figures = analyseLoop(model, r.gains, r.Tf_s, 20000, model);
+    const QString rule_name = smith_imc ? QStringLiteral("smith-imc") : tuningRuleName(rule);
 
     // Responses on the model from rest, amplitude bounded to [0, a_max], anti-windup on.
     PidSettings settings;
     settings.gains = r.gains;
     settings.Tf_s = r.Tf_s;
-    const TuningResponses responses = simulateTuningResponses(model, settings, a_max, duration);
+    const TuningResponses responses = simulateTuningResponses(model, settings, a_max, duration, false, smith);
     const SimulatedResponse& step = responses.step;
     const SimulatedResponse& half_sine = responses.half_sine;
     const ResponseMetrics& sm = responses.step_metrics;
@@ -105,8 +118,9 @@ int runTune(const QStringList& args)
     const double hs_period = responses.half_sine_period_s;
 
     const QString form = "parallel: u = Kp e + Ki integral(e) dt + Kd s/(Tf s + 1) e, seconds, e in N, u in deg";
-    QJsonObject json{{"rule", tuningRuleName(rule)},
+    QJsonObject json{{"rule", rule_name},
                      {"type", controllerTypeName(type)},
+                     {"smith", smith},
                      {"form", form},
                      {"model", QJsonObject{{"kind", "fopdt"}, {"K", model.K}, {"tau_s", model.tau_s}, {"L_s", model.L_s},
                                            {"file", p.value("model")}}},
@@ -138,7 +152,7 @@ int runTune(const QStringList& args)
             return fail(cmd, message, kRuntimeFailure);
         csv.writeMeta("model", QStringLiteral("K %1 N/deg, tau %2 s, L %3 s").arg(model.K).arg(model.tau_s).arg(model.L_s));
         csv.writeMeta("controller", QStringLiteral("%1 %2: Kp %3, Ki %4, Kd %5, Tf %6 s")
-                                        .arg(tuningRuleName(rule), controllerTypeName(type)).arg(r.gains.Kp).arg(r.gains.Ki)
+                                        .arg(rule_name, controllerTypeName(type)).arg(r.gains.Kp).arg(r.gains.Ki)
                                         .arg(r.gains.Kd).arg(r.Tf_s));
         csv.writeMeta("form", form);
         csv.writeHeader({"t_s", "step_reference_N", "step_force_N", "step_a_deg", "half_sine_reference_N",
@@ -150,8 +164,9 @@ int runTune(const QStringList& args)
             return fail(cmd, message, kRuntimeFailure);
     }
 
-    out() << tuningRuleName(rule) << " " << controllerTypeName(type) << " on K " << num(model.K) << " N/deg, tau "
-          << num(model.tau_s) << " s, L " << num(model.L_s) << " s (parallel form, seconds)" << Qt::endl;
+    out() << rule_name << " " << controllerTypeName(type) << " on K " << num(model.K) << " N/deg, tau "
+          << num(model.tau_s) << " s, L " << num(model.L_s) << " s (parallel form, seconds"
+          << (smith ? "; Smith predictor on the model" : "") << ")" << Qt::endl;
     out() << "Kp " << num(r.gains.Kp) << " deg/N, Ki " << num(r.gains.Ki) << " deg/(N s), Kd " << num(r.gains.Kd)
           << " deg s/N (Ti " << num(r.gains.Ti()) << " s, Td " << num(r.gains.Td()) << " s, Tf " << num(r.Tf_s) << " s)"
           << Qt::endl;

@@ -94,7 +94,7 @@ int main(int argc, char** argv)
     const QString reference = "half-sine:min=0.15,max=0.4,period=10";
     struct Case { const char* rule; const char* type; bool ff; };
     for (const Case& c : {Case{"paper-pi", "pi", false}, Case{"amigo", "pi", false}, Case{"paper-ff-pi", "pi", true},
-                          Case{"amigo", "pi", true}}) {
+                          Case{"amigo", "pi", true}, Case{"smith-imc", "pi", false}}) {
         panel.setControllerType(c.type);
         panel.setRule(c.rule);
         panel.setFeedforward(c.ff);
@@ -105,7 +105,7 @@ int main(int argc, char** argv)
         while (panel.isRunning()) settle(50);
     }
     panel.setFeedforward(false);
-    panel.setRule("amigo");
+    panel.setRule("smith-imc");  // the predictor ticked, its margins and responses shown
     panel.comparison()->table()->setCurrentCell(3, RunComparison::Name);  // the best run, ready to save
     shoot(&panel, QDir(out).filePath("tuning.png"));
     session.disconnectRig();

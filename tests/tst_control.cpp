@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "control/controller_spec.h"
 #include "control/delay_line.h"
 #include "control/feedforward.h"
 #include "control/fopdt_simulation.h"
@@ -13,6 +14,7 @@
 #include "control/thrust_estimator.h"
 #include "control/tracking_runner.h"
 #include "control/tuning.h"
+#include "control/tuning_responses.h"
 #include "rig/sim/sim_rig.h"
 
 using namespace finlab;
@@ -444,6 +446,85 @@ private slots:
             y += a * (kPaper.K * plant_delay.delayedAt(t) - y);  // the command set at t - L, held over h
             free += a * (kPaper.K * u - free);
         }
+    }
+
+    // The loop a Smith predictor closes, C G / (1 + C (M0 - M)), written out here and scanned on a
+    // uniform grid with its phase unwrapped step by step: the exact model with IMC gains
+    // (e^(-Ls) / (λs + 1 - e^(-Ls)) in closed form), and a model that is off in K and L.
+    void smithLoopMarginsAgainstBruteForce()
+    {
+        const PidGains imc = smithGains(kPaper, ControllerType::PI, -1.0);
+        QVERIFY(std::abs(imc.Kp - kPaper.tau_s / (kPaper.K * kPaper.L_s)) < 1e-9);
+        QVERIFY(std::abs(imc.Ki - imc.Kp / kPaper.tau_s) < 1e-9);
+        const FopdtPlant off{1.2 * kPaper.K, kPaper.tau_s, 0.2};
+        for (const FopdtPlant& model : {kPaper, off}) {
+            auto loop = [&](double w) {
+                const std::complex<double> s(0, w);
+                const auto C = imc.Kp + imc.Ki / s;
+                const auto G = kPaper.K * std::exp(-s * kPaper.L_s) / (kPaper.tau_s * s + 1.0);
+                const auto M0 = model.K / (model.tau_s * s + 1.0);
+                return C * G / (1.0 + C * (M0 - M0 * std::exp(-s * model.L_s)));
+            };
+            double pm = 1e9, gm = 1e9, ms = 0, prev_mag = 0, ph = 0, prev_ph = 0;
+            std::complex<double> prev_L;
+            for (double w = 1e-3; w < 300; w += 1e-3) {
+                const auto L = loop(w);
+                const double mag = std::abs(L);
+                ph = w == 1e-3 ? std::arg(L) : ph + std::arg(L / prev_L);
+                if (w > 1e-3 && (mag - 1) * (prev_mag - 1) <= 0)
+                    pm = std::min(pm, 180 + ph * 180 / kPi);
+                for (int k = 0; k < 4; ++k)
+                    if (w > 1e-3 && (ph + kPi + 2 * k * kPi) * (prev_ph + kPi + 2 * k * kPi) <= 0)
+                        gm = std::min(gm, 1 / mag);
+                ms = std::max(ms, 1.0 / std::abs(1.0 + L));
+                prev_mag = mag;
+                prev_ph = ph;
+                prev_L = L;
+            }
+            const LoopFigures f = analyseLoop(kPaper, imc, 0.0, 20000, model);
+            QVERIFY2(std::abs(f.phase_margin_deg - pm) < 0.05, qPrintable(QString("%1 vs %2").arg(f.phase_margin_deg).arg(pm)));
+            QVERIFY2(std::abs(f.gain_margin - gm) < 2e-3, qPrintable(QString("%1 vs %2").arg(f.gain_margin).arg(gm)));
+            QVERIFY2(std::abs(f.Ms - ms) < 5e-3, qPrintable(QString("%1 vs %2").arg(f.Ms).arg(ms)));
+            QVERIFY(f.stable);
+            qInfo("Smith, model K %.5f L %.2f: PM %.2f deg, GM %.3f, Ms %.3f", model.K, model.L_s, f.phase_margin_deg,
+                  f.gain_margin, f.Ms);
+        }
+        // The same gains without the predictor see the whole delay: L = e^(-Ls) / (λs) crosses
+        // over at 1/λ with a phase margin of 90° - L/λ rad, 32.7° against 68.2° with it.
+        const double plain_pm = analyseLoop(kPaper, imc, 0.0).phase_margin_deg;
+        const double lambda = kPaper.L_s;  // smithGains default
+        QVERIFY2(std::abs(plain_pm - (90.0 - kPaper.L_s / lambda * 180.0 / kPi)) < 0.01, qPrintable(QString::number(plain_pm)));
+        QVERIFY(analyseLoop(kPaper, imc, 0.0, 20000, kPaper).phase_margin_deg > plain_pm + 30.0);
+    }
+
+    // On the exact model the predictor leaves e^(-Ls) / (λs + 1): the step response is the
+    // delayed first-order lag, so its rise and settling times are known in closed form.
+    void smithResponseIsTheDelayedLag()
+    {
+        PidSettings settings;
+        settings.gains = smithGains(kPaper, ControllerType::PI, -1.0);
+        const TuningResponses r = simulateTuningResponses(kPaper, settings, 60.0, 20.0, false, true);
+        const double lambda = kPaper.L_s;
+        QVERIFY(r.step_metrics.overshoot_percent < 1e-3);
+        QVERIFY2(std::abs(r.step_metrics.rise_time_s - lambda * std::log(9.0)) < 0.003,
+                 qPrintable(QString::number(r.step_metrics.rise_time_s)));
+        QVERIFY2(std::abs(r.step_metrics.settling_time_s - (kPaper.L_s + lambda * std::log(50.0))) < 0.003,
+                 qPrintable(QString::number(r.step_metrics.settling_time_s)));
+        // Nothing moves before the delay has passed, and the force then follows 1 - e^(-(t - L)/λ).
+        for (std::size_t i = 0; i < r.step.t_s.size(); i += 50) {
+            const double since = r.step.t_s[i] - r.step_at_s - kPaper.L_s;
+            const double expected = since <= 0 ? 0.0 : r.step_to_N * (1 - std::exp(-since / lambda));
+            QVERIFY2(std::abs(r.step.output[i] - expected) < 2e-3 * r.step_to_N,
+                     qPrintable(QString("t %1: %2 vs %3").arg(r.step.t_s[i]).arg(r.step.output[i]).arg(expected)));
+        }
+        // Without the predictor, the step settles later (counted from the step too).
+        TuningResult simc;
+        QString e;
+        QVERIFY(tune(kPaper, TuningRule::Simc, ControllerType::PI, {}, &simc, &e));
+        settings.gains = simc.gains;
+        const TuningResponses plain = simulateTuningResponses(kPaper, settings);
+        QVERIFY(plain.step_metrics.settling_time_s > r.step_metrics.settling_time_s);
+        QVERIFY(plain.step_metrics.settling_time_s < 2.0);
     }
 
     void referencesFollowTheirDefinitions()

@@ -82,7 +82,35 @@ private slots:
         // The simulated step settles on the reference with the integrator.
         const QJsonObject step = o["step_response"].toObject();
         QVERIFY(step["overshoot_percent"].toDouble() < 15.0);
-        QVERIFY(step["settling_time_s"].toDouble() < 5.0);
+        // Counted from the step at 1 s: 1.7 s on this model.
+        QVERIFY2(std::abs(step["settling_time_s"].toDouble() - 1.7) < 0.05, qPrintable(QString::number(step["settling_time_s"].toDouble())));
+
+        // With the Smith predictor on the model the gains are IMC on the delay-free model
+        // (Kp = tau / (K lambda), Ti = tau, lambda = L), and the closed loop on the exact model is
+        // e^(-L s) / (lambda s + 1): no overshoot, rise lambda ln 9, settling L + lambda ln 50.
+        const Run smith = runFinlab({"tune", "--model", fopdt_, "--smith", "--json", json});
+        QVERIFY2(smith.code == 0, qPrintable(smith.err));
+        const QJsonObject so = readJson(json);
+        QCOMPARE(so["rule"].toString(), QString("smith-imc"));
+        QCOMPARE(so["smith"].toBool(), true);
+        QVERIFY(std::abs(so["Kp"].toDouble() - 0.34 / (0.00912 * 0.28)) < 1e-6);
+        QVERIFY(std::abs(so["Ki"].toDouble() - 1.0 / (0.00912 * 0.28)) < 1e-6);
+        const QJsonObject sstep = so["step_response"].toObject();
+        QVERIFY(sstep["overshoot_percent"].toDouble() < 1e-3);
+        QVERIFY2(std::abs(sstep["rise_time_s"].toDouble() - 0.28 * std::log(9.0)) < 0.005, qPrintable(QString::number(sstep["rise_time_s"].toDouble())));
+        QVERIFY2(std::abs(sstep["settling_time_s"].toDouble() - (0.28 + 0.28 * std::log(50.0))) < 0.005,
+                 qPrintable(QString::number(sstep["settling_time_s"].toDouble())));
+        QVERIFY(smith.out.startsWith("smith-imc pi on K 0.00912 N/deg"));
+        QVERIFY(smith.out.contains("Smith predictor on the model"));
+        // It tracks the half-sine better than SIMC without the predictor.
+        QVERIFY(so["half_sine_response"].toObject()["rmse_N"].toDouble() < o["half_sine_response"].toObject()["rmse_N"].toDouble());
+        // A rule's gains with the predictor: the same gains, the margins of the loop it closes.
+        const Run simc_smith = runFinlab({"tune", "--model", fopdt_, "--rule", "simc", "--smith", "--json", json});
+        QVERIFY2(simc_smith.code == 0, qPrintable(simc_smith.err));
+        const QJsonObject ss = readJson(json);
+        QCOMPARE(ss["rule"].toString(), QString("simc"));
+        QCOMPARE(ss["Kp"].toDouble(), o["Kp"].toDouble());
+        QVERIFY(ss["phase_margin_deg"].toDouble() > o["phase_margin_deg"].toDouble() + 10.0);
 
         for (const char* rule : {"imc", "amigo", "zn", "zn-ultimate", "cc", "pm"}) {
             const Run t = runFinlab({"tune", "--model", fopdt_, "--rule", rule, "--type", "pid", "--json", json});
@@ -105,6 +133,7 @@ private slots:
             {{"tune", "--model", fopdt_, "--type", "pd"}, "--type"},
             {{"tune", "--model", fopdt_, "--rule", "amigo", "--type", "p"}, "AMIGO has no P rule"},
             {{"tune", "--model", fopdt_, "--rule", "pm", "--pm", "120"}, "--pm"},
+            {{"tune", "--model", fopdt_, "--smith", "--lambda", "0"}, "--lambda"},
             {{"tune"}, "--model"},
         };
         for (const Case& c : cases) {

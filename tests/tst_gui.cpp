@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
+#include <QLineSeries>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -23,6 +24,8 @@
 #include "io/sample_csv.h"
 #include "language.h"
 #include "main_window.h"
+#include "plot/plot_history.h"
+#include "plot/plot_view.h"
 #include "plot/window_stats.h"
 #include "plots_panel.h"
 #include "recording_panel.h"
@@ -405,6 +408,23 @@ private slots:
         QVERIFY(v.contains(QStringLiteral("Qt %1").arg(qVersion())));
         QVERIFY(QRegularExpression("Eigen 3\\.[0-9]+\\.[0-9]+").match(v).hasMatch());
         QVERIFY(QRegularExpression("libmodbus 3\\.[0-9]+\\.[0-9]+").match(v).hasMatch());
+    }
+
+    // Up to ten series (the tuning panel overlays a reference and every run) each have a colour
+    // of their own; the chart's theme alone has five.
+    void tenSeriesHaveTenColours()
+    {
+        PlotHistory history(QStringList{"t_s", "y0", "y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8", "y9"});
+        QList<SeriesSpec> specs;
+        for (int i = 0; i < 10; ++i)
+            specs.append({QStringLiteral("y%1").arg(i), QStringLiteral("series %1").arg(i)});
+        PlotView plot;
+        plot.setSource(&history, "t_s", specs);
+        QSet<QRgb> colours;
+        for (QAbstractSeries* series : plot.chart()->series())
+            if (auto* line = qobject_cast<QLineSeries*>(series); line && !line->name().isEmpty())
+                colours.insert(line->color().rgb());
+        QCOMPARE(colours.size(), 10);
     }
 
     void cleanupTestCase()

@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "control/loop_analysis.h"
+#include "control/smith_predictor.h"
 #include "control/tracking_files.h"
 #include "control/tuning.h"
 #include "identification/model_files.h"
@@ -40,6 +41,15 @@ using namespace finlab::testing;
 namespace {
 // The shown figure without its unit: "61.35 °" -> "61.35".
 QString value(const QString& shown) { return shown.section(' ', 0, 0); }
+
+// The simulated rig in virtual time, tared.
+void connectTaredInVirtualTime(RigSession& session)
+{
+    SimRigConfig sim;  // virtual time
+    QString error;
+    QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.5), qPrintable(error));
+    QTRY_VERIFY(!session.isTaring());
+}
 }  // namespace
 
 class TestGuiTuning : public QObject {
@@ -67,50 +77,74 @@ private slots:
         const QRegularExpression margins("phase margin (\\S+) deg, gain margin (\\S+), Ms (\\S+), crossover (\\S+) rad/s");
         const QRegularExpression ultimate("ultimate gain (\\S+) deg/N, ultimate period (\\S+) s");
         const QRegularExpression step("overshoot (\\S+) %, rise (\\S+) s, settling (\\S+) s; half-sine rmse (\\S+) N");
-        int compared = 0, refused = 0;
+        // Every rule and type, then smith-imc (`finlab tune --smith`) and a rule with the predictor.
+        struct Case { QString rule, type; bool smith; };
+        QList<Case> cases;
         for (const QString& rule : tuningRuleNames())
-            for (const QString type : {"p", "pi", "pid"}) {
-                const QString json = dir_.filePath(rule + type + ".json");
-                const Run r = runFinlab({"tune", "--model", model_path_, "--rule", rule, "--type", type, "--json", json});
-                panel.setControllerType(type);
-                QVERIFY(panel.setRule(rule));
-                const QString what = rule + " " + type;
-                if (r.code != 0) {
-                    // The command refuses it (e.g. AMIGO has no P rule): the panel says the same.
-                    ++refused;
-                    QVERIFY2(r.err.contains(panel.statusText()) && !panel.statusText().isEmpty(),
-                             qPrintable(what + ": " + r.err + " / " + panel.statusText()));
-                    continue;
-                }
-                const QJsonObject o = readJson(json);
-                QVERIFY2(close(panel.gains().Kp, o["Kp"].toDouble()), qPrintable(what));
-                QVERIFY2(close(panel.gains().Ki, o["Ki"].toDouble()), qPrintable(what));
-                QVERIFY2(close(panel.gains().Kd, o["Kd"].toDouble()), qPrintable(what));
-                QVERIFY2(close(panel.filterTime(), o["Tf_s"].toDouble()), qPrintable(what));
-                QVERIFY2(std::abs(panel.kpBox()->value() - o["Kp"].toDouble()) <= 0.5e-4, qPrintable(what));
-                const QRegularExpressionMatch m = margins.match(r.out), u = ultimate.match(r.out), s = step.match(r.out);
-                QVERIFY2(m.hasMatch() && u.hasMatch() && s.hasMatch(), qPrintable(r.out));
-                const QStringList keys{"pm", "gm", "ms", "wc"};
-                for (int k = 0; k < 4; ++k)
-                    QVERIFY2(value(panel.figureText(keys[k])) == m.captured(k + 1),
-                             qPrintable(what + " " + keys[k] + ": " + panel.figureText(keys[k]) + " vs " + m.captured(k + 1)));
-                QCOMPARE(value(panel.figureText("ku")), u.captured(1));
-                QCOMPARE(value(panel.figureText("pu")), u.captured(2));
-                const QStringList response_keys{"overshoot", "rise", "settling", "hs_rmse"};
-                for (int k = 0; k < 4; ++k)
-                    QVERIFY2(value(panel.figureText(response_keys[k])) == s.captured(k + 1),
-                             qPrintable(what + " " + response_keys[k] + ": " + panel.figureText(response_keys[k])
-                                        + " vs " + s.captured(k + 1)));
-                QVERIFY(close(panel.figures().phase_margin_deg, o["phase_margin_deg"].toDouble()));
-                QVERIFY(close(panel.figures().Ms, o["Ms"].toDouble()));
-                if (rule == "simc" && type == QLatin1String("pi"))
-                    qInfo("simc pi: Kp %s, Ki %s, PM %s, GM %s, Ms %s", qPrintable(QString::number(panel.gains().Kp)),
-                          qPrintable(QString::number(panel.gains().Ki)), qPrintable(panel.figureText("pm")),
-                          qPrintable(panel.figureText("gm")), qPrintable(panel.figureText("ms")));
-                ++compared;
+            for (const QString type : {"p", "pi", "pid"})
+                cases.append({rule, type, false});
+        for (const QString type : {"p", "pi"})
+            cases.append({"smith-imc", type, true});
+        cases.append({"simc", "pi", true});
+        int compared = 0, refused = 0;
+        for (const Case& c : cases) {
+            const QString& rule = c.rule;
+            const QString& type = c.type;
+            const QString json = dir_.filePath(rule + type + (c.smith ? "-smith" : "") + ".json");
+            QStringList args{"tune", "--model", model_path_, "--type", type, "--json", json};
+            if (rule != "smith-imc")
+                args << "--rule" << rule;
+            if (c.smith)
+                args << "--smith";
+            const Run r = runFinlab(args);
+            panel.setControllerType(type);
+            QVERIFY(panel.setRule(rule));
+            panel.setSmithPredictor(c.smith);
+            QCOMPARE(panel.smithPredictor(), c.smith);
+            const QString what = rule + " " + type + (c.smith ? " with the predictor" : "");
+            if (r.code != 0) {
+                // The command refuses it (e.g. AMIGO has no P rule): the panel says the same.
+                ++refused;
+                QVERIFY2(r.err.contains(panel.statusText()) && !panel.statusText().isEmpty(),
+                         qPrintable(what + ": " + r.err + " / " + panel.statusText()));
+                continue;
             }
+            const QJsonObject o = readJson(json);
+            QVERIFY2(close(panel.gains().Kp, o["Kp"].toDouble()), qPrintable(what));
+            QVERIFY2(close(panel.gains().Ki, o["Ki"].toDouble()), qPrintable(what));
+            QVERIFY2(close(panel.gains().Kd, o["Kd"].toDouble()), qPrintable(what));
+            QVERIFY2(close(panel.filterTime(), o["Tf_s"].toDouble()), qPrintable(what));
+            QVERIFY2(std::abs(panel.kpBox()->value() - o["Kp"].toDouble()) <= 0.5e-4, qPrintable(what));
+            const QRegularExpressionMatch m = margins.match(r.out), u = ultimate.match(r.out), s = step.match(r.out);
+            QVERIFY2(m.hasMatch() && u.hasMatch() && s.hasMatch(), qPrintable(r.out));
+            const QStringList keys{"pm", "gm", "ms", "wc"};
+            for (int k = 0; k < 4; ++k)
+                QVERIFY2(value(panel.figureText(keys[k])) == m.captured(k + 1),
+                         qPrintable(what + " " + keys[k] + ": " + panel.figureText(keys[k]) + " vs " + m.captured(k + 1)));
+            QCOMPARE(value(panel.figureText("ku")), u.captured(1));
+            QCOMPARE(value(panel.figureText("pu")), u.captured(2));
+            const QStringList response_keys{"overshoot", "rise", "settling", "hs_rmse"};
+            for (int k = 0; k < 4; ++k)
+                QVERIFY2(value(panel.figureText(response_keys[k])) == s.captured(k + 1),
+                         qPrintable(what + " " + response_keys[k] + ": " + panel.figureText(response_keys[k])
+                                    + " vs " + s.captured(k + 1)));
+            QVERIFY(close(panel.figures().phase_margin_deg, o["phase_margin_deg"].toDouble()));
+            QVERIFY(close(panel.figures().Ms, o["Ms"].toDouble()));
+            if (rule == "simc" && type == QLatin1String("pi"))
+                qInfo("simc pi: Kp %s, Ki %s, PM %s, GM %s, Ms %s", qPrintable(QString::number(panel.gains().Kp)),
+                      qPrintable(QString::number(panel.gains().Ki)), qPrintable(panel.figureText("pm")),
+                      qPrintable(panel.figureText("gm")), qPrintable(panel.figureText("ms")));
+            ++compared;
+        }
         qInfo("%d rule/type pairs equal finlab tune's figures, %d refused by both", compared, refused);
-        QVERIFY(compared >= 17);
+        QVERIFY(compared >= 20);
+        // smith-imc ticks the predictor; unticking it leaves its gains as gains set by hand.
+        QVERIFY(panel.setRule("smith-imc"));
+        QVERIFY(panel.smithPredictor());
+        const PidGains imc = panel.gains();
+        panel.setSmithPredictor(false);
+        QCOMPARE(panel.rule(), QString("manual"));
+        QCOMPARE(panel.gains().Kp, imc.Kp);
     }
 
     void editingAGainMovesTheMarginsAndTheResponse()
@@ -148,10 +182,10 @@ private slots:
     void aRunOnTheSimulatedRigGivesTheCoresMetricsAndCentres()
     {
         RigSession session(simFactory());
-        SimRigConfig sim;  // virtual time
+        connectTaredInVirtualTime(session);
+        if (QTest::currentTestFailed())
+            return;
         QString error;
-        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.5), qPrintable(error));
-        QTRY_VERIFY(!session.isTaring());
         TuningPanel panel(&session);
         const QString sessions = dir_.filePath("sessions");
         panel.comparison()->setSessionsFolder([sessions] { return sessions; });
@@ -327,6 +361,77 @@ private slots:
         const std::size_t rows_at_end = session.history().rows();
         QTRY_VERIFY(session.history().rows() > rows_at_end + 20);
         QCOMPARE(session.history().values(session.history().column("theta_deg")).back(), 0.0);
+        session.disconnectRig();
+    }
+
+    // smith-imc runs on the rig with the predictor (finlab track's smith-pi), and the same gains
+    // unticked run without it. Each run's commands are replayed from its recorded rows through a
+    // PidController fed the estimate, plus a SmithPredictor's correction for the first: they are
+    // the commands the rig was sent, and without the predictor the first run's are not.
+    void aSmithRunOnTheRigUsesThePredictor()
+    {
+        RigSession session(simFactory());
+        connectTaredInVirtualTime(session);
+        if (QTest::currentTestFailed())
+            return;
+        QString error;
+        TuningPanel panel(&session);
+        QVERIFY(panel.loadModel(model_path_, &error));
+        panel.setControllerType("pi");
+        QVERIFY(panel.setRule("smith-imc"));
+        QSignalSpy finished(&panel, &TuningPanel::runFinished);
+        const QString reference = "half-sine:min=0.15,max=0.35,period=5";
+        QVERIFY2(panel.runOnRig(reference, 15.0, 0.0, 1.4, &error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
+        QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+        panel.setSmithPredictor(false);  // the same gains, set by hand now
+        QVERIFY2(panel.runOnRig(reference, 15.0, 0.0, 1.4, &error), qPrintable(error));
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 30000);
+        QVERIFY(finished.at(1).at(0).toBool());
+
+        RunComparison* c = panel.comparison();
+        QCOMPARE(int(c->runs().size()), 2);
+        const TrackingRunRecord& smith = c->runs()[0];
+        const TrackingRunRecord& plain = c->runs()[1];
+        QCOMPARE(smith.name, QString("smith-pi imc"));
+        QCOMPARE(smith.info.controller, QString("smith-pi"));
+        QCOMPARE(smith.info.gains_source, QString("imc on the delay-free FOPDT"));
+        QVERIFY(smith.config.smith.has_value());
+        QCOMPARE(smith.config.smith->L_s, 0.28);
+        QVERIFY(std::abs(smith.config.pid.gains.Kp - 0.34 / (0.00912 * 0.28)) < 1e-9);
+        QCOMPARE(plain.info.controller, QString("pi"));
+        QVERIFY(!plain.config.smith.has_value());
+        QCOMPARE(plain.config.pid.gains.Kp, smith.config.pid.gains.Kp);
+        QCOMPARE(c->table()->item(0, RunComparison::Controller)->text(), QString("smith-pi"));
+        // The largest difference between the recorded commands and a replay of the run, which
+        // follows TrackingRunner: every sample a control step; without an estimate the command
+        // is held; the controller starts from rest at the first estimate.
+        auto replayed = [](const TrackingRunRecord& run, bool with_predictor) {
+            PidSettings settings = run.config.pid;
+            settings.u_min = 0.0;
+            settings.u_max = run.config.limits.maxAmplitude(run.config.b_deg, run.config.f_hz);
+            PidController pid(settings);
+            SmithPredictor predictor(run.config.smith.value_or(FopdtPlant{0.00912, 0.34, 0.28}));
+            bool started = false;
+            double worst = 0.0, last_t = 0.0, a = 0.0;
+            for (std::size_t i = 0; i < run.result.rows.size(); ++i) {
+                const TrackingRow& row = run.result.rows[i];
+                const double correction = with_predictor ? predictor.advance(row.t_s) : 0.0;
+                if (!std::isnan(row.estimate_N)) {
+                    if (!started)
+                        pid.reset();
+                    started = true;
+                    a = pid.update(row.reference_N, row.estimate_N + correction, i == 0 ? 0.0 : row.t_s - last_t).u;
+                }
+                predictor.setCommand(a);
+                worst = std::max(worst, std::abs(a - row.a_deg));
+                last_t = row.t_s;
+            }
+            return worst;
+        };
+        QVERIFY2(replayed(smith, true) < 1e-9, qPrintable(QString::number(replayed(smith, true))));
+        QVERIFY2(replayed(smith, false) > 1.0, qPrintable(QString::number(replayed(smith, false))));
+        QVERIFY2(replayed(plain, false) < 1e-9, qPrintable(QString::number(replayed(plain, false))));
         session.disconnectRig();
     }
 

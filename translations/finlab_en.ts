@@ -339,7 +339,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="303"/>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
@@ -359,212 +359,212 @@
         <translation>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="379"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="378"/>
+        <location filename="../ui/main_window.cpp" line="380"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="383"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="383"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="383"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="383"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="383"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="381"/>
+        <location filename="../ui/main_window.cpp" line="383"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="390"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="390"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="394"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="394"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="395"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="395"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="394"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="394"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="395"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="395"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="398"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="398"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="402"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="402"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Sessions…</source>
         <translation>Sessions…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
@@ -670,7 +670,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="256"/>
+        <location filename="../ui/plot/plot_view.cpp" line="263"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -1571,87 +1571,87 @@
         <translation>Connect a rig first (Rig &gt; Connect)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="99"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="100"/>
         <source>The %1</source>
         <translation>The %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="122"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="123"/>
         <source>Running %1 on %2 for %3 s…</source>
         <translation>Running %1 on %2 for %3 s…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="137"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="138"/>
         <source>%1: RMSE %2 N, max |error| after the first cycle %3 N</source>
         <translation>%1: RMSE %2 N, max |error| after the first cycle %3 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="140"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="141"/>
         <source>%1 ended early: %2; the tail is centred</source>
         <translation>%1 ended early: %2; the tail is centred</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="154"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="155"/>
         <source>Run on the rig</source>
         <translation>Run on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="155"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="156"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="156"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
         <source>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</source>
         <translation>half-sine:min=N,max=N,period=S | step:to=N[,from=N,at=S] | ramp:from=N,to=N,duration=S[,at=S] | csv:FILE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="157"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
         <source>Duration</source>
         <translation>Duration</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="158"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
         <source>Offset b</source>
         <translation>Offset b</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="159"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
         <source>Frequency f</source>
         <translation>Frequency f</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="160"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
         <source>Run on rig</source>
         <translation>Run on rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="161"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="162"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
         <source>Tracking time on the rig</source>
         <translation>Tracking time on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="163"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
         <source>Tail offset held during the run</source>
         <translation>Tail offset held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="164"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
         <source>Flapping frequency held during the run</source>
         <translation>Flapping frequency held during the run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="165"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
         <source>Track the reference on the connected rig with the controller shown, as finlab track</source>
         <translation>Track the reference on the connected rig with the controller shown, as finlab track</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/rig_run_box.cpp" line="166"/>
+        <location filename="../ui/tuning/rig_run_box.cpp" line="167"/>
         <source>Abort the run; the tail is centred</source>
         <translation>Abort the run; the tail is centred</translation>
     </message>
@@ -3228,283 +3228,293 @@
 <context>
     <name>finlab::ui::TuningPanel</name>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="174"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="190"/>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="175"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="191"/>
         <source>K %1 N/deg, τ %2 s, L %3 s</source>
         <translation>K %1 N/deg, τ %2 s, L %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="303"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="334"/>
         <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
         <translation>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="322"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="354"/>
         <source> rad/s</source>
         <translation> rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="323"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="355"/>
         <source> deg/N</source>
         <translation> deg/N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="324"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="326"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="327"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="356"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="359"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="328"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
         <source> N</source>
         <translation> N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="332"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="333"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="365"/>
         <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
         <translation>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="342"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="343"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="374"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="375"/>
         <source>reference</source>
         <translation>reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="342"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="343"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="374"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="375"/>
         <source>force on the model</source>
         <translation>force on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="344"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="376"/>
         <source>Simulated step to %1 N</source>
         <translation>Simulated step to %1 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="345"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="377"/>
         <source>Simulated half-sine %1 → %2 N, period %3 s</source>
         <translation>Simulated half-sine %1 → %2 N, period %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="348"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="348"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
         <source>force (N)</source>
         <translation>force (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
         <source>Load a FOPDT model first</source>
         <translation>Load a FOPDT model first</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="385"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="418"/>
         <source>%1 by hand</source>
         <translation>%1 by hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="396"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="433"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
         <source>Open a FOPDT model</source>
         <translation>Open a FOPDT model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
         <source>Model JSON (*.json)</source>
         <translation>Model JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
         <source>Open a static model</source>
         <translation>Open a static model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="434"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="471"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Model K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="436"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="473"/>
         <source>No model</source>
         <translation>No model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="474"/>
         <source>Load FOPDT model…</source>
         <translation>Load FOPDT model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="438"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controller (parallel form, seconds)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="439"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="476"/>
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="440"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="477"/>
         <source>Tuning</source>
         <translation>Tuning</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (deg/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (deg/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (deg s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="441"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="443"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Feedforward (static model inverse)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="444"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
+        <source>Dead-time compensation (Smith predictor)</source>
+        <translation>Dead-time compensation (Smith predictor)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Load static model…</source>
         <translation>Load static model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="446"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="484"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="447"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="485"/>
         <source>Loop on the model</source>
         <translation>Loop on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Phase margin</source>
         <translation>Phase margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Gain margin</source>
         <translation>Gain margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Crossover</source>
         <translation>Crossover</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Ultimate gain</source>
         <translation>Ultimate gain</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
         <source>Ultimate period</source>
         <translation>Ultimate period</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
         <source>Step overshoot</source>
         <translation>Step overshoot</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
         <source>Step rise (10–90 %)</source>
         <translation>Step rise (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
         <source>Step settling (2 %)</source>
         <translation>Step settling (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="450"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
         <source>Half-sine RMSE</source>
         <translation>Half-sine RMSE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="453"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="454"/>
-        <source>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</source>
-        <translation>The tuning rules of finlab tune, the paper&apos;s gains, or manual (edit the gains)</translation>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
+        <source>The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith predictor), the paper&apos;s gains, or manual (edit the gains)</source>
+        <translation>The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith predictor), the paper&apos;s gains, or manual (edit the gains)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="455"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="495"/>
+        <source>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</source>
+        <translation>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Proportional gain, deg of amplitude per N of error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Integral gain, deg per N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="459"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="500"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Derivative gain, deg·s per N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Derivative filter time constant (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="461"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Closed-loop step response simulated on the model, delay exact</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="462"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>

@@ -5,15 +5,20 @@
 #include <limits>
 
 #include "control/delay_line.h"
+#include "control/smith_predictor.h"
 
 namespace finlab {
 
 SimulatedResponse simulateClosedLoop(const FopdtPlant& plant, PidSettings settings,
                                      const std::function<double(double)>& reference, double duration, double dt,
-                                     const std::function<double(double)>& feedforward)
+                                     const std::function<double(double)>& feedforward,
+                                     const std::optional<FopdtPlant>& predictor)
 {
     SimulatedResponse out;
     PidController pid(settings);
+    std::optional<SmithPredictor> smith;
+    if (predictor)
+        smith.emplace(*predictor);
     DelayLine delay(plant.L_s, 0.0);
     // Exact discretisation of the lag for an input held over the step.
     const double alpha = 1.0 - std::exp(-dt / plant.tau_s);
@@ -24,7 +29,10 @@ SimulatedResponse simulateClosedLoop(const FopdtPlant& plant, PidSettings settin
         const double t = k * dt;
         const double r = reference(t);
         const double ff = feedforward ? feedforward(t) : 0.0;
-        const PidOutput u = pid.update(r, x, k == 0 ? 0.0 : dt, ff);
+        const double measured = smith ? x + smith->advance(t) : x;
+        const PidOutput u = pid.update(r, measured, k == 0 ? 0.0 : dt, ff);
+        if (smith)
+            smith->setCommand(u.u);
         if (u.saturated)
             out.saturated_s += dt;
         out.t_s.push_back(t);

@@ -5,6 +5,7 @@
 // anti-windup active. Small fixed step (1 ms by default): the controller is effectively
 // continuous, as the tuning rules assume.
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "control/fopdt_plant.h"
@@ -27,10 +28,13 @@ struct ResponseMetrics {
 };
 
 // Runs from rest (plant and controller at zero) for duration_s. `feedforward` (may be empty) maps
-// the reference to a command share added before the bound.
+// the reference to a command share added before the bound. With `predictor`, a Smith predictor
+// on that model corrects the measurement the controller sees, as `finlab track`'s smith-*
+// controllers do on the rig (the same SmithPredictor).
 SimulatedResponse simulateClosedLoop(const FopdtPlant& plant, PidSettings controller,
                                      const std::function<double(double)>& reference, double duration_s,
-                                     double dt_s = 1e-3, const std::function<double(double)>& feedforward = {});
+                                     double dt_s = 1e-3, const std::function<double(double)>& feedforward = {},
+                                     const std::optional<FopdtPlant>& predictor = std::nullopt);
 
 // Errors over t >= skip_s (rmse, iae, max); step figures when `step_to` is given (> 0).
 ResponseMetrics responseMetrics(const SimulatedResponse& r, double skip_s, double step_to = 0.0);

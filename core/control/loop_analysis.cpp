@@ -60,23 +60,43 @@ double loopPhase(const FopdtPlant& m, const PidGains& g, double Tf, double w)
     return std::arg(controllerResponse(g, Tf, w)) - std::atan(w * m.tau_s) - w * m.L_s;
 }
 
-LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf, int grid_points)
+std::complex<double> predictorDenominator(const FopdtPlant& p, const PidGains& g, double Tf, double w)
 {
-    auto gain = [&](double w) { return std::abs(controllerResponse(g, Tf, w) * plantResponse(m, w)); };
-    auto phase = [&](double w) { return loopPhase(m, g, Tf, w); };
+    const std::complex<double> delay_free = p.K / std::complex<double>(1.0, w * p.tau_s);
+    return 1.0 + controllerResponse(g, Tf, w) * delay_free * (1.0 - std::polar(1.0, -w * p.L_s));
+}
+
+LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf, int grid_points,
+                        const std::optional<FopdtPlant>& predictor)
+{
+    // The predictor's share of the loop: its value, and its phase continued from `near` (the
+    // unwrapped phase at a neighbouring frequency), the branch within π of it.
+    auto denominator = [&](double w) { return predictor ? predictorDenominator(*predictor, g, Tf, w) : 1.0; };
+    auto predictorPhase = [&](double w, double near) {
+        if (!predictor)
+            return 0.0;
+        const double a = std::arg(denominator(w));
+        return a + 2.0 * kPi * std::round((near - a) / (2.0 * kPi));
+    };
+    auto gain = [&](double w) { return std::abs(controllerResponse(g, Tf, w) * plantResponse(m, w) / denominator(w)); };
+    auto phase = [&](double w, double near) { return loopPhase(m, g, Tf, w) - predictorPhase(w, near); };
     // Index of the -180° - k 360° band the phase is in: changes at each phase crossover.
-    auto band = [&](double w) { return std::floor((phase(w) + kPi) / (2.0 * kPi)); };
+    auto band = [&](double w, double near) { return std::floor((phase(w, near) + kPi) / (2.0 * kPi)); };
 
     LoopFigures f;
     f.phase_margin_deg = std::numeric_limits<double>::infinity();
     f.gain_margin = std::numeric_limits<double>::infinity();
     const std::vector<double> w = frequencyGrid(m, Tf, std::max(grid_points, 100));
-    double prev_gain = gain(w[0]), prev_band = band(w[0]);
+    // At ω → 0 the predictor's denominator tends to a positive real (1 + Ki K Lm with integral
+    // action, 1 without): its phase starts on the principal branch.
+    double prev_pred = predictor ? std::arg(denominator(w[0])) : 0.0;
+    double prev_gain = gain(w[0]), prev_band = band(w[0], prev_pred);
     double ms = 0.0;
     std::size_t ms_at = 0;
     for (std::size_t i = 0; i < w.size(); ++i) {
         const std::complex<double> C = controllerResponse(g, Tf, w[i]);
-        const std::complex<double> L = C * plantResponse(m, w[i]);
+        const std::complex<double> D = denominator(w[i]);
+        const std::complex<double> L = C * plantResponse(m, w[i]) / D;
         const double s = 1.0 / std::abs(1.0 + L);
         if (s > ms) {
             ms = s;
@@ -85,11 +105,13 @@ LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf, int g
         if (i == 0)
             continue;
         const double gi = std::abs(L);
-        const double ph = std::arg(C) - std::atan(w[i] * m.tau_s) - w[i] * m.L_s;  // as loopPhase, C reused
+        const double pred_i = predictor ? predictorPhase(w[i], prev_pred) : 0.0;
+        const double ph = std::arg(C) - std::atan(w[i] * m.tau_s) - w[i] * m.L_s - pred_i;  // as phase(), C reused
         const double bi = std::floor((ph + kPi) / (2.0 * kPi));
+        const double near = prev_pred;  // for the bisections inside this grid step
         if ((gi - 1.0 < 0) != (prev_gain - 1.0 < 0)) {
             const double wc = refine([&](double x) { return std::log(gain(x)); }, w[i - 1], w[i]);
-            double pm = 180.0 + phase(wc) * 180.0 / kPi;
+            double pm = 180.0 + phase(wc, near) * 180.0 / kPi;
             pm -= 360.0 * std::floor((pm + 180.0) / 360.0);  // into [-180, 180)
             if (pm < f.phase_margin_deg) {
                 f.phase_margin_deg = pm;
@@ -98,7 +120,7 @@ LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf, int g
         }
         if (bi != prev_band) {
             const double target = -kPi + 2.0 * kPi * std::max(bi, prev_band);
-            const double wp = refine([&](double x) { return phase(x) - target; }, w[i - 1], w[i]);
+            const double wp = refine([&](double x) { return phase(x, near) - target; }, w[i - 1], w[i]);
             const double gm = 1.0 / gain(wp);
             if (gm < f.gain_margin) {
                 f.gain_margin = gm;
@@ -107,10 +129,13 @@ LoopFigures analyseLoop(const FopdtPlant& m, const PidGains& g, double Tf, int g
         }
         prev_gain = gi;
         prev_band = bi;
+        prev_pred = pred_i;
     }
     // Golden-section search for the peak of the sensitivity between the neighbours of the grid maximum.
     double a = w[ms_at > 0 ? ms_at - 1 : 0], b = w[std::min(ms_at + 1, w.size() - 1)];
-    auto sens = [&](double x) { return 1.0 / std::abs(1.0 + controllerResponse(g, Tf, x) * plantResponse(m, x)); };
+    auto sens = [&](double x) {
+        return 1.0 / std::abs(1.0 + controllerResponse(g, Tf, x) * plantResponse(m, x) / denominator(x));
+    };
     const double r = (std::sqrt(5.0) - 1.0) / 2.0;
     for (int i = 0; i < 100 && b - a > 1e-12 * b; ++i) {
         const double c = b - r * (b - a), d = a + r * (b - a);

@@ -1,5 +1,6 @@
 #include "plot/plot_view.h"
 
+#include <QColor>
 #include <QKeyEvent>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -44,11 +45,17 @@ void PlotView::setSource(const PlotHistory* history, const QString& x_column, co
         delete line;
     }
     lines_.clear();
+    // The chart's theme has five colours and would give a sixth series the first one's: from the
+    // sixth on, colours of their own (the rest of the usual ten-colour categorical palette).
+    static const QColor more_colours[] = {QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
+                                          QColor(188, 189, 34), QColor(23, 190, 207)};
     for (const SeriesSpec& s : series) {
         auto* line = new QLineSeries(this);
         line->setUseOpenGL(false);  // offscreen and Xvfb have no GL; the decimated series are small anyway
         line->setName(s.label);
         chart()->addSeries(line);
+        if (lines_.size() >= 5)
+            line->setColor(more_colours[(lines_.size() - 5) % 5]);
         line->attachAxis(x_axis_);
         line->attachAxis(y_axis_);
         lines_.append(line);

@@ -94,6 +94,7 @@ bool RigRunBox::runOnRig(const QString& reference, double duration_s, double b_d
     c.pid.gains = controller.gains;
     c.pid.Tf_s = controller.Tf_s;
     c.feedforward = controller.feedforward;
+    c.smith = controller.smith;
     const QString reach = referenceOutOfReach(c, c.feedforward.get(), controller.plant ? &*controller.plant : nullptr);
     if (!reach.isEmpty()) {
         *error = tr("The %1").arg(reach);

@@ -32,6 +32,7 @@ struct RigRunController {
     double Tf_s = 0.0;
     std::shared_ptr<const Feedforward> feedforward;  // null: none
     std::optional<FopdtPlant> plant;                 // bounds the reference when no static model does
+    std::optional<FopdtPlant> smith;                 // a Smith predictor on this model
 };
 
 // Fills the controller for a rig with these limits; false with *error when there is none to run.

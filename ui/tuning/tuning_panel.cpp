@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <cmath>
@@ -29,6 +30,8 @@ namespace finlab::ui {
 namespace {
 const QStringList kFigureKeys{"pm", "gm", "ms", "wc", "ku", "pu", "overshoot", "rise", "settling", "hs_rmse"};
 const QStringList kPaperPresets{"paper-p100", "paper-p109", "paper-p120", "paper-pi", "paper-ff-p", "paper-ff-pi"};
+// IMC on the delay-free model with the Smith predictor ticked: `finlab tune --smith`.
+const QString kSmithRule = QStringLiteral("smith-imc");
 
 // As `finlab tune` prints its figures.
 QString num(double v, int precision = 4)
@@ -80,12 +83,15 @@ void TuningPanel::buildControls()
     rule_box_ = new QComboBox(controller_group_);
     rule_box_->setObjectName("tuningRule");
     rule_box_->addItems(tuningRuleNames());
+    rule_box_->addItem(kSmithRule);
     rule_box_->insertSeparator(rule_box_->count());
     rule_box_->addItems(kPaperPresets);
     rule_box_->insertSeparator(rule_box_->count());
     rule_box_->addItem(QStringLiteral("manual"));
     feedforward_ = new QCheckBox(controller_group_);
     feedforward_->setObjectName("feedforward");
+    smith_ = new QCheckBox(controller_group_);
+    smith_->setObjectName("smith");
     load_static_ = new QPushButton(controller_group_);
     load_static_->setObjectName("loadStatic");
     static_label_ = new QLabel(controller_group_);
@@ -102,6 +108,7 @@ void TuningPanel::buildControls()
         gain_labels_[i] = new QLabel(controller_group_);
         form->addRow(gain_labels_[i], boxes[i]);
     }
+    form->addRow(smith_);
     form->addRow(feedforward_);
     form->addRow(load_static_);
     form->addRow(static_label_);
@@ -161,6 +168,15 @@ void TuningPanel::buildControls()
     connect(type_box_, &QComboBox::currentIndexChanged, this, [this] { applyRule(); });
     connect(rule_box_, &QComboBox::currentIndexChanged, this, [this] { applyRule(); });
     connect(feedforward_, &QCheckBox::toggled, this, [this] { updateAnalysis(); });
+    connect(smith_, &QCheckBox::toggled, this, [this](bool on) {
+        // Without the predictor, smith-imc's gains are no longer what the rule means: they stay,
+        // as gains set by hand.
+        if (!on && rule_box_->currentText() == kSmithRule) {
+            const QSignalBlocker quiet(rule_box_);
+            rule_box_->setCurrentText(QStringLiteral("manual"));
+        }
+        updateAnalysis();
+    });
     for (QDoubleSpinBox* box : boxes)
         connect(box, &QDoubleSpinBox::valueChanged, this, [this] { gainsEdited(); });
     connect(run_box_, &RigRunBox::runRecorded, comparison_, &RunComparison::addRun);
@@ -221,6 +237,10 @@ void TuningPanel::setControllerType(const QString& type) { type_box_->setCurrent
 
 void TuningPanel::setFeedforward(bool on) { feedforward_->setChecked(on); }
 
+void TuningPanel::setSmithPredictor(bool on) { smith_->setChecked(on); }
+
+bool TuningPanel::smithPredictor() const { return smith_->isChecked(); }
+
 void TuningPanel::setGains(const PidGains& g)
 {
     rule_box_->blockSignals(true);
@@ -251,6 +271,17 @@ void TuningPanel::applyRule()
         feedforward_->setChecked(spec.feedforward);
         feedforward_->blockSignals(false);
         gains_ = *spec.preset;
+        Tf_s_ = 0.0;
+    } else if (name == kSmithRule) {
+        if (!has_model_)
+            return;
+        ControllerType type;
+        parseControllerType(type_box_->currentText(), &type);
+        {
+            const QSignalBlocker quiet(smith_);
+            smith_->setChecked(true);
+        }
+        gains_ = smithGains(plant_, type, -1.0);  // λ = L, as finlab track's smith-* controllers
         Tf_s_ = 0.0;
     } else if (has_model_) {
         TuningRule rule;
@@ -308,12 +339,13 @@ void TuningPanel::updateAnalysis()
         status_->setText(why);
         return;
     }
-    figures_ = analyseLoop(plant_, gains_, Tf_s_);
+    const bool smith = smith_->isChecked();
+    figures_ = analyseLoop(plant_, gains_, Tf_s_, 20000, smith ? std::optional<FopdtPlant>(plant_) : std::nullopt);
     ultimate_ = ultimatePoint(plant_);
     PidSettings settings;
     settings.gains = gains_;
     settings.Tf_s = Tf_s_;
-    responses_ = simulateTuningResponses(plant_, settings, 60.0, 20.0, feedforward_->isChecked());
+    responses_ = simulateTuningResponses(plant_, settings, 60.0, 20.0, feedforward_->isChecked(), smith);
     analysis_valid_ = true;
     const TuningResponses& r = responses_;
     const QString values[10] = {num(figures_.phase_margin_deg) + QStringLiteral(" °"),
@@ -361,7 +393,8 @@ QString TuningPanel::statusText() const { return status_->text(); }
 
 QString TuningPanel::controllerName() const
 {
-    return (feedforward_->isChecked() ? QStringLiteral("ff-") : QString()) + type_box_->currentText();
+    return (smith_->isChecked() ? QStringLiteral("smith-") : QString())
+           + (feedforward_->isChecked() ? QStringLiteral("ff-") : QString()) + type_box_->currentText();
 }
 
 bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b_deg, double f_hz, QString* error)
@@ -383,14 +416,18 @@ bool TuningPanel::currentController(const RigLimits& limits, RigRunController* o
     const QString rule_name = rule_box_->currentText();
     c.name = kPaperPresets.contains(rule_name)      ? rule_name
              : rule_name == QLatin1String("manual") ? tr("%1 by hand").arg(c.controller)
+             : rule_name == kSmithRule              ? QStringLiteral("%1 imc").arg(c.controller)  // "smith-pi imc"
                                                     : QStringLiteral("%1 %2").arg(c.controller, rule_name);
     // In the saved run's files, as `finlab track` words its own.
     c.gains_source = kPaperPresets.contains(rule_name)      ? QStringLiteral("paper")
                      : rule_name == QLatin1String("manual") ? QStringLiteral("set by hand")
+                     : rule_name == kSmithRule              ? QStringLiteral("imc on the delay-free FOPDT")
                                                             : rule_name + QStringLiteral(" on the FOPDT");
     c.gains = gains_;
     c.Tf_s = Tf_s_;
     c.plant = plant_;
+    if (smith_->isChecked())
+        c.smith = plant_;
     if (feedforward_->isChecked()) {
         if (static_source_.isEmpty()) {
             *error = tr("The feedforward needs a static model: load a finlab fit JSON");
@@ -441,6 +478,7 @@ void TuningPanel::retranslate()
     const QString gain_names[4] = {tr("Kp (deg/N)"), tr("Ki (deg/(N s))"), tr("Kd (deg s/N)"), tr("Tf (s)")};
     for (int i = 0; i < 4; ++i) gain_labels_[i]->setText(gain_names[i]);
     feedforward_->setText(tr("Feedforward (static model inverse)"));
+    smith_->setText(tr("Dead-time compensation (Smith predictor)"));
     load_static_->setText(tr("Load static model…"));
     if (!static_ff_)
         static_label_->setText(tr("On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K."));
@@ -451,8 +489,11 @@ void TuningPanel::retranslate()
     for (int i = 0; i < 10; ++i) figure_names_[i]->setText(names[i]);
     load_model_->setToolTip(tr("Read a FOPDT model: the JSON of finlab fit-step or of the model view"));
     type_box_->setToolTip(tr("P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt"));
-    rule_box_->setToolTip(tr("The tuning rules of finlab tune, the paper's gains, or manual (edit the gains)"));
+    rule_box_->setToolTip(tr("The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith "
+                             "predictor), the paper's gains, or manual (edit the gains)"));
     feedforward_->setToolTip(tr("Add the static model's inverse to the command (the ff- controllers of finlab track)"));
+    smith_->setToolTip(tr("Feed the controller the force the model predicts once its dead time has passed (the smith- "
+                          "controllers of finlab track); the margins are those of the loop with the predictor"));
     load_static_->setToolTip(tr("Read a static model (finlab fit JSON) for the feedforward on the rig"));
     kp_->setToolTip(tr("Proportional gain, deg of amplitude per N of error"));
     ki_->setToolTip(tr("Integral gain, deg per N·s"));

@@ -1,8 +1,9 @@
 #pragma once
-// Analysis > Controller tuning…: a P/PI/PID (optionally with the static model's feedforward) for
-// a FOPDT model, tuned by one of `finlab tune`'s rules, set to the paper's gains, or edited by
-// hand; the loop's margins and Ms and the simulated step and half-sine responses on the model
-// follow every change (core/control, as `finlab tune` computes them). "Run on rig" tracks a
+// Analysis > Controller tuning…: a P/PI/PID (optionally with the static model's feedforward, and
+// with a Smith predictor on the model) for a FOPDT model, tuned by one of `finlab tune`'s rules,
+// set to the paper's gains, or edited by hand; the loop's margins and Ms and the simulated step
+// and half-sine responses on the model follow every change (core/control, as `finlab tune`
+// computes them, `finlab tune --smith` with the predictor). "Run on rig" tracks a
 // reference on the connected rig through RigSession::startExperiment, as `finlab track` does;
 // every run is kept for comparison and saved in the sessions folder (RunComparison).
 #include <QWidget>
@@ -49,12 +50,15 @@ public:
     bool loadStaticModel(const QString& path, QString* error);
     bool hasModel() const { return has_model_; }
 
-    // "simc", "amigo", ... (tuningRuleNames()), "paper-p100", ..., or "manual".
+    // "simc", "amigo", ... (tuningRuleNames()), "smith-imc", "paper-p100", ..., or "manual".
     bool setRule(const QString& name);
     QString rule() const;
     // "p", "pi" or "pid".
     void setControllerType(const QString& type);
     void setFeedforward(bool on);
+    // A Smith predictor on the model: in the margins, the simulated responses and the run on the rig.
+    void setSmithPredictor(bool on);
+    bool smithPredictor() const;
     void setGains(const PidGains& g);
     const PidGains& gains() const { return gains_; }
     double filterTime() const { return Tf_s_; }
@@ -115,6 +119,7 @@ private:
     QComboBox* type_box_;
     QComboBox* rule_box_;
     QCheckBox* feedforward_;
+    QCheckBox* smith_;
     QPushButton* load_static_;
     QLabel* static_label_;
     QLabel* gain_labels_[4];
