@@ -221,7 +221,10 @@ int runRecord(const QStringList& args)
         out() << "no whole flapping cycle recorded: no cycle mean" << Qt::endl;
     const StreamHealth h = rig.health();
     out() << "stream: " << h.frames << " frames, " << h.crc_errors << " CRC errors, " << h.resyncs << " resyncs, "
-          << h.gaps << " gaps, " << h.stalls << " stalls" << Qt::endl;
+          << h.gaps << " gaps, " << h.stalls << " stalls";
+    if (h.sensor_losses > 0)
+        out() << ", sensor lost " << h.sensor_losses << " time(s) for " << QString::number(h.sensor_out_s, 'f', 2) << " s";
+    out() << Qt::endl;
     if (!h.warning.isEmpty())
         err() << "finlab record: warning: " << h.warning << Qt::endl;
     if (interrupted) {

@@ -410,6 +410,20 @@ private slots:
         QVERIFY(QRegularExpression("libmodbus 3\\.[0-9]+\\.[0-9]+").match(v).hasMatch());
     }
 
+    // A sensor that was lost and came back is counted in the status bar, with its time away.
+    void theStatusBarCountsSensorLosses()
+    {
+        StreamHealth h;
+        h.gaps = 3;
+        h.stalls = 1;
+        QCOMPARE(SessionStatusBar::streamText(h), QString("frames lost 3 · CRC errors 0 · stalls 1"));
+        h.sensor_losses = 2;
+        h.sensor_out_s = 3.46;
+        QCOMPARE(SessionStatusBar::streamText(h), QString("frames lost 3 · CRC errors 0 · stalls 1 · sensor lost 2× for 3.5 s"));
+        // The window shows it for the session's rig (the simulated rig loses nothing).
+        QVERIFY(w_->sessionStatusBar()->summary().contains(SessionStatusBar::streamText(session()->health())));
+    }
+
     // Up to ten series (the tuning panel overlays a reference and every run) each have a colour
     // of their own; the chart's theme alone has five.
     void tenSeriesHaveTenColours()

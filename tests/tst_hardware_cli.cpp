@@ -188,6 +188,10 @@ private slots:
         const double jump_s = ts[after] - ts[after - 1];
         QVERIFY2(jump_s > out_for_s - 0.05 && jump_s < finished_after_s,
                  qPrintable(QString("t_s jumped %1 s over an outage of %2-%3 s").arg(jump_s).arg(out_for_s).arg(finished_after_s)));
+        // The summary says how long: the slots the time skipped.
+        const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
+        const QString said = QString("sensor lost 1 time(s) for %1 s").arg(jump_s - 0.01, 0, 'f', 2);
+        QVERIFY2(out.contains(said), qPrintable(out + " / " + said));
     }
 
     void silentServoLinkEndsTheRecordingWithTheTailStopped()

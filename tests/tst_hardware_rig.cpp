@@ -183,6 +183,9 @@ private slots:
                  qPrintable(QString("t_s jumped %1 s over an outage of %2-%3 s").arg(jump_s).arg(out_for_s).arg(back_after_s)));
         for (std::size_t i = before + 1; i < samples.size(); ++i)
             QVERIFY(samples[i].t_s > samples[i - 1].t_s);
+        // The health says how long the sensor was away: the slots the sample time skipped.
+        QVERIFY2(std::abs(h.sensor_out_s - (jump_s - 0.01)) < 1e-6,
+                 qPrintable(QString("out %1 s, t_s jumped %2 s").arg(h.sensor_out_s).arg(jump_s)));
         // The commanded phase ran on only until the tail was centred, when the loss was noticed
         // (200 ms without a frame), not through the whole outage at 1 Hz; centred, it stands.
         const double phase_jump = samples[before].phase_cycles - phase_before;

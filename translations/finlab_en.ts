@@ -1848,14 +1848,19 @@
         <translation>%1 samples/s</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="36"/>
+        <location filename="../ui/session_status_bar.cpp" line="44"/>
+        <source>Frames lost (10 ms slots with no frame), frames rejected by their CRC, pauses the stream recovered from, and the times the sensor was lost and how long it was away in all</source>
+        <translation>Frames lost (10 ms slots with no frame), frames rejected by their CRC, pauses the stream recovered from, and the times the sensor was lost and how long it was away in all</translation>
+    </message>
+    <message>
+        <location filename="../ui/session_status_bar.cpp" line="52"/>
         <source>frames lost %1 · CRC errors %2 · stalls %3</source>
         <translation>frames lost %1 · CRC errors %2 · stalls %3</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="44"/>
-        <source>Frames lost (10 ms slots with no frame), frames rejected by their CRC, and pauses the stream recovered from</source>
-        <translation>Frames lost (10 ms slots with no frame), frames rejected by their CRC, and pauses the stream recovered from</translation>
+        <location filename="../ui/session_status_bar.cpp" line="54"/>
+        <source> · sensor lost %1× for %2 s</source>
+        <translation> · sensor lost %1× for %2 s</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="37"/>
@@ -1888,12 +1893,12 @@
         <translation>Samples received per second (real time)</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="45"/>
+        <location filename="../ui/session_status_bar.cpp" line="46"/>
         <source>Recording state</source>
         <translation>Recording state</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="46"/>
+        <location filename="../ui/session_status_bar.cpp" line="47"/>
         <source>Time since the recording started, or since connecting</source>
         <translation>Time since the recording started, or since connecting</translation>
     </message>

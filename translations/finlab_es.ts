@@ -1848,14 +1848,19 @@
         <translation>%1 muestras/s</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="36"/>
+        <location filename="../ui/session_status_bar.cpp" line="44"/>
+        <source>Frames lost (10 ms slots with no frame), frames rejected by their CRC, pauses the stream recovered from, and the times the sensor was lost and how long it was away in all</source>
+        <translation>Tramas perdidas (intervalos de 10 ms sin trama), tramas rechazadas por su CRC, pausas de las que el flujo se recuperó, y las veces que se perdió el sensor y cuánto tiempo estuvo ausente en total</translation>
+    </message>
+    <message>
+        <location filename="../ui/session_status_bar.cpp" line="52"/>
         <source>frames lost %1 · CRC errors %2 · stalls %3</source>
         <translation>tramas perdidas %1 · errores de CRC %2 · pausas %3</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="44"/>
-        <source>Frames lost (10 ms slots with no frame), frames rejected by their CRC, and pauses the stream recovered from</source>
-        <translation>Tramas perdidas (intervalos de 10 ms sin trama), tramas rechazadas por su CRC y pausas de las que el flujo se recuperó</translation>
+        <location filename="../ui/session_status_bar.cpp" line="54"/>
+        <source> · sensor lost %1× for %2 s</source>
+        <translation> · sensor perdido %1× durante %2 s</translation>
     </message>
     <message>
         <location filename="../ui/session_status_bar.cpp" line="37"/>
@@ -1888,12 +1893,12 @@
         <translation>Muestras recibidas por segundo (tiempo real)</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="45"/>
+        <location filename="../ui/session_status_bar.cpp" line="46"/>
         <source>Recording state</source>
         <translation>Estado de la grabación</translation>
     </message>
     <message>
-        <location filename="../ui/session_status_bar.cpp" line="46"/>
+        <location filename="../ui/session_status_bar.cpp" line="47"/>
         <source>Time since the recording started, or since connecting</source>
         <translation>Tiempo desde que empezó la grabación, o desde la conexión</translation>
     </message>

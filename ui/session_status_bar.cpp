@@ -33,7 +33,7 @@ void SessionStatusBar::update()
     connection_->setText(on ? tr("connected") : tr("disconnected"));
     const StreamHealth h = s.health();
     rate_->setText(tr("%1 samples/s").arg(on ? s.measuredRateHz() : 0.0, 0, 'f', 0));
-    errors_->setText(tr("frames lost %1 · CRC errors %2 · stalls %3").arg(h.gaps).arg(h.crc_errors).arg(h.stalls));
+    errors_->setText(streamText(h));
     recording_->setText(s.isRecording() ? tr("● recording (%1 samples)").arg(s.recordedRows()) : tr("not recording"));
     recording_->setStyleSheet(s.isRecording() ? "color: #b00020; font-weight: bold" : QString());
     const int secs = static_cast<int>(s.elapsedSeconds());
@@ -41,9 +41,18 @@ void SessionStatusBar::update()
     rig_->setToolTip(tr("The rig in use"));
     connection_->setToolTip(tr("Whether the rig is open and streaming"));
     rate_->setToolTip(tr("Samples received per second (real time)"));
-    errors_->setToolTip(tr("Frames lost (10 ms slots with no frame), frames rejected by their CRC, and pauses the stream recovered from"));
+    errors_->setToolTip(tr("Frames lost (10 ms slots with no frame), frames rejected by their CRC, pauses the stream "
+                           "recovered from, and the times the sensor was lost and how long it was away in all"));
     recording_->setToolTip(tr("Recording state"));
     elapsed_->setToolTip(tr("Time since the recording started, or since connecting"));
+}
+
+QString SessionStatusBar::streamText(const StreamHealth& h)
+{
+    QString text = tr("frames lost %1 · CRC errors %2 · stalls %3").arg(h.gaps).arg(h.crc_errors).arg(h.stalls);
+    if (h.sensor_losses > 0)
+        text += tr(" · sensor lost %1× for %2 s").arg(h.sensor_losses).arg(h.sensor_out_s, 0, 'f', 1);
+    return text;
 }
 
 QString SessionStatusBar::summary() const

@@ -381,6 +381,7 @@ StreamHealth Ft300Sensor::health() const
     h.frames_per_s = rate_;
     h.connected = connected_;
     h.sensor_losses = losses_;
+    h.sensor_out_s = static_cast<double>(clock_.outageSlots()) * clock_.period();
     h.warning = lost_ ? QStringLiteral("FT300 on %1 lost; reconnecting").arg(config_.port) : latency_warning_;
     return h;
 }

@@ -23,6 +23,7 @@ struct StreamHealth {
     double frames_per_s = 0.0;
     bool connected = false;
     quint64 sensor_losses = 0;  // times the sensor was lost (cable pulled, powered off); it reconnects itself
+    double sensor_out_s = 0.0;  // how long it was away over all those losses (the slots sample times skip)
     quint64 servo_losses = 0;   // times the servo link stopped answering
     bool servo_alive = true;    // false while the servo link is silent (true without a servo)
     QString warning;         // e.g. the USB latency timer caps the stream rate
