@@ -110,7 +110,8 @@ int runRecord(const QStringList& args)
     p.addOption({"tare", "Seconds of still tail averaged for the tare before flapping (default 2; 0: no tare).", "S"});
     p.addOption({"out", "Output samples CSV.", "FILE.csv"});
     p.addOption({"ride-out", "Ride out a lost sensor or a silent servo link for up to this many seconds: the tail "
-                             "stops, and flaps again when samples return; the recording goes on (default 0: the "
+                             "stops, and flaps again when samples return; the recording goes on. An outage during "
+                             "the tare is waited out the same way and the tare taken again (default 0: the "
                              "recording ends at the first outage, its rows kept).", "S"});
     int code = 0;
     if (!parseOrExit(p, args, cmd,
@@ -147,8 +148,22 @@ int runRecord(const QStringList& args)
             return fail(cmd, why, kBadInput);
     }
 
+    // With --ride-out, an outage during the tare is waited out too, and the tare taken again.
+    OutageHandling tare_outage;
+    if (ride_out_s > 0.0) {
+        tare_outage.patience_reads = static_cast<int>(std::ceil(ride_out_s));
+        tare_outage.stop = &stopRequested();
+        tare_outage.lost = [&](const QString& why) {
+            err() << "finlab record: " << why << "; waiting up to " << ride_out_s << " s for it to return (during the tare)"
+                  << Qt::endl;
+        };
+        tare_outage.recovered = [&](QString*) {
+            err() << "finlab record: samples flow again; taring again" << Qt::endl;
+            return true;
+        };
+    }
     CommandRig device(cmd, rig_options);
-    if (const int failed = device.open(tare_s); failed != kOk)
+    if (const int failed = device.open(tare_s, ride_out_s > 0.0 ? &tare_outage : nullptr); failed != kOk)
         return failed;
     Rig& rig = device.rig();
     AcquisitionPipeline& pipeline = device.pipeline();

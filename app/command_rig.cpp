@@ -9,7 +9,7 @@ CommandRig::CommandRig(const QString& command, const RigOptions& options)
 {
 }
 
-int CommandRig::open(double tare_s)
+int CommandRig::open(double tare_s, const OutageHandling* ride_out)
 {
     QString message;
     rig_ = options_.makeRig(&message);
@@ -19,7 +19,12 @@ int CommandRig::open(double tare_s)
     if (!rig_->open(&message))
         return fail(command_, message, kRuntimeFailure);
     loop_ = std::make_unique<AcquisitionLoop>(*rig_, pipeline_);
-    if (tare_s > 0.0 && !loop_->tare(tare_s, &message))
+    if (tare_s <= 0.0)
+        return kOk;
+    constexpr int kTareAttempts = 3;
+    const bool tared = ride_out ? loop_->tareRidingOut(tare_s, *ride_out, kTareAttempts, &message)
+                                : loop_->tare(tare_s, &message);
+    if (!tared)
         return abort(message);
     return kOk;
 }

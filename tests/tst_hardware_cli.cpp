@@ -194,6 +194,42 @@ private slots:
         QVERIFY2(out.contains(said), qPrintable(out + " / " + said));
     }
 
+    // With --ride-out a cable pulled during the tare is waited out too: the tare is taken again
+    // from its start once frames return, and the recording then runs as asked.
+    void rideOutWaitsOutALostSensorDuringTheTare()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("tare.csv");
+        QProcess p;
+        p.start(FINLAB_BIN, recordFlapping(fake, fw, "1", csv, {"--tare", "1.5", "--ride-out", "20"}));
+        QVERIFY(p.waitForStarted());
+        for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)  // half a second into the tare
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        fake.vanish();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+        QVERIFY(fw.received().filter(QRegularExpression("^W")).isEmpty());  // still taring, the tail centred
+        fake.reappear();
+        QVERIFY(p.waitForFinished(30000));
+        const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+        QVERIFY2(p.exitCode() == 0, qPrintable(err));
+        QVERIFY2(err.contains(QRegularExpression("finlab record: FT300 on \\S+: .*; waiting up to 20 s for it to return \\(during the tare\\)")),
+                 qPrintable(err));
+        QVERIFY2(err.contains("samples flow again; taring again"), qPrintable(err));
+        qInfo("%s", qPrintable(err.trimmed()));
+        // Flapped once, after the second tare, and centred at the end; every row recorded.
+        const QStringList lines = fw.received().filter(QRegularExpression("^[^?]"));
+        QVERIFY2(lines.filter(QRegularExpression("^W 20")).size() == 1, qPrintable(lines.join(" | ")));
+        QCOMPARE(lines.back(), QStringLiteral("S"));
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(100));
+        QVERIFY2(t.meta.value("tare_offsets").endsWith("(Fx Fy Fz N, Mx My Mz N*m)"), qPrintable(t.meta.value("tare_offsets")));
+    }
+
     void silentServoLinkEndsTheRecordingWithTheTailStopped()
     {
         FakeFt300 fake;

@@ -84,4 +84,26 @@ bool AcquisitionLoop::tare(double seconds, QString* error)
     }
 }
 
+bool AcquisitionLoop::tareRidingOut(double seconds, const OutageHandling& handling, int attempts, QString* error,
+                                    const std::function<void()>& after_wait)
+{
+    bool ok = tare(seconds, error);
+    auto stopped = [&] { return handling.stop && handling.stop->load(); };
+    for (int attempt = 1; !ok && attempt < attempts && handling.patience_reads > 0 && !stopped() &&
+                          isRecoverableOutage(rig_.health());
+         ++attempt) {
+        setOutageHandling(handling);
+        // Until the first read after the outage is handed out: its samples are no still-tail
+        // samples of the new tare's (tare() starts from a fresh read).
+        if (!runUntil([this](const ProcessedSample&) { return !hasQueuedSamples(); }, error))
+            return false;  // gave up waiting, or stopped meanwhile
+        if (after_wait)
+            after_wait();
+        if (error)
+            error->clear();
+        ok = tare(seconds, error);
+    }
+    return ok;
+}
+
 }  // namespace finlab

@@ -120,21 +120,11 @@ void AcquisitionThread::run()
         const double tare_s = tare_s_.exchange(0.0);
         if (tare_s > 0.0) {
             tap.flush();
-            bool ok = loop_.tare(tare_s, &error);
             // A sensor lost (or a servo link gone silent) in the middle of a tare is waited out
             // like any other outage, and the tare starts again once samples flow: a blink of the
-            // cable while taring does not end the connection.
-            for (int attempt = 1; !ok && !stop_ && outage_notice_ && attempt < kTareAttempts &&
-                                  isRecoverableOutage(rig_.health());
-                 ++attempt) {
-                loop_.setOutageHandling(live_outage);
-                // Until the first read after it is handed out: those samples reach the history.
-                if (!loop_.runUntil([this](const ProcessedSample&) { return !loop_.hasQueuedSamples(); }, &error))
-                    break;  // gave up waiting, or disconnected meanwhile
-                tap.flush();
-                error.clear();
-                ok = loop_.tare(tare_s, &error);
-            }
+            // cable while taring does not end the connection. The samples read meanwhile reach
+            // the history.
+            const bool ok = loop_.tareRidingOut(tare_s, live_outage, kTareAttempts, &error, [&] { tap.flush(); });
             if (!ok && stop_)
                 break;  // disconnected while waiting for the rig: not a failure
             tare_done_(ok, pipeline_.tare(), ok ? QString() : error);
