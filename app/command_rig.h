@@ -21,7 +21,7 @@ public:
     // kOk when the rig is open and, for tare_s > 0, tared over tare_s seconds; otherwise the
     // exit code (kRuntimeFailure), with "finlab COMMAND: why" on stderr and the tail centred.
     // With `ride_out` a tare that an outage interrupts is waited out and taken again (up to three
-    // tares in all); the handling stays installed on the loop.
+    // tares in all); after such an outage the loop keeps that handling until given another.
     int open(double tare_s, const OutageHandling* ride_out = nullptr);
     // Closes the rig (the tail is centred) and fails the command with `why`: kRuntimeFailure.
     int abort(const QString& why);

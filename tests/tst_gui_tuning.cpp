@@ -145,6 +145,10 @@ private slots:
         panel.setSmithPredictor(false);
         QCOMPARE(panel.rule(), QString("manual"));
         QCOMPARE(panel.gains().Kp, imc.Kp);
+        // The paper's controllers have no predictor: choosing one unticks it.
+        QVERIFY(panel.setRule("smith-imc"));
+        QVERIFY(panel.setRule("paper-pi"));
+        QVERIFY(!panel.smithPredictor());
     }
 
     void editingAGainMovesTheMarginsAndTheResponse()

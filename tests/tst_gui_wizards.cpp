@@ -650,6 +650,10 @@ private slots:
             return w->paramsPage()->folderEdit()->text().startsWith(tmp_.filePath("elsewhere") + "/step-");
         });
         QVERIFY(newest != profiles.end());
+        // A blank sessions folder is the default one, never the working directory.
+        window.recordingPanel()->setBaseFolder("  ");
+        QCOMPARE(window.recordingPanel()->baseFolder(), RecordingPanel::defaultFolder());
+        QVERIFY(QDir::isAbsolutePath(RecordingPanel::defaultFolder()));
         language.apply("es");
         QCOMPARE(menu->title(), QString("E&xperimentos"));
         QCOMPARE(menu->stepAction()->text(), QString("Ensayo de &escalón…"));

@@ -22,7 +22,7 @@ RecordingPanel::RecordingPanel(RigSession* session, std::function<QJsonObject()>
     folder_label_ = new QLabel(this);
     folder_ = new QLineEdit(this);
     folder_->setObjectName("recordFolder");
-    folder_->setText(QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).filePath("FinLab"));
+    folder_->setText(defaultFolder());
     browse_ = new QPushButton(this);
     browse_->setObjectName("browseFolderButton");
     notes_label_ = new QLabel(this);
@@ -75,7 +75,16 @@ RecordingPanel::RecordingPanel(RigSession* session, std::function<QJsonObject()>
     retranslate();
 }
 
-QString RecordingPanel::baseFolder() const { return folder_->text(); }
+QString RecordingPanel::defaultFolder()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).filePath("FinLab");
+}
+
+QString RecordingPanel::baseFolder() const
+{
+    const QString folder = folder_->text().trimmed();
+    return folder.isEmpty() ? defaultFolder() : folder;  // never the working directory by accident
+}
 void RecordingPanel::setBaseFolder(const QString& folder) { folder_->setText(folder); }
 QString RecordingPanel::notes() const { return notes_->toPlainText(); }
 void RecordingPanel::setNotes(const QString& notes) { notes_->setPlainText(notes); }
@@ -83,7 +92,7 @@ void RecordingPanel::setNotes(const QString& notes) { notes_->setPlainText(notes
 bool RecordingPanel::startRecording()
 {
     QString error;
-    if (!session_->startRecording(folder_->text(), notes(), parameters_(), &error)) {
+    if (!session_->startRecording(baseFolder(), notes(), parameters_(), &error)) {
         emit message(tr("Cannot record: %1").arg(error));
         return false;
     }

@@ -22,7 +22,10 @@ public:
     // `parameters` gives what the run is asked to do (a, b, f, tow speed) at the start.
     RecordingPanel(RigSession* session, std::function<QJsonObject()> parameters, QWidget* parent = nullptr);
 
+    // The sessions folder: recordings, the experiment wizards' sessions and the tuning panel's
+    // rig runs go in here. A blank field means the default (Documents/FinLab).
     QString baseFolder() const;
+    static QString defaultFolder();
     void setBaseFolder(const QString& folder);
     QString notes() const;
     void setNotes(const QString& notes);

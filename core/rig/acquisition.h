@@ -55,8 +55,8 @@ public:
     // Averages `seconds` of raw wrenches with the tail centred and installs them as the tare.
     bool tare(double seconds, QString* error);
     // tare(), riding out a lost sensor or a silent servo link with `handling` (installed as the
-    // loop's outage handling): a tare an outage interrupts is taken again from its start once
-    // samples flow, up to `attempts` tares in all. The samples read in between go to the
+    // loop's outage handling once an outage interrupts a tare): a tare an outage interrupts is
+    // taken again from its start once samples flow, up to `attempts` tares in all. The samples read in between go to the
     // consumers, and `after_wait` runs when they have (e.g. to hand them on).
     bool tareRidingOut(double seconds, const OutageHandling& handling, int attempts, QString* error,
                        const std::function<void()>& after_wait = {});

@@ -270,6 +270,10 @@ void TuningPanel::applyRule()
         feedforward_->blockSignals(true);
         feedforward_->setChecked(spec.feedforward);
         feedforward_->blockSignals(false);
+        {
+            const QSignalBlocker quiet(smith_);  // the paper's controllers have no predictor
+            smith_->setChecked(false);
+        }
         gains_ = *spec.preset;
         Tf_s_ = 0.0;
     } else if (name == kSmithRule) {
