@@ -21,8 +21,7 @@ int CommandRig::open(double tare_s, const OutageHandling* ride_out)
     loop_ = std::make_unique<AcquisitionLoop>(*rig_, pipeline_);
     if (tare_s <= 0.0)
         return kOk;
-    constexpr int kTareAttempts = 3;
-    const bool tared = ride_out ? loop_->tareRidingOut(tare_s, *ride_out, kTareAttempts, &message)
+    const bool tared = ride_out ? loop_->tareRidingOut(tare_s, *ride_out, AcquisitionLoop::kTareAttempts, &message)
                                 : loop_->tare(tare_s, &message);
     if (!tared)
         return abort(message);

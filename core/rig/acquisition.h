@@ -60,6 +60,9 @@ public:
     // consumers, and `after_wait` runs when they have (e.g. to hand them on).
     bool tareRidingOut(double seconds, const OutageHandling& handling, int attempts, QString* error,
                        const std::function<void()>& after_wait = {});
+    // The tares in all that the live view and `finlab record --ride-out` allow when outages
+    // interrupt them; a tare that no outage interrupted fails at once.
+    static constexpr int kTareAttempts = 3;
 
     const ProcessedSample& last() const { return last_; }
     // Samples of the last read that runUntil has not handed out yet.

@@ -124,7 +124,7 @@ void AcquisitionThread::run()
             // like any other outage, and the tare starts again once samples flow: a blink of the
             // cable while taring does not end the connection. The samples read meanwhile reach
             // the history.
-            const bool ok = loop_.tareRidingOut(tare_s, live_outage, kTareAttempts, &error, [&] { tap.flush(); });
+            const bool ok = loop_.tareRidingOut(tare_s, live_outage, AcquisitionLoop::kTareAttempts, &error, [&] { tap.flush(); });
             if (!ok && stop_)
                 break;  // disconnected while waiting for the rig: not a failure
             tare_done_(ok, pipeline_.tare(), ok ? QString() : error);

@@ -33,9 +33,6 @@ public:
     // Outside experiments, an outage is waited out for this many failed reads (1 s each) before
     // the session fails; an experiment job handles outages its own way.
     static constexpr int kOutagePatienceReads = 120;
-    // A tare that an outage interrupts is started again once it is waited out, up to this many
-    // tares in all; a tare that no outage interrupted fails at once.
-    static constexpr int kTareAttempts = 3;
 
     AcquisitionThread(Rig& rig, ForceMapping mapping, Deliver deliver, TareDone tare_done, Failed failed);
     ~AcquisitionThread() override;
