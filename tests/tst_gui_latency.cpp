@@ -87,7 +87,13 @@ private slots:
         std::sort(latencies.begin(), latencies.end());
         qInfo("one refresh of the whole hour: %lld ms; 0-ms timer latency: median %lld ms, max %lld ms",
               one_refresh_ms, latencies[latencies.size() / 2], latencies.back());
+#if defined(__SANITIZE_ADDRESS__)
+        // Under AddressSanitizer one refresh of the hour alone can take longer than the bound
+        // (325 ms was seen on a loaded machine): the bound is checked in the normal build.
+        qInfo("sanitized build: the 200 ms bound is checked in the normal build");
+#else
         QVERIFY2(latencies.back() < 200, "the event loop stalled for 200 ms or more");
+#endif
     }
 };
 
