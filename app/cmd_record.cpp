@@ -201,8 +201,7 @@ int runRecord(const QStringList& args)
                   << writer.rows() << " samples so far)" << Qt::endl;
         };
         outage.recovered = [&](QString* error) {
-            // The cycle means must not average across the outage; the rig has stopped the tail.
-            pipeline.resetAverages();
+            // The loop has restarted the cycle means; the rig has stopped the tail.
             if (drives_tail && !rig.setWaveform(w, error))
                 return false;
             err() << "finlab record: samples flow again; recording on" << Qt::endl;

@@ -138,8 +138,10 @@ int runSweep(const QStringList& args)
     AcquisitionLoop loop(*rig, pipeline);
     SweepJob job(session, plan, {tare_s, !p.isSet("no-samples"), resume});
     std::size_t every = 1;
+    bool taring = tare_s > 0.0;  // until the runner starts
     SweepJob::Callbacks callbacks;
     callbacks.started = [&](const SweepProgress& start) {
+        taring = false;
         out() << (resume ? "resuming " : "starting ") << "plan " << plan.name << " (" << strategyName(plan.strategy)
               << ") in " << dir << ": " << start.completed << " tests done, " << (start.planned - start.completed)
               << (plan.strategy == SweepPlan::Strategy::Adaptive ? " at most" : "") << " to go, estimated tank time "
@@ -155,10 +157,17 @@ int runSweep(const QStringList& args)
               << QString::number(r.lateral_N, 'f', 4) << " N; tank time " << formatDuration(pr.elapsed_s) << ", about "
               << formatDuration(pr.remaining_s) << " left" << Qt::endl;
     };
-    callbacks.interrupted = [&](const QString& why) {
-        err() << "finlab sweep: " << why << "; the test in progress will be run again" << Qt::endl;
-    };
     job.setCallbacks(callbacks);
+    // A lost sensor or a silent servo link is waited out, in the tare as in the tests.
+    const int patience_s = SweepJobOptions{}.outage_patience_reads;  // the loop reads with a 1 s timeout
+    loop.setOutageObserver([&](bool lost, const QString& why) {
+        if (lost)
+            err() << "finlab sweep: " << why << "; waiting up to " << patience_s << " s for it to return"
+                  << (taring ? " (during the tare)" : "; the test in progress will be run again") << Qt::endl;
+        else
+            err() << "finlab sweep: samples flow again; " << (taring ? "taring again" : "running the interrupted test again")
+                  << Qt::endl;
+    });
     QElapsedTimer wall;
     wall.start();
     const bool ok = job.run(loop, &stopRequested(), &message);

@@ -62,7 +62,7 @@ std::vector<TestResult> runPlan(const SweepPlan& plan, quint64 seed, std::vector
                              return true;
                          },
                          {},
-                         {}, {}});
+                         {}});
     QString error;
     if (!runner.run(bench.loop, &error))
         qFatal("sweep failed: %s", qPrintable(error));
@@ -313,7 +313,7 @@ private slots:
                                  return true;
                              },
                              {},
-                             {}, {}});
+                             {}});
         bench.loop.addConsumer(&runner);
         QString error;
         QVERIFY(bench.loop.runUntil([&](const ProcessedSample&) { return runner.state() == SweepRunner::State::Paused; }, &error));

@@ -31,6 +31,7 @@
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
 #include "support/analysis_sessions.h"
+#include "support/outage_rig.h"
 #include "language.h"
 #include "main_window.h"
 #include "recording_panel.h"
@@ -440,6 +441,56 @@ private slots:
         QCOMPARE(wizard.resultsPage()->table()->rowCount(), 12);
         QCOMPARE(readResults(dir).size(), std::size_t(12));
         session.disconnectRig();
+    }
+
+    // A sensor lost during the sweep's tare or one of its tests: the run page says what was lost
+    // and what happens next, the tail is centred, and once the sensor is back the sweep ends with
+    // every test.
+    void theRunPageSaysWhenTheSweepWaitsForALostSensor()
+    {
+        struct Case {
+            double lose_after_s;  // of rig time after the run starts
+            const char* says;
+        };
+        for (const Case& c : {Case{0.5, "the tare is taken again when it is back"},
+                              Case{4.0, "the test in progress is run again when it is back"}}) {
+            OutageRig* rig = nullptr;
+            RigSession session([&](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+                auto r = std::make_unique<OutageRig>(sim, std::numeric_limits<double>::infinity(), 1000000);
+                rig = r.get();
+                return r;
+            });
+            // At twenty times real time: the rig behind the outage has no virtual-time switch.
+            SimRigConfig sim = sim_;
+            sim.speed = 20.0;
+            QString error;
+            QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+            const QString dir = tmp_.filePath(QString("outage_%1").arg(c.lose_after_s));
+            SweepWizard wizard(&session, dir);
+            QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+            wizard.show();
+            enterSmallPlan(wizard.planPage());
+            wizard.planPage()->folderEdit()->setText(dir);
+            wizard.next();
+            wizard.next();
+            QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
+            rig->loseAfter(c.lose_after_s);
+            QLabel* status = wizard.runPage()->statusLabel();
+            QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
+            QVERIFY2(status->text().contains("FT300 on /dev/test lost") && status->text().contains(c.says),
+                     qPrintable(status->text()));
+            QCOMPARE(rig->amplitudeDeg(), 0.0);
+            QVERIFY2(wizard.runPage()->commandLabel()->text().contains("stays centred until the device is back"),
+                     qPrintable(wizard.runPage()->commandLabel()->text()));
+            QVERIFY(ended.isEmpty());
+            rig->release();
+            QVERIFY(QTest::qWaitFor([&] { return wizard.runPage()->commandLabel()->text().contains("a = "); }, 10000));
+            QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
+            QCOMPARE(ended.at(0).at(0).toBool(), true);
+            QCOMPARE(readResults(dir).size(), std::size_t(12));
+            QCOMPARE(rig->health().sensor_losses, quint64(1));
+            session.disconnectRig();
+        }
     }
 
     void theWindowAndTheCommandResumeEachOthersSweeps()

@@ -230,6 +230,61 @@ private slots:
         QVERIFY2(t.meta.value("tare_offsets").endsWith("(Fx Fy Fz N, Mx My Mz N*m)"), qPrintable(t.meta.value("tare_offsets")));
     }
 
+    // `finlab sweep` on the hardware rig waits a pulled cable out in its tare (and tares again)
+    // and in a test (which it runs again), saying so, and ends with every test.
+    void sweepWaitsOutALostSensorInTheTareAndInATest()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        QFile plan(dir.filePath("one.json"));  // one test of about 2.3 s
+        QVERIFY(plan.open(QIODevice::WriteOnly));
+        plan.write(R"({"name": "one", "a_deg": {"from": 20, "to": 20, "step": 10}, "b_deg": {"from": 0, "to": 0, "step": 10},
+            "f_Hz": {"from": 2, "to": 2, "step": 0.2}, "cycles_per_test": 2, "settling_cycles": 2, "min_settling_s": 1})");
+        plan.close();
+        const QString out = dir.filePath("sweep");
+        QProcess p;
+        p.start(FINLAB_BIN, {"sweep", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--plan",
+                             plan.fileName(), "--out", out, "--tare", "1.5"});
+        QVERIFY(p.waitForStarted());
+        auto pullFor = [&](int ms) {
+            fake.vanish();
+            std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+            fake.reappear();
+        };
+        auto flaps = [&] { return fw.received().filter(QRegularExpression("^W 20")).size(); };
+        for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)  // half a second into the tare
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        pullFor(1000);
+        QCOMPARE(flaps(), 0);  // still taring, the tail centred
+        for (int i = 0; i < 1000 && flaps() == 0; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the test
+        pullFor(1000);
+        QVERIFY(p.waitForFinished(30000));
+        const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+        QVERIFY2(p.exitCode() == 0, qPrintable(err));
+        qInfo("%s", qPrintable(err.trimmed()));
+        const QRegularExpression lost_in_tare(
+            "finlab sweep: FT300 on \\S+.*; waiting up to 120 s for it to return \\(during the tare\\)\n"
+            "finlab sweep: samples flow again; taring again\n");
+        const QRegularExpression lost_in_test(
+            "finlab sweep: FT300 on \\S+.*; waiting up to 120 s for it to return; the test in progress will be run "
+            "again\n"
+            "finlab sweep: samples flow again; running the interrupted test again\n");
+        QVERIFY2(err.contains(lost_in_tare) && err.contains(lost_in_test), qPrintable(err));
+        // Stopped at the pull, flapped again for the test run again, centred at the end.
+        const QStringList lines = fw.received().filter(QRegularExpression("^[^?]"));
+        QVERIFY2(lines.filter(QRegularExpression("^W 20")).size() == 2, qPrintable(lines.join(" | ")));
+        QCOMPARE(lines.back(), QStringLiteral("S"));
+        CsvTable results;
+        QVERIFY2(CsvTable::read(out + "/results.csv", &results, &e), qPrintable(e));
+        QCOMPARE(results.rows(), std::size_t(1));
+        QVERIFY(QFile::exists(out + "/summary.json"));
+    }
+
     void silentServoLinkEndsTheRecordingWithTheTailStopped()
     {
         FakeFt300 fake;

@@ -188,7 +188,7 @@ private slots:
                                      return true;
                                  },
                                  {},
-                                 {}, {}});
+                                 {}});
             QVERIFY2(runner.run(bench.loop, &error), qPrintable(error));
             QVERIFY2(bench.rig.violations().isEmpty(), qPrintable(bench.rig.violations().join("\n")));
             QCOMPARE(bench.rig.last(), TailWaveform{});  // centred at the end

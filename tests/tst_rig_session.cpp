@@ -2,15 +2,19 @@
 // history as they are read, the tail is the experiment's while it runs (the window's commands
 // are refused), Stop aborts it, and the tail is centred when it ends, however it ends.
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <atomic>
 #include <thread>
 
+#include "experiments/session_metadata.h"
+#include "experiments/sweep_job.h"
+#include "experiments/sweep_session.h"
 #include "rig/sim/sim_rig.h"
 #include "session/acquisition_thread.h"
 #include "session/rig_session.h"
 #include "support/analysis_sessions.h"
-#include "support/forwarding_rig.h"
+#include "support/outage_rig.h"
 
 using namespace finlab;
 using namespace finlab::testing;
@@ -37,69 +41,58 @@ ExperimentJob flapFor(Rig** rig_out, double seconds, std::atomic<int>* samples_s
             error);
     };
 }
-// The simulator behind a sensor that is lost once `lose_at_s` of rig time has been read, as the
-// hardware rig reports it: the tail is stopped, reads fail with health().connected false, and
-// after `failed_reads` of them, or release(), samples flow again (time runs on).
-struct OwnsSimRig {  // constructed before ForwardingRig, which refers to it
-    explicit OwnsSimRig(const SimRigConfig& config) : sim(config) {}
-    SimRig sim;
+
+constexpr double kNever = std::numeric_limits<double>::infinity();  // an OutageRig armed by loseAfter()
+
+// A sweep of two tests (a = 20 and 30 deg at 2 Hz, about 2.5 s of rig time each) that tares for
+// `tare_s` first, run on a session's acquisition thread as the sweep wizard runs it.
+struct SessionSweep {
+    explicit SessionSweep(double tare_s)
+    {
+        plan.a = {20, 30, 10};
+        plan.b = {0, 0, 10};
+        plan.f = {2.0, 2.0, 0.2};
+        plan.cycles_per_test = 2;
+        plan.settling_cycles = 2;
+        plan.min_settling_s = 1.0;
+        QString error;
+        if (!sweep.create(dir.filePath("sweep"), sweepSessionMetadata({}, {}, plan, tare_s), &error))
+            qFatal("%s", qPrintable(error));
+        job = std::make_shared<SweepJob>(sweep, plan, SweepJobOptions{tare_s, false, false});
+    }
+    bool start(RigSession& session, QString* error)
+    {
+        auto j = job;
+        return session.startExperiment(
+            [j](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* why) { return j->run(loop, &stop, why); },
+            error);
+    }
+    SweepPlan plan;
+    QTemporaryDir dir;
+    SweepSession sweep;
+    std::shared_ptr<SweepJob> job;
 };
 
-class OutageRig final : private OwnsSimRig, public testing::ForwardingRig {
-public:
-    OutageRig(const SimRigConfig& config, double lose_at_s, int failed_reads)
-        : OwnsSimRig(config), ForwardingRig(sim), lose_at_s_(lose_at_s), failed_reads_left_(failed_reads) {}
-    bool setWaveform(const TailWaveform& w, QString* error) override
+// A session on an OutageRig (lost when loseAfter() says, for `failed_reads` reads or until
+// release()), connected at four times real time without a tare.
+struct OutageSession {
+    explicit OutageSession(int failed_reads)
+        : session([this, failed_reads](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+              auto r = std::make_unique<OutageRig>(sim, kNever, failed_reads);
+              rig = r.get();
+              return r;
+          })
     {
-        if (!sim.setWaveform(w, error))
-            return false;
-        amplitude_deg_ = w.a_deg;
-        return true;
     }
-    void centre() override
+    bool connect(QString* error)
     {
-        sim.centre();
-        amplitude_deg_ = 0.0;
+        SimRigConfig sim;
+        sim.speed = 4.0;
+        return session.connectRig(RigSpec{}, sim, error, 0.0);
     }
-    bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override
-    {
-        if (last_t_ >= lose_at_s_ && failed_reads_left_ > 0) {
-            if (!out_) {
-                out_ = true;
-                ++losses_;
-                centre();
-            }
-            --failed_reads_left_;
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-            *error = QStringLiteral("FT300 on /dev/test lost: no frame for 200 ms; reconnecting");
-            return false;
-        }
-        out_ = false;
-        const std::size_t before = out.size();
-        const bool ok = sim.read(out, timeout_ms, error);
-        if (out.size() > before)
-            last_t_ = out.back().t_s;
-        return ok;
-    }
-    StreamHealth health() const override
-    {
-        StreamHealth h = sim.health();
-        h.connected = !out_;
-        h.sensor_losses = losses_;
-        return h;
-    }
-    double amplitudeDeg() const { return amplitude_deg_; }  // of the last command
-    void release() { failed_reads_left_ = 0; }  // the sensor is back (any thread)
-
-private:
-    double lose_at_s_;
-    std::atomic<int> failed_reads_left_;
-    std::atomic<bool> out_{false};
-    std::atomic<quint64> losses_{0};
-    std::atomic<double> amplitude_deg_{0.0};
-    double last_t_ = 0.0;
+    OutageRig* rig = nullptr;
+    RigSession session;
 };
-
 }  // namespace
 
 class TestRigSession : public QObject {
@@ -354,6 +347,101 @@ private slots:
         QVERIFY(!session.isConnected());
         QCoreApplication::processEvents();
         QCOMPARE(failed.count(), 0);
+    }
+
+    // A sweep rides an outage out with its own handling (the test in progress is run again), and
+    // the window hears of it as of one outside an experiment: the status bar and the refusal to
+    // flap rely on it. No cycle mean spans the outage.
+    void aSweepRidesOutAnOutageAndTheWindowHearsOfIt()
+    {
+        OutageSession fixture(1000000);
+        RigSession& session = fixture.session;
+        QString error;
+        QVERIFY2(fixture.connect(&error), qPrintable(error));
+        OutageRig* rig = fixture.rig;
+        QSignalSpy outage(&session, &RigSession::outageChanged);
+        QSignalSpy finished(&session, &RigSession::experimentFinished);
+        SessionSweep sweep(1.0);
+        QVERIFY2(sweep.start(session, &error), qPrintable(error));
+        rig->loseAfter(2.0);  // the 1 s tare, then during the first test
+        QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 1, 10000);
+        QCOMPARE(outage.at(0).at(0).toBool(), true);
+        QVERIFY2(outage.at(0).at(1).toString().contains("lost"), qPrintable(outage.at(0).at(1).toString()));
+        QVERIFY(session.isInOutage());
+        QCOMPARE(rig->amplitudeDeg(), 0.0);  // the rig stopped the tail
+        QCOMPARE(finished.count(), 0);       // waiting, not failed
+        const std::size_t rows_at_loss = session.history().rows();
+        rig->release();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+        QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+        QCOMPARE(sweep.job->outcome(), SweepJob::Outcome::Completed);
+        QCOMPARE(outage.count(), 2);
+        QCOMPARE(outage.at(1).at(0).toBool(), false);
+        QVERIFY(!session.isInOutage());
+        // Both tests, each once, in order: the interrupted one was run again.
+        QCOMPARE(sweep.sweep.completed().size(), std::size_t(2));
+        QCOMPARE(sweep.sweep.completed()[0].waveform.a_deg, 20.0);
+        QCOMPARE(sweep.sweep.completed()[1].waveform.a_deg, 30.0);
+        QCOMPARE(rig->health().sensor_losses, quint64(1));
+        const PlotHistory& h = session.history();
+        QTRY_VERIFY(h.rows() > rows_at_loss);
+        QVERIFY(!std::isnan(h.values(h.column("forward_cycle_N"))[rows_at_loss - 1]));
+        QVERIFY(std::isnan(h.values(h.column("forward_cycle_N"))[rows_at_loss]));
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        session.disconnectRig();
+    }
+
+    // The sweep's own tare (the wizard's and finlab sweep's) waits a lost sensor out as well,
+    // and is taken again; before, it failed the sweep.
+    void aSweepsTareWaitsOutALostSensor()
+    {
+        OutageSession fixture(30);
+        RigSession& session = fixture.session;
+        QString error;
+        QVERIFY2(fixture.connect(&error), qPrintable(error));
+        OutageRig* rig = fixture.rig;
+        QSignalSpy outage(&session, &RigSession::outageChanged);
+        QSignalSpy finished(&session, &RigSession::experimentFinished);
+        SessionSweep sweep(2.0);
+        QVERIFY2(sweep.start(session, &error), qPrintable(error));
+        rig->loseAfter(0.6);  // during the 2 s tare
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+        QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+        QCOMPARE(sweep.job->outcome(), SweepJob::Outcome::Completed);
+        QCOMPARE(outage.count(), 2);
+        QCOMPARE(rig->health().sensor_losses, quint64(1));
+        QCOMPARE(sweep.sweep.completed().size(), std::size_t(2));
+        session.disconnectRig();
+    }
+
+    // Abort while the sweep waits for a lost sensor ends it at the next failed read, as an abort
+    // (the tests so far kept, resumable), not after the two minutes of patience.
+    void abortingASweepWhileTheSensorIsOutEndsItAtOnce()
+    {
+        for (const double lose_after_s : {0.5, 2.0}) {  // during the 1 s tare, during the first test
+            OutageSession fixture(1000000);
+            RigSession& session = fixture.session;
+            QString error;
+            QVERIFY2(fixture.connect(&error), qPrintable(error));
+            OutageRig* rig = fixture.rig;
+            QSignalSpy outage(&session, &RigSession::outageChanged);
+            QSignalSpy finished(&session, &RigSession::experimentFinished);
+            SessionSweep sweep(1.0);
+            QVERIFY2(sweep.start(session, &error), qPrintable(error));
+            rig->loseAfter(lose_after_s);
+            QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 1, 10000);
+            QElapsedTimer wait;
+            wait.start();
+            session.abortExperiment();
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
+            QVERIFY2(wait.elapsed() < 2000, qPrintable(QString::number(wait.elapsed())));
+            rig->release();
+            QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+            QCOMPARE(sweep.job->outcome(), SweepJob::Outcome::Interrupted);
+            QVERIFY(sweep.sweep.completed().empty());
+            QCOMPARE(rig->amplitudeDeg(), 0.0);
+            session.disconnectRig();
+        }
     }
 };
 

@@ -1269,107 +1269,107 @@
         <translation>CSV files (*.csv);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="87"/>
+        <location filename="../ui/recording_panel.cpp" line="96"/>
         <source>Cannot record: %1</source>
         <translation>Cannot record: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="90"/>
+        <location filename="../ui/recording_panel.cpp" line="99"/>
         <source>Recording into %1</source>
         <translation>Recording into %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="100"/>
+        <location filename="../ui/recording_panel.cpp" line="109"/>
         <source>Recording stopped with an error: %1</source>
         <translation>Recording stopped with an error: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="103"/>
+        <location filename="../ui/recording_panel.cpp" line="112"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Recorded %1 samples to %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="111"/>
+        <location filename="../ui/recording_panel.cpp" line="120"/>
         <source>Cannot open: %1</source>
         <translation>Cannot open: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="114"/>
+        <location filename="../ui/recording_panel.cpp" line="123"/>
         <source>Replaying %1 (%2 samples)</source>
         <translation>Replaying %1 (%2 samples)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="122"/>
+        <location filename="../ui/recording_panel.cpp" line="131"/>
         <source>Stop recording</source>
         <translation>Stop recording</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="122"/>
+        <location filename="../ui/recording_panel.cpp" line="131"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="128"/>
+        <location filename="../ui/recording_panel.cpp" line="137"/>
         <source>Recording: %1 samples in %2</source>
         <translation>Recording: %1 samples in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="130"/>
+        <location filename="../ui/recording_panel.cpp" line="139"/>
         <source>Replay of %1</source>
         <translation>Replay of %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="132"/>
+        <location filename="../ui/recording_panel.cpp" line="141"/>
         <source>Not recording</source>
         <translation>Not recording</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="144"/>
+        <location filename="../ui/recording_panel.cpp" line="153"/>
         <source>Sessions folder:</source>
         <translation>Sessions folder:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="145"/>
+        <location filename="../ui/recording_panel.cpp" line="154"/>
         <source>Each recording gets its own folder in here, named after its start time</source>
         <translation>Each recording gets its own folder in here, named after its start time</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="146"/>
+        <location filename="../ui/recording_panel.cpp" line="155"/>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="147"/>
+        <location filename="../ui/recording_panel.cpp" line="156"/>
         <source>Choose the folder for recording sessions</source>
         <translation>Choose the folder for recording sessions</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="148"/>
+        <location filename="../ui/recording_panel.cpp" line="157"/>
         <source>Notes:</source>
         <translation>Notes:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="149"/>
+        <location filename="../ui/recording_panel.cpp" line="158"/>
         <source>Free text saved as notes.txt next to the samples (editable while recording)</source>
         <translation>Free text saved as notes.txt next to the samples (editable while recording)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="150"/>
+        <location filename="../ui/recording_panel.cpp" line="159"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="151"/>
+        <location filename="../ui/recording_panel.cpp" line="160"/>
         <source>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</source>
         <translation>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="152"/>
+        <location filename="../ui/recording_panel.cpp" line="161"/>
         <source>Start or stop recording every sample into a new session folder (Ctrl+R)</source>
         <translation>Start or stop recording every sample into a new session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="153"/>
+        <location filename="../ui/recording_panel.cpp" line="162"/>
         <source>What is being recorded or replayed</source>
         <translation>What is being recorded or replayed</translation>
     </message>
@@ -3011,8 +3011,8 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="114"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="119"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -3048,53 +3048,78 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="81"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="106"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="109"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="116"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
         <source>Taring and starting in %1…</source>
         <translation>Taring and starting in %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="126"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="138"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="146"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
         <source>Paused: the tail is centred.</source>
         <translation>Paused: the tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="150"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="156"/>
+        <source>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</source>
+        <translation>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="158"/>
+        <source>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</source>
+        <translation>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
+        <source>The device is back: taring again.</source>
+        <translation>The device is back: taring again.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="163"/>
+        <source>The device is back: running the interrupted test again.</source>
+        <translation>The device is back: running the interrupted test again.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="172"/>
+        <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
+        <translation>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="174"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="165"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="189"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="212"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="215"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="197"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="222"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completed: %1 tests in %2.</translation>
     </message>
@@ -3243,283 +3268,283 @@
         <translation>K %1 N/deg, τ %2 s, L %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="334"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="338"/>
         <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
         <translation>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="354"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
         <source> rad/s</source>
         <translation> rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="355"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="359"/>
         <source> deg/N</source>
         <translation> deg/N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="356"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="359"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="362"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="363"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
         <source> N</source>
         <translation> N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="365"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="368"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="369"/>
         <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
         <translation>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="374"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="375"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
         <source>reference</source>
         <translation>reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="374"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="375"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
         <source>force on the model</source>
         <translation>force on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="376"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
         <source>Simulated step to %1 N</source>
         <translation>Simulated step to %1 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="377"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
         <source>Simulated half-sine %1 → %2 N, period %3 s</source>
         <translation>Simulated half-sine %1 → %2 N, period %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
         <source>force (N)</source>
         <translation>force (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
         <source>Load a FOPDT model first</source>
         <translation>Load a FOPDT model first</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="418"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="422"/>
         <source>%1 by hand</source>
         <translation>%1 by hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="433"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
         <source>Open a FOPDT model</source>
         <translation>Open a FOPDT model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
         <source>Model JSON (*.json)</source>
         <translation>Model JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
         <source>Open a static model</source>
         <translation>Open a static model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="471"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Model K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="473"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="477"/>
         <source>No model</source>
         <translation>No model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="474"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
         <source>Load FOPDT model…</source>
         <translation>Load FOPDT model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="479"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controller (parallel form, seconds)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="476"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="477"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
         <source>Tuning</source>
         <translation>Tuning</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (deg/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (deg/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (deg s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="484"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Feedforward (static model inverse)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="485"/>
         <source>Dead-time compensation (Smith predictor)</source>
         <translation>Dead-time compensation (Smith predictor)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Load static model…</source>
         <translation>Load static model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="484"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="485"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="489"/>
         <source>Loop on the model</source>
         <translation>Loop on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Phase margin</source>
         <translation>Phase margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Gain margin</source>
         <translation>Gain margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Crossover</source>
         <translation>Crossover</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Ultimate gain</source>
         <translation>Ultimate gain</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>Ultimate period</source>
         <translation>Ultimate period</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>Step overshoot</source>
         <translation>Step overshoot</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>Step rise (10–90 %)</source>
         <translation>Step rise (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
         <source>Step settling (2 %)</source>
         <translation>Step settling (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
         <source>Half-sine RMSE</source>
         <translation>Half-sine RMSE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="495"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
         <source>The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith predictor), the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith predictor), the paper&apos;s gains, or manual (edit the gains)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="495"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
         <source>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</source>
         <translation>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Proportional gain, deg of amplitude per N of error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Integral gain, deg per N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="500"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="504"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Derivative gain, deg·s per N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Derivative filter time constant (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Closed-loop step response simulated on the model, delay exact</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="507"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>

@@ -1269,107 +1269,107 @@
         <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="87"/>
+        <location filename="../ui/recording_panel.cpp" line="96"/>
         <source>Cannot record: %1</source>
         <translation>No se puede grabar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="90"/>
+        <location filename="../ui/recording_panel.cpp" line="99"/>
         <source>Recording into %1</source>
         <translation>Grabando en %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="100"/>
+        <location filename="../ui/recording_panel.cpp" line="109"/>
         <source>Recording stopped with an error: %1</source>
         <translation>La grabación se detuvo con un error: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="103"/>
+        <location filename="../ui/recording_panel.cpp" line="112"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Grabadas %1 muestras en %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="111"/>
+        <location filename="../ui/recording_panel.cpp" line="120"/>
         <source>Cannot open: %1</source>
         <translation>No se puede abrir: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="114"/>
+        <location filename="../ui/recording_panel.cpp" line="123"/>
         <source>Replaying %1 (%2 samples)</source>
         <translation>Reproduciendo %1 (%2 muestras)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="122"/>
+        <location filename="../ui/recording_panel.cpp" line="131"/>
         <source>Stop recording</source>
         <translation>Detener grabación</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="122"/>
+        <location filename="../ui/recording_panel.cpp" line="131"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="128"/>
+        <location filename="../ui/recording_panel.cpp" line="137"/>
         <source>Recording: %1 samples in %2</source>
         <translation>Grabando: %1 muestras en %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="130"/>
+        <location filename="../ui/recording_panel.cpp" line="139"/>
         <source>Replay of %1</source>
         <translation>Reproducción de %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="132"/>
+        <location filename="../ui/recording_panel.cpp" line="141"/>
         <source>Not recording</source>
         <translation>Sin grabar</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="144"/>
+        <location filename="../ui/recording_panel.cpp" line="153"/>
         <source>Sessions folder:</source>
         <translation>Carpeta de sesiones:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="145"/>
+        <location filename="../ui/recording_panel.cpp" line="154"/>
         <source>Each recording gets its own folder in here, named after its start time</source>
         <translation>Cada grabación tiene aquí su propia carpeta, con la hora de inicio como nombre</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="146"/>
+        <location filename="../ui/recording_panel.cpp" line="155"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="147"/>
+        <location filename="../ui/recording_panel.cpp" line="156"/>
         <source>Choose the folder for recording sessions</source>
         <translation>Elegir la carpeta para las sesiones de grabación</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="148"/>
+        <location filename="../ui/recording_panel.cpp" line="157"/>
         <source>Notes:</source>
         <translation>Notas:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="149"/>
+        <location filename="../ui/recording_panel.cpp" line="158"/>
         <source>Free text saved as notes.txt next to the samples (editable while recording)</source>
         <translation>Texto libre guardado como notes.txt junto a las muestras (editable durante la grabación)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="150"/>
+        <location filename="../ui/recording_panel.cpp" line="159"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="151"/>
+        <location filename="../ui/recording_panel.cpp" line="160"/>
         <source>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</source>
         <translation>Abrir un CSV de muestras grabado y reproducirlo en los gráficos (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="152"/>
+        <location filename="../ui/recording_panel.cpp" line="161"/>
         <source>Start or stop recording every sample into a new session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación de cada muestra en una nueva carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="153"/>
+        <location filename="../ui/recording_panel.cpp" line="162"/>
         <source>What is being recorded or replayed</source>
         <translation>Lo que se está grabando o reproduciendo</translation>
     </message>
@@ -3011,8 +3011,8 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="114"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="119"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
@@ -3048,53 +3048,78 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="81"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="106"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="109"/>
         <source>Cannot start: %1</source>
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="116"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
         <source>Taring and starting in %1…</source>
         <translation>Tarando e iniciando en %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="126"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 de %2 ensayos; tiempo de tanque %3, quedan unos %4.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="138"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Último: a %1, b %2, f %3 → avance %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="146"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
         <source>Paused: the tail is centred.</source>
         <translation>En pausa: la cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="150"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="156"/>
+        <source>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</source>
+        <translation>El banco ha perdido un dispositivo: %1. La cola está centrada; la tara se repite cuando vuelva (se espera hasta dos minutos).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="158"/>
+        <source>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</source>
+        <translation>El banco ha perdido un dispositivo: %1. La cola está centrada; el ensayo en curso se repite cuando vuelva (se espera hasta dos minutos).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
+        <source>The device is back: taring again.</source>
+        <translation>El dispositivo ha vuelto: se repite la tara.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="163"/>
+        <source>The device is back: running the interrupted test again.</source>
+        <translation>El dispositivo ha vuelto: se repite el ensayo interrumpido.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="172"/>
+        <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
+        <translation>Comandado ahora: nada; el banco detuvo la cola y sigue centrada hasta que vuelva el dispositivo.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="174"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Comandado ahora: a = %1 grados, b = %2 grados, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="165"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="189"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="212"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>El barrido falló: %1. La cola está centrada; se conservan %2 ensayos en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="215"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrumpido tras %1 ensayos; la cola está centrada. Continúe con Experimentos &gt; Reanudar una sesión… o: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="197"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="222"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completado: %1 ensayos en %2.</translation>
     </message>
@@ -3243,283 +3268,283 @@
         <translation>K %1 N/grado, τ %2 s, L %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="334"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="338"/>
         <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
         <translation>Cargue un modelo FOPDT (un JSON de fit-step, o «Ajustar un controlador con este modelo…» en la vista de modelos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="354"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
         <source> rad/s</source>
         <translation> rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="355"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="359"/>
         <source> deg/N</source>
         <translation> grados/N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="356"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="359"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="362"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="363"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
         <source> N</source>
         <translation> N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="365"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="368"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="369"/>
         <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
         <translation>INESTABLE: el lazo no tiene margen de fase positivo o su margen de ganancia es menor que 1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="374"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="375"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
         <source>reference</source>
         <translation>referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="374"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="375"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
         <source>force on the model</source>
         <translation>fuerza sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="376"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
         <source>Simulated step to %1 N</source>
         <translation>Escalón simulado a %1 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="377"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
         <source>Simulated half-sine %1 → %2 N, period %3 s</source>
         <translation>Semiseno simulado %1 → %2 N, periodo %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
         <source>force (N)</source>
         <translation>fuerza (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="411"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
         <source>Load a FOPDT model first</source>
         <translation>Cargue primero un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="418"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="422"/>
         <source>%1 by hand</source>
         <translation>%1 a mano</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="433"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>La prealimentación necesita un modelo estático: cargue un JSON de finlab fit</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
         <source>Open a FOPDT model</source>
         <translation>Abrir un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="448"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
         <source>Model JSON (*.json)</source>
         <translation>JSON de modelo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
         <source>Open a static model</source>
         <translation>Abrir un modelo estático</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="471"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Modelo K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="473"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="477"/>
         <source>No model</source>
         <translation>Sin modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="474"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
         <source>Load FOPDT model…</source>
         <translation>Cargar modelo FOPDT…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="479"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controlador (forma paralela, segundos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="476"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
         <source>Type</source>
         <translation>Tipo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="477"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
         <source>Tuning</source>
         <translation>Ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (grados/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (grados/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (grados s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="484"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Prealimentación (inversa del modelo estático)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="485"/>
         <source>Dead-time compensation (Smith predictor)</source>
         <translation>Compensación del tiempo muerto (predictor de Smith)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Load static model…</source>
         <translation>Cargar modelo estático…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="484"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>En el banco la prealimentación invierte un modelo de finlab fit; sobre el modelo simulado es r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="485"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="489"/>
         <source>Loop on the model</source>
         <translation>Lazo sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Phase margin</source>
         <translation>Margen de fase</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Gain margin</source>
         <translation>Margen de ganancia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Crossover</source>
         <translation>Cruce</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
         <source>Ultimate gain</source>
         <translation>Ganancia última</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>Ultimate period</source>
         <translation>Periodo último</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>Step overshoot</source>
         <translation>Sobreimpulso al escalón</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="487"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
         <source>Step rise (10–90 %)</source>
         <translation>Subida al escalón (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
         <source>Step settling (2 %)</source>
         <translation>Establecimiento al escalón (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
         <source>Half-sine RMSE</source>
         <translation>RMSE del semiseno</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Leer un modelo FOPDT: el JSON de finlab fit-step o de la vista de modelos</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="495"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI o PID, forma paralela: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
         <source>The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith predictor), the paper&apos;s gains, or manual (edit the gains)</source>
         <translation>Las reglas de ajuste de finlab tune, smith-imc (IMC sobre el modelo sin retardo, con el predictor de Smith), las ganancias del artículo, o manual (editar las ganancias)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Sumar a la orden la inversa del modelo estático (los controladores ff- de finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="495"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
         <source>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</source>
         <translation>Dar al controlador la fuerza que el modelo predice una vez pasado su tiempo muerto (los controladores smith- de finlab track); los márgenes son los del lazo con el predictor</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Leer un modelo estático (JSON de finlab fit) para la prealimentación en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Ganancia proporcional, grados de amplitud por N de error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Ganancia integral, grados por N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="500"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="504"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Ganancia derivativa, grados·s por N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Constante de tiempo del filtro derivativo (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Respuesta al escalón en lazo cerrado simulada sobre el modelo, con el retardo exacto</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="507"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Respuesta en lazo cerrado a la referencia semiseno simulada sobre el modelo</translation>
     </message>

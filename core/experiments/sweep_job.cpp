@@ -28,9 +28,20 @@ bool SweepJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString
 {
     Rig& rig = loop.rig();
     QString message;
-    if (options_.tare_s > 0.0 && !loop.tare(options_.tare_s, &message)) {
-        rig.centre();
-        return finish(Outcome::Failed, message, error);
+    if (options_.tare_s > 0.0) {
+        // A device lost during the tare is waited out as during the tests; the tare is then taken
+        // again from its start.
+        OutageHandling tare_outage;
+        tare_outage.patience_reads = options_.outage_patience_reads;
+        tare_outage.stop = stop;
+        const bool tared = loop.tareRidingOut(options_.tare_s, tare_outage, AcquisitionLoop::kTareAttempts, &message);
+        loop.setOutageHandling({});
+        if (!tared) {
+            rig.centre();
+            if (stop && stop->load() && isRecoverableOutage(rig.health()))
+                return finish(Outcome::Interrupted, {}, error);  // stopped while waiting for the device
+            return finish(Outcome::Failed, message, error);
+        }
     }
 
     SampleCsvWriter samples;
@@ -49,6 +60,7 @@ bool SweepJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString
     }
 
     SweepRunner runner(rig, plan_, *design_, session_.completed());
+    runner.setOutagePatienceReads(options_.outage_patience_reads);
     if (callbacks_.started)
         callbacks_.started(runner.progress());
     bool paused = false;
@@ -75,10 +87,6 @@ bool SweepJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString
                              }
                              if (callbacks_.sample)
                                  callbacks_.sample(s, role);
-                         },
-                         [&](const QString& why) {
-                             if (callbacks_.interrupted)
-                                 callbacks_.interrupted(why);
                          }});
     const bool ok = runner.run(loop, &message, stop);
     rig.centre();

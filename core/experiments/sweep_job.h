@@ -20,6 +20,9 @@ struct SweepJobOptions {
     double tare_s = 2.0;         // still tail averaged before the first test (0: keep the loop's tare)
     bool record_samples = true;  // samples.csv (samples.N.csv for a resumed part)
     bool resumed = false;        // written into the samples CSV's parameters
+    // Failed reads (1 s each) a lost device is waited out for, during the tare (which is then
+    // taken again, up to AcquisitionLoop::kTareAttempts tares) and during the tests.
+    int outage_patience_reads = OutageHandling::kDefaultPatienceReads;
 };
 
 class SweepJob {
@@ -33,8 +36,6 @@ public:
         std::function<void(const TestResult&)> test_completed;  // after its journal line is on disk
         std::function<void(const SweepProgress&)> progress;
         std::function<void(const ProcessedSample&, const SampleRole&)> sample;
-        // A device outage interrupted the run; the test in progress will be run again.
-        std::function<void(const QString& why)> interrupted;
     };
 
     // `session` is created or resumed by the caller and outlives the run.
@@ -49,7 +50,8 @@ public:
     // Drives `loop` until the design is complete, *stop, or a failure; the tail is centred at the
     // end. False with *error on a device, command or I/O failure (the completed tests are kept).
     // An interrupted run returns true with outcome() Interrupted; a completed run writes
-    // summary.json. The session is closed in every case.
+    // summary.json. The session is closed in every case. Outages are ridden out (see
+    // SweepJobOptions) and told through the loop's outage observer.
     bool run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString* error);
 
     // After run() has returned.

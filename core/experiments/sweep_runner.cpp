@@ -50,7 +50,7 @@ void SweepRunner::fail(const QString& why)
     state_.store(State::Failed);
 }
 
-void SweepRunner::interrupt(const QString& why)
+void SweepRunner::interrupt()
 {
     if (finished())
         return;
@@ -59,8 +59,6 @@ void SweepRunner::interrupt(const QString& why)
     warm_ups_left_ = 0;
     state_.store(State::Paused);  // the next sample restarts, as after resume()
     ++interruptions_;
-    if (callbacks_.interrupted)
-        callbacks_.interrupted(why);
 }
 
 bool SweepRunner::command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin)
@@ -212,7 +210,8 @@ bool SweepRunner::run(AcquisitionLoop& loop, QString* error, const std::atomic<b
     loop.addConsumer(this);
     OutageHandling outage;
     outage.patience_reads = outage_patience_reads_;
-    outage.lost = [this](const QString& why) { interrupt(why); };
+    outage.lost = [this](const QString&) { interrupt(); };
+    outage.stop = stop;  // an abort while the device is out ends the wait
     loop.setOutageHandling(outage);
     const bool ok = loop.runUntil(
         [&](const ProcessedSample&) {
@@ -224,6 +223,12 @@ bool SweepRunner::run(AcquisitionLoop& loop, QString* error, const std::atomic<b
     loop.removeConsumer(this);
     loop.setOutageHandling({});
     rig_.centre();
+    if (!ok && stop && stop->load() && state_.load() == State::Paused && isRecoverableOutage(rig_.health())) {
+        // Stopped while an outage was waited out: an abort, like one between two samples.
+        has_active_ = false;
+        state_.store(State::Aborted);
+        return true;
+    }
     if (!ok) {
         has_active_ = false;
         state_.store(State::Failed);

@@ -17,7 +17,8 @@
 // servo link; see OutageHandling), run() rides it out like a pause: the test in progress is
 // dropped (the rig has stopped the tail), and once samples flow again it is run again after the
 // warm-up, so no test is lost or measured twice. It gives up after outagePatienceReads() failed
-// reads in a row.
+// reads in a row; a stop (abort) during the wait ends the run at the next failed read, as an
+// abort. Who is told of an outage: AcquisitionLoop::setOutageObserver.
 //
 // No printing: results and progress go out through callbacks (the CLI prints, the GUI plots).
 #include <QString>
@@ -59,8 +60,6 @@ public:
         std::function<void(const SweepProgress&)> progress;
         // Every sample, after the runner has acted on it.
         std::function<void(const ProcessedSample&, const SampleRole&)> sample;
-        // A device outage interrupted the run; the test in progress will be run again.
-        std::function<void(const QString& why)> interrupted;
     };
 
     // `done`: the tests a resumed session already completed, in order.
@@ -89,9 +88,9 @@ public:
     // Estimated tank time of the whole design from here (before start: the total).
     double estimatedTimeLeftS() const;
 
-    // Drives `loop` until the design is complete, abort() (or *stop) or a failure. The tail is
-    // centred at the end in every case. False with *error set on a device failure, a refused
-    // command or a failing callback.
+    // Drives `loop` until the design is complete, abort() (or *stop, also while an outage is
+    // waited out) or a failure. The tail is centred at the end in every case. False with *error
+    // set on a device failure, a refused command or a failing callback.
     bool run(AcquisitionLoop& loop, QString* error, const std::atomic<bool>* stop = nullptr);
 
 private:
@@ -118,7 +117,7 @@ private:
     bool command(const TailWaveform& w, quint64 index, bool warm_up, double t_begin);
     void endMeasurement(const ProcessedSample& s);
     void fail(const QString& why);
-    void interrupt(const QString& why);
+    void interrupt();  // a device outage: drop the test in progress, run it again later
 
     Rig& rig_;
     SweepPlan plan_;
@@ -133,7 +132,7 @@ private:
     QString error_;
     double dt_;
     quint64 interruptions_ = 0;
-    int outage_patience_reads_ = 120;  // with 1 s read timeouts: two minutes
+    int outage_patience_reads_ = OutageHandling::kDefaultPatienceReads;
 };
 
 }  // namespace finlab

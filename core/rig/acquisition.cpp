@@ -25,8 +25,11 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
                     return false;
                 if (failed_reads == 0) {
                     ++outages_;
+                    const QString why = error ? *error : QString();
                     if (outage_.lost)
-                        outage_.lost(error ? *error : QString());
+                        outage_.lost(why);
+                    if (observer_)
+                        observer_(true, why);
                 }
                 if (outage_.stop && outage_.stop->load()) {
                     if (error)
@@ -42,6 +45,9 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
             }
             if (failed_reads > 0) {
                 failed_reads = 0;
+                pipeline_.resetAverages();  // the rig stopped the tail; no mean across the gap
+                if (observer_)
+                    observer_(false, QString());
                 if (outage_.recovered && !outage_.recovered(error))
                     return false;
             }

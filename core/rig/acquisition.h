@@ -21,10 +21,12 @@ public:
 
 // What runUntil does when a read fails because the rig lost a device it reconnects by itself
 // (the sensor lost, the servo link silent: StreamHealth::connected / servo_alive). By default
-// nothing: the run fails, as on any device error.
+// nothing: the run fails, as on any device error. When samples flow again the loop restarts the
+// pipeline's cycle means itself, before `recovered`: no cycle mean spans an outage.
 struct OutageHandling {
     // Failed reads in a row tolerated while the device is out (0: fail at once). With the
-    // loop's 1 s read timeout, 120 is two minutes on hardware.
+    // loop's 1 s read timeout, kDefaultPatienceReads is two minutes on hardware.
+    static constexpr int kDefaultPatienceReads = 120;
     int patience_reads = 0;
     // The outage was noticed (the rig has commanded the tail to stop). `why` is the rig's error.
     std::function<void(const QString& why)> lost;
@@ -45,6 +47,12 @@ public:
     void addConsumer(SampleConsumer* c) { consumers_.push_back(c); }
     void removeConsumer(SampleConsumer* c);
     void setOutageHandling(OutageHandling handling) { outage_ = std::move(handling); }
+    // Told of every outage runUntil rides out, whichever handling is installed (the live view's,
+    // a sweep's, a tare's): (true, the rig's error) when it is noticed, after the handling's
+    // `lost`; (false, {}) when samples flow again, before its `recovered`. The live view's status
+    // uses it, so an outage during an experiment shows as one outside it.
+    using OutageObserver = std::function<void(bool lost, const QString& why)>;
+    void setOutageObserver(OutageObserver observer) { observer_ = std::move(observer); }
     quint64 outages() const { return outages_; }  // outages ridden out so far
 
     // Runs until `done` says so after a sample, or until the rig fails. Returns false with *error
@@ -80,6 +88,7 @@ private:
     std::size_t next_ = 0;
     ProcessedSample last_;
     OutageHandling outage_;
+    OutageObserver observer_;
     quint64 outages_ = 0;
 };
 

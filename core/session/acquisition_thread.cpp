@@ -97,19 +97,17 @@ void AcquisitionThread::run()
     // The live view waits a lost sensor or a silent servo link out: the rig has stopped the
     // tail, the operator is told, and when samples return the history goes on (the tail stays
     // centred until told to flap). Disconnecting ends the wait.
+    // Every outage the loop rides out is told, the live view's and an experiment's alike (a
+    // sweep rides them out with its own handling); the samples before it reach the history first.
     OutageHandling live_outage;
     if (outage_notice_) {
         live_outage.patience_reads = kOutagePatienceReads;
         live_outage.stop = &stop_;
-        live_outage.lost = [&](const QString& why) {
-            tap.flush();
-            outage_notice_(true, why, rig_.health());
-        };
-        live_outage.recovered = [&](QString*) {
-            pipeline_.resetAverages();  // no cycle mean across the outage
-            outage_notice_(false, QString(), rig_.health());
-            return true;
-        };
+        loop_.setOutageObserver([&](bool lost, const QString& why) {
+            if (lost)
+                tap.flush();
+            outage_notice_(lost, why, rig_.health());
+        });
     }
     QString error;
     bool failed = false;
@@ -154,7 +152,8 @@ void AcquisitionThread::run()
     // queued meanwhile (e.g. during an outage) hears that it never ran.
     tap.flush();
     loop_.removeConsumer(&tap);
-    loop_.setOutageHandling({});  // its callbacks refer to this frame's tap
+    loop_.setOutageHandling({});
+    loop_.setOutageObserver({});  // it refers to this frame's tap
     if (failed)
         rig_.centre();
     if (job_active_) {  // queued but never started: its owner still hears the end

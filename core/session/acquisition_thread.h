@@ -28,11 +28,12 @@ public:
     using Job = std::function<bool(AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* error)>;
     using JobDone = std::function<void(bool ok, QString error)>;
     // The rig lost a device it reconnects by itself (lost = true; the rig has stopped the tail),
-    // or samples flow again (lost = false). Called on this thread.
+    // or samples flow again (lost = false), for every outage ridden out, during an experiment
+    // too (AcquisitionLoop::setOutageObserver). Called on this thread.
     using OutageNotice = std::function<void(bool lost, QString message, StreamHealth health)>;
     // Outside experiments, an outage is waited out for this many failed reads (1 s each) before
     // the session fails; an experiment job handles outages its own way.
-    static constexpr int kOutagePatienceReads = 120;
+    static constexpr int kOutagePatienceReads = OutageHandling::kDefaultPatienceReads;
 
     AcquisitionThread(Rig& rig, ForceMapping mapping, Deliver deliver, TareDone tare_done, Failed failed);
     ~AcquisitionThread() override;

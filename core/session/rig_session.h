@@ -102,7 +102,8 @@ signals:
     void experimentFinished(bool ok, const QString& message);
     // The rig lost its sensor or servo link (lost: the tail has been stopped; `message` says
     // what), or samples flow again (the tail stays centred). The session stays connected and
-    // waits up to two minutes before it fails.
+    // waits up to two minutes before it fails. During a sweep, which rides outages out, the same
+    // (the sweep runs the interrupted test again); other experiments fail at an outage.
     void outageChanged(bool lost, const QString& message);
 
 private:

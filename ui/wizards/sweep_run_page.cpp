@@ -98,9 +98,12 @@ void SweepRunPage::start()
         return job->run(loop, &stop, why);
     };
     disconnect(finished_connection_);
+    disconnect(outage_connection_);
     finished_connection_ = connect(rig, &RigSession::experimentFinished, this, &SweepRunPage::finished);
+    outage_connection_ = connect(rig, &RigSession::outageChanged, this, &SweepRunPage::showOutage);
     if (!rig->startExperiment(std::move(run), &error)) {
         disconnect(finished_connection_);
+        disconnect(outage_connection_);
         QString ignored;
         session->close(&ignored);
         status_->setText(tr("Cannot start: %1").arg(error));
@@ -109,6 +112,8 @@ void SweepRunPage::start()
     sweep_session_ = session;
     job_ = job;
     running_ = true;
+    taring_ = state.tare_s > 0.0;
+    in_outage_ = false;
     completed_tests_ = state.done.size();
     pause_->setEnabled(true);
     pause_->setText(tr("Pause"));
@@ -120,6 +125,7 @@ void SweepRunPage::start()
 
 void SweepRunPage::showProgress(const SweepProgress& p)
 {
+    taring_ = false;
     completed_tests_ = p.completed;
     progress_->setMaximum(static_cast<int>(std::max<std::size_t>(1, p.planned)));
     progress_->setValue(static_cast<int>(p.completed));
@@ -141,12 +147,30 @@ void SweepRunPage::showProgress(const SweepProgress& p)
     status_->setText(text);
 }
 
+void SweepRunPage::showOutage(bool lost, const QString& why)
+{
+    in_outage_ = lost;
+    tick();
+    if (lost)
+        status_->setText(
+            (taring_ ? tr("The rig has lost a device: %1. The tail is centred; the tare is taken again when it is "
+                          "back (waiting up to two minutes).")
+                     : tr("The rig has lost a device: %1. The tail is centred; the test in progress is run again "
+                          "when it is back (waiting up to two minutes)."))
+                .arg(why));
+    else
+        status_->setText(taring_ ? tr("The device is back: taring again.")
+                                 : tr("The device is back: running the interrupted test again."));
+}
+
 void SweepRunPage::tick()
 {
     live_->refresh();
     const PlotHistory& h = wizard_->rigSession()->history();
     const int a = h.column(QStringLiteral("a_deg")), b = h.column(QStringLiteral("b_deg")), f = h.column(QStringLiteral("f_Hz"));
-    if (h.rows() > 0 && a >= 0 && b >= 0 && f >= 0)
+    if (in_outage_)
+        current_->setText(tr("Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back."));
+    else if (h.rows() > 0 && a >= 0 && b >= 0 && f >= 0)
         current_->setText(tr("Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz")
                               .arg(h.values(a).back(), 0, 'f', 1)
                               .arg(h.values(b).back(), 0, 'f', 1)
@@ -176,6 +200,7 @@ void SweepRunPage::abortRun()
 void SweepRunPage::finished(bool ok, const QString& message)
 {
     disconnect(finished_connection_);
+    disconnect(outage_connection_);
     running_ = false;
     timer_->stop();
     tick();
