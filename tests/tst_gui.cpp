@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -24,6 +25,7 @@
 #include "io/sample_csv.h"
 #include "language.h"
 #include "main_window.h"
+#include "plot/data_chart_view.h"
 #include "plot/plot_history.h"
 #include "plot/plot_view.h"
 #include "plot/window_stats.h"
@@ -439,6 +441,60 @@ private slots:
             if (auto* line = qobject_cast<QLineSeries*>(series); line && !line->name().isEmpty())
                 colours.insert(line->color().rgb());
         QCOMPARE(colours.size(), 10);
+    }
+
+    // The live plots do not draw a line across a hole in the samples (a tare, an outage): each
+    // run of samples is its own line of the series' colour, one legend entry per series; the
+    // points drawn are the same as without the break, and a plot not asked to break joins them.
+    void linesBreakWhereTheSamplesStop()
+    {
+        PlotHistory history(QStringList{"t_s", "y"});
+        for (int i = 0; i < 1000; ++i)
+            history.append({i < 500 ? i * 0.01 : i * 0.01 + 2.0, std::sin(i * 0.1)});  // 2 s away at 5 s
+        PlotView live, joined;
+        live.setGapSeconds(kSampleGapS);
+        for (PlotView* plot : {&live, &joined}) {
+            plot->setSource(&history, "t_s", {{"y", "y"}});
+            plot->setWindowSeconds(0.0);
+            plot->resize(800, 400);
+            plot->show();
+            plot->refresh();
+        }
+        QCOMPARE(live.drawnRunCounts(), QList<qsizetype>{2});
+        QCOMPARE(joined.drawnRunCounts(), QList<qsizetype>{1});
+        QCOMPARE(live.drawnPointCounts(), joined.drawnPointCounts());
+        QList<QLineSeries*> lines;
+        for (QAbstractSeries* series : live.chart()->series())
+            if (auto* line = qobject_cast<QLineSeries*>(series); line && line->name() == "y")
+                lines.append(line);
+        QCOMPARE(lines.size(), 2);
+        QCOMPARE(lines[0]->color(), lines[1]->color());
+        QCOMPARE(lines[0]->at(lines[0]->count() - 1).x(), 4.99);
+        QCOMPARE(lines[1]->at(0).x(), 7.0);
+        QVERIFY(live.chart()->legend()->markers(lines[0]).value(0)->isVisible());
+        QVERIFY(!live.chart()->legend()->markers(lines[1]).value(0)->isVisible());
+        // Once the hole scrolls out of the window, one line again (the second run emptied).
+        live.setWindowSeconds(2.0);
+        live.refresh();
+        QCOMPARE(live.drawnRunCounts(), QList<qsizetype>{1});
+        QCOMPARE(lines[1]->count(), qsizetype(0));
+
+        // A report's chart breaks at the runs its trace names, in the series' colour.
+        ChartData data;
+        data.series.push_back({"forward", {0, 1, 2, 5, 6}, {1, 2, 3, 4, 5}, {3}});
+        data.series.push_back({"lateral", {0, 1, 2, 5, 6}, {0, 0, 0, 0, 0}, {}});
+        DataChartView chart;
+        chart.setData(data);
+        QList<QLineSeries*> forward;
+        for (QAbstractSeries* series : chart.chart()->series())
+            if (auto* line = qobject_cast<QLineSeries*>(series); line && line->name() == "forward")
+                forward.append(line);
+        QCOMPARE(forward.size(), 2);
+        QCOMPARE(forward[0]->points(), (QList<QPointF>{{0, 1}, {1, 2}, {2, 3}}));
+        QCOMPARE(forward[1]->points(), (QList<QPointF>{{5, 4}, {6, 5}}));
+        QCOMPARE(forward[1]->color(), forward[0]->color());
+        QCOMPARE(chart.chart()->series().size(), 3);
+        QVERIFY(!chart.chart()->legend()->markers(forward[1]).value(0)->isVisible());
     }
 
     void cleanupTestCase()

@@ -92,6 +92,65 @@ private slots:
         QVERIFY(decimatePerColumn(x, y, 3, 3, 0, 4, 100).isEmpty());
     }
 
+    // Where the samples stop (a tare, an outage) the line must break: the same points, in runs
+    // split exactly at the hole, whether the rows are drawn as they are or decimated, with the
+    // pyramid or by the scan; a hole narrower than the gap, or no gap asked for, joins them.
+    void gapsSplitTheLineIntoRunsOfTheSamePoints()
+    {
+        PlotHistory h({"t", "v"});
+        for (int i = 0; i < 360000; ++i) {
+            double t = i * 0.01;
+            if (t >= 1800.0)
+                t += 2.0;  // the sensor away for 2 s
+            double v = std::sin(i * 0.05);
+            if (i >= 90000 && i < 90010)
+                v = NAN;  // 0.1 s without a value: not a gap at 0.25 s
+            if (i >= 120000 && i < 120050)
+                v = NAN;  // 0.5 s without a value (a cycle mean restarting): a gap
+            h.append({t, v});
+        }
+        const auto& x = h.values(0);
+        const auto& y = h.values(1);
+        auto concatenated = [](const QList<QList<QPointF>>& runs) {
+            QList<QPointF> all;
+            for (const QList<QPointF>& run : runs)
+                all += run;
+            return all;
+        };
+        struct View {
+            double x0, x1;
+            int columns;
+            int runs;
+        };
+        // Rows drawn as they are (20 s at 800 columns), decimated around the hole (0.1 s per
+        // column), the whole hour (4.5 s per column: a column edge, at 1801.0 s, falls in the 2 s
+        // hole, which breaks the line; the 0.5 s one lies inside a column and cannot show), and
+        // windows round the NaN runs (0.2 s per column: the 0.5 s run breaks the line, the
+        // 0.1 s one does not).
+        for (const View& v : {View{1790, 1810, 800, 2}, View{1790, 1810, 200, 2}, View{0, x.back(), 800, 2},
+                              View{1195, 1205, 50, 2}, View{895, 905, 50, 1}}) {
+            const auto [first, last] = h.range(0, v.x0, v.x1);
+            const QList<QPointF> points = decimatePerColumn(x, y, first, last, v.x0, v.x1, v.columns);
+            const QList<QList<QPointF>> runs = decimateInRuns(x, y, first, last, v.x0, v.x1, v.columns, 0.25);
+            QCOMPARE(runs.size(), v.runs);
+            QCOMPARE(concatenated(runs), points);
+            QCOMPARE(decimateInRuns(x, y, first, last, v.x0, v.x1, v.columns, 0.25, &h.extremes(1)), runs);
+            for (int k = 1; k < runs.size(); ++k)
+                QVERIFY2(runs[k].front().x() - runs[k - 1].back().x() > 0.25,
+                         qPrintable(QString("%1 .. %2").arg(runs[k - 1].back().x()).arg(runs[k].front().x())));
+            const QList<QList<QPointF>> joined = decimateInRuns(x, y, first, last, v.x0, v.x1, v.columns,
+                                                                std::numeric_limits<double>::infinity());
+            QCOMPARE(joined.size(), 1);
+            QCOMPARE(joined.front(), points);
+        }
+        // Split where the sensor was away: the last point before it and the first after.
+        const auto [first, last] = h.range(0, 1790, 1810);
+        const QList<QList<QPointF>> runs = decimateInRuns(x, y, first, last, 1790, 1810, 200, 0.25);
+        QCOMPARE(runs[0].back().x(), x[179999]);
+        QCOMPARE(runs[1].front().x(), x[180000]);
+        QVERIFY(decimateInRuns(x, y, 5, 5, 0, 1, 100, 0.25).isEmpty());
+    }
+
     void pyramidDecimationEqualsTheScan()
     {
         // Jittered times, plateaus (ties), NaN runs and a NaN prefix as cycle means have: the

@@ -37,13 +37,15 @@ TestResult test(quint64 index, double a, double b, double f, double forward)
     return r;
 }
 
-// A samples CSV with rows at 100 Hz from t = 0 to `seconds`.
-QByteArray samples(double seconds)
+// A samples CSV with rows at 100 Hz from t = 0 to `seconds`, the rows after `hole_after_s` (if
+// given) 2 s later, as after a tare taken in the middle of a recording.
+QByteArray samples(double seconds, double hole_after_s = INFINITY)
 {
     QByteArray csv = "# rig: {\"rig\":\"sim\",\"fin\":\"polyester-0.254-small\",\"sample_rate_Hz\":100}\n"
                      "# created: 2026-03-01T10:00:00Z\n# parameters: {\"a_deg\":30}\nt_s,forward_N,lateral_N\n";
     for (int i = 0; i <= int(std::lround(seconds * 100)); ++i)
-        csv += QByteArray::number(i / 100.0) + "," + QByteArray::number(0.2 + 0.01 * (i % 7)) + ",0\n";
+        csv += QByteArray::number(i / 100.0 + (i / 100.0 > hole_after_s ? 2.0 : 0.0)) + ","
+               + QByteArray::number(0.2 + 0.01 * (i % 7)) + ",0\n";
     return csv;
 }
 }  // namespace
@@ -265,6 +267,26 @@ private slots:
         QCOMPARE(int(r.charts.front().series.size()), 2);
         QCOMPARE(r.charts.front().series[0].y, std::vector<double>({0.1, 0.2, 0.3}));
         QVERIFY(std::find(r.facts.begin(), r.facts.end(), std::pair<QString, QString>("Status", "interrupted")) != r.facts.end());
+    }
+
+    // A recording's trace breaks where its samples stop (a tare in the middle of it): every row
+    // is in the trace, and the run after the hole starts at its first row.
+    void reportTracesBreakWhereTheSamplesStop()
+    {
+        QTemporaryDir dir;
+        const QString rec = dir.filePath("20260301-120000");
+        QDir().mkpath(rec);
+        writeFile(rec + "/samples.csv", samples(3.0, 1.5));
+        SessionInfo info;
+        QString error;
+        QVERIFY2(readSessionInfo(rec, &info, &error), qPrintable(error));
+        SessionReport r;
+        QVERIFY2(buildSessionReport(info, &r, &error), qPrintable(error));
+        const ChartSeries& forward = r.charts.front().series.front();
+        QCOMPARE(forward.x.size(), std::size_t(301));
+        QCOMPARE(forward.run_starts, std::vector<std::size_t>{151});
+        QCOMPARE(forward.x[150], 1.5);
+        QCOMPARE(forward.x[151], 3.51);
     }
 };
 

@@ -50,6 +50,7 @@ PlotsPanel::PlotsPanel(const PlotHistory* history, PolarView* polar, QWidget* pa
     for (int i = 0; i < 4; ++i) {
         auto* view = new PlotView(this);
         view->setObjectName(QStringLiteral("plot%1").arg(i));
+        view->setGapSeconds(kSampleGapS);  // no line across a tare or an outage
         plots_.append(view);
         grid->addWidget(view, i / 2, i % 2);
         connect(view, &ChartView::activated, this, &PlotsPanel::setActiveView);

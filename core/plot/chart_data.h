@@ -11,6 +11,9 @@ struct ChartSeries {
     QString label;
     std::vector<double> x;  // Lines: x of each point; Bars: unused
     std::vector<double> y;  // Lines: y of each point; Bars: one value per category
+    // Lines: the points where a new run starts, in increasing order; the line is not drawn from
+    // the point before (the data has a hole there).
+    std::vector<std::size_t> run_starts;
 };
 
 struct ChartData {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace finlab {
 
@@ -24,22 +25,35 @@ void appendPicks(const std::vector<double>& x, const std::vector<double>& y, std
 
 }  // namespace
 
-QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector<double>& y, std::size_t first,
-                                 std::size_t last, double x0, double x1, int columns, const MinMaxPyramid* y_extremes)
+QList<QList<QPointF>> decimateInRuns(const std::vector<double>& x, const std::vector<double>& y, std::size_t first,
+                                     std::size_t last, double x0, double x1, int columns, double gap,
+                                     const MinMaxPyramid* y_extremes)
 {
-    QList<QPointF> out;
+    QList<QList<QPointF>> runs;
     last = std::min({last, x.size(), y.size()});
     if (first >= last)
-        return out;
+        return runs;
+    // Row `i` is the first kept one of a pixel column (or any kept row when not decimated): the
+    // previous kept row is its neighbour among the non-NaN rows, so their x step is the data's.
+    double previous_x = std::numeric_limits<double>::quiet_NaN();
     columns = std::max(columns, 1);
-    if (last - first <= 4 * static_cast<std::size_t>(columns) || !(x1 > x0)) {
-        out.reserve(static_cast<qsizetype>(last - first));
+    const bool all_rows = last - first <= 4 * static_cast<std::size_t>(columns) || !(x1 > x0);
+    auto runFor = [&](std::size_t i) -> QList<QPointF>& {
+        if (runs.isEmpty() || x[i] - previous_x > gap) {
+            runs.append(QList<QPointF>());
+            if (runs.size() == 1)  // usually the only one
+                runs.back().reserve(all_rows ? static_cast<qsizetype>(last - first) : 4 * columns + 4);
+        }
+        return runs.back();
+    };
+    if (all_rows) {
         for (std::size_t i = first; i < last; ++i)
-            if (!std::isnan(y[i]))
-                out.append(QPointF(x[i], y[i]));
-        return out;
+            if (!std::isnan(y[i])) {
+                runFor(i).append(QPointF(x[i], y[i]));
+                previous_x = x[i];
+            }
+        return runs;
     }
-    out.reserve(4 * columns + 4);
     const double column_width = (x1 - x0) / columns;
     std::size_t i = first;
     while (i < last) {
@@ -65,7 +79,8 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
                     std::size_t i_first = i, i_last = end - 1;
                     while (std::isnan(y[i_first])) ++i_first;  // stops at e.i_min at the latest
                     while (std::isnan(y[i_last])) --i_last;
-                    appendPicks(x, y, i_first, e.i_min, e.i_max, i_last, out);
+                    appendPicks(x, y, i_first, e.i_min, e.i_max, i_last, runFor(i_first));
+                    previous_x = x[i_last];
                 }
                 i = end;
                 continue;
@@ -86,9 +101,18 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
         }
         if (i_first == last)
             continue;
-        appendPicks(x, y, i_first, i_min, i_max, i_last, out);
+        appendPicks(x, y, i_first, i_min, i_max, i_last, runFor(i_first));
+        previous_x = x[i_last];
     }
-    return out;
+    return runs;
+}
+
+QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector<double>& y, std::size_t first,
+                                 std::size_t last, double x0, double x1, int columns, const MinMaxPyramid* y_extremes)
+{
+    QList<QList<QPointF>> runs =
+        decimateInRuns(x, y, first, last, x0, x1, columns, std::numeric_limits<double>::infinity(), y_extremes);
+    return runs.isEmpty() ? QList<QPointF>() : std::move(runs.front());
 }
 
 }  // namespace finlab

@@ -23,4 +23,16 @@ QList<QPointF> decimatePerColumn(const std::vector<double>& x, const std::vector
                                  std::size_t last, double x0, double x1, int columns,
                                  const MinMaxPyramid* y_extremes = nullptr);
 
+// A hole in the rig's samples worth breaking a line at: more than a lost frame or a stall of the
+// stream (whose frames keep their times), less than a tare or an outage (at least 0.2 s).
+inline constexpr double kSampleGapS = 0.25;
+
+// The same points, split into the runs a plot draws as one line each: a new run starts where two
+// consecutive non-NaN rows are more than `gap` apart in x (a tare or an outage left no samples),
+// so no line is drawn across missing data. A gap narrower than a pixel column cannot show and is
+// not looked for. No runs when there are no points.
+QList<QList<QPointF>> decimateInRuns(const std::vector<double>& x, const std::vector<double>& y, std::size_t first,
+                                     std::size_t last, double x0, double x1, int columns, double gap,
+                                     const MinMaxPyramid* y_extremes = nullptr);
+
 }  // namespace finlab

@@ -78,10 +78,15 @@ ChartSeries trace(const CsvTable& t, const QString& column, const QString& label
     const auto& y = t.values(column);
     const double x0 = x.empty() ? 0.0 : x.front();
     const double x1 = x.empty() ? 1.0 : x.back();
-    ChartSeries s{label, {}, {}};
-    for (const QPointF& p : decimatePerColumn(x, y, 0, x.size(), x0, x1, kReportTraceColumns)) {
-        s.x.push_back(p.x());
-        s.y.push_back(p.y());
+    ChartSeries s{label, {}, {}, {}};
+    // No line across a tare or an outage the recording went through.
+    for (const QList<QPointF>& run : decimateInRuns(x, y, 0, x.size(), x0, x1, kReportTraceColumns, kSampleGapS)) {
+        if (!s.x.empty())
+            s.run_starts.push_back(s.x.size());
+        for (const QPointF& p : run) {
+            s.x.push_back(p.x());
+            s.y.push_back(p.y());
+        }
     }
     return s;
 }
@@ -179,7 +184,7 @@ bool addSweep(const SessionInfo& info, SessionReport* r, QString* error)
     c.markers = true;
     for (auto& [a, points] : by_a) {
         std::sort(points.begin(), points.end());
-        ChartSeries series{QStringLiteral("a = %1°").arg(a), {}, {}};
+        ChartSeries series{QStringLiteral("a = %1°").arg(a), {}, {}, {}};
         for (const auto& [f, force] : points) {
             series.x.push_back(f);
             series.y.push_back(force);

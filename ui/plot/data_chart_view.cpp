@@ -3,6 +3,7 @@
 #include <QBarCategoryAxis>
 #include <QBarSeries>
 #include <QBarSet>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QValueAxis>
 #include <algorithm>
@@ -62,16 +63,38 @@ void DataChartView::setData(const ChartData& data)
     x_axis->setTitleText(data.x_title);
     double x_min = INFINITY, x_max = -INFINITY;
     for (const ChartSeries& s : data.series) {
-        auto* line = new QLineSeries;
-        line->setName(s.label);
-        line->setPointsVisible(data.markers);
-        for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        // One QLineSeries per run (Qt Charts cannot break a line): the first in the legend, the
+        // others in its colour.
+        QLineSeries* first = nullptr;
+        auto next_start = s.run_starts.begin();
+        QLineSeries* line = nullptr;
+        for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+            const bool starts_run = next_start != s.run_starts.end() && *next_start == i;
+            if (starts_run)
+                ++next_start;
+            if (!line || starts_run) {
+                line = new QLineSeries;
+                line->setName(s.label);
+                line->setPointsVisible(data.markers);
+                c->addSeries(line);
+                if (first) {
+                    line->setPen(first->pen());
+                    c->legend()->markers(line).value(0)->setVisible(false);
+                } else {
+                    first = line;
+                }
+            }
             if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
                 line->append(s.x[i], s.y[i]);
                 x_min = std::min(x_min, s.x[i]);
                 x_max = std::max(x_max, s.x[i]);
             }
-        c->addSeries(line);
+        }
+        if (!first) {  // no points: still in the legend
+            first = new QLineSeries;
+            first->setName(s.label);
+            c->addSeries(first);
+        }
     }
     if (x_min < x_max)
         x_axis->setRange(x_min, x_max);

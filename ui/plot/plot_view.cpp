@@ -44,7 +44,14 @@ void PlotView::setSource(const PlotHistory* history, const QString& x_column, co
         chart()->removeSeries(line);
         delete line;
     }
+    for (const QList<QLineSeries*>& runs : more_runs_)
+        for (QLineSeries* line : runs) {
+            chart()->removeSeries(line);
+            delete line;
+        }
     lines_.clear();
+    more_runs_ = QList<QList<QLineSeries*>>(series.size());
+    drawn_runs_ = QList<qsizetype>(series.size(), 0);
     // The chart's theme has five colours and would give a sixth series the first one's: from the
     // sixth on, colours of their own (the rest of the usual ten-colour categorical palette).
     static const QColor more_colours[] = {QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
@@ -60,7 +67,12 @@ void PlotView::setSource(const PlotHistory* history, const QString& x_column, co
         line->attachAxis(y_axis_);
         lines_.append(line);
     }
-    // Cursor lines on top and out of the legend.
+    raiseCursorLines();
+}
+
+void PlotView::raiseCursorLines()
+{
+    // On top of every series and out of the legend.
     for (QLineSeries* line : cursor_lines_) {
         chart()->removeSeries(line);
         chart()->addSeries(line);
@@ -75,6 +87,8 @@ void PlotView::setSeriesLabels(const QStringList& labels)
     for (int i = 0; i < specs_.size() && i < labels.size(); ++i) {
         specs_[i].label = labels[i];
         lines_[i]->setName(labels[i]);
+        for (QLineSeries* line : more_runs_[i])
+            line->setName(labels[i]);
     }
 }
 
@@ -191,22 +205,23 @@ void PlotView::refresh()
     const int xc = history_ ? history_->column(x_column_) : -1;
     for (int i = 0; i < lines_.size(); ++i) {
         const int yc = history_ ? history_->column(specs_[i].column) : -1;
-        QList<QPointF> points;
+        QList<QList<QPointF>> runs;
         if (xc >= 0 && yc >= 0) {
             const auto [first, last] = history_->range(xc, x0_, x1_);
             // One point either side keeps the line running to the plot's edges.
             const std::size_t from = first > 0 ? first - 1 : first;
             const std::size_t to = std::min(last + 1, rows);
-            points = decimatePerColumn(history_->values(xc), history_->values(yc), from, to, x0_, x1_, pixel_columns,
-                                       &history_->extremes(yc));
+            runs = decimateInRuns(history_->values(xc), history_->values(yc), from, to, x0_, x1_, pixel_columns, gap_,
+                                  &history_->extremes(yc));
             // Each column's min and max survive decimation, so the points give the data's y range.
-            for (const QPointF& p : points)
-                if (p.x() >= x0_ && p.x() <= x1_) {
-                    y0 = std::min(y0, p.y());
-                    y1 = std::max(y1, p.y());
-                }
+            for (const QList<QPointF>& run : runs)
+                for (const QPointF& p : run)
+                    if (p.x() >= x0_ && p.x() <= x1_) {
+                        y0 = std::min(y0, p.y());
+                        y1 = std::max(y1, p.y());
+                    }
         }
-        lines_[i]->replace(points);
+        showRuns(i, runs);
     }
     if (!(y1 >= y0)) {
         y0 = -1.0;
@@ -217,6 +232,38 @@ void PlotView::refresh()
     y_axis_->applyNiceNumbers();  // round tick labels; widens the range a little
     updateCursorLines(y_axis_->min(), y_axis_->max());
     emit viewChanged();
+}
+
+void PlotView::showRuns(int series, const QList<QList<QPointF>>& runs)
+{
+    QList<QLineSeries*>& more = more_runs_[series];
+    const bool adding = more.size() + 1 < runs.size();
+    while (more.size() + 1 < runs.size()) {
+        auto* line = new QLineSeries(this);
+        line->setUseOpenGL(false);
+        line->setName(lines_[series]->name());
+        line->setPen(lines_[series]->pen());
+        chart()->addSeries(line);
+        line->attachAxis(x_axis_);
+        line->attachAxis(y_axis_);
+        chart()->legend()->markers(line).value(0)->setVisible(false);
+        more.append(line);
+    }
+    if (adding)
+        raiseCursorLines();
+    lines_[series]->replace(runs.isEmpty() ? QList<QPointF>() : runs.front());
+    for (int k = 0; k < more.size(); ++k)
+        if (k + 1 < runs.size())
+            more[k]->replace(runs[k + 1]);
+        else if (more[k]->count() > 0)
+            more[k]->clear();
+    drawn_runs_[series] = runs.size();
+}
+
+void PlotView::setGapSeconds(double gap_s)
+{
+    gap_ = gap_s > 0.0 ? gap_s : std::numeric_limits<double>::infinity();
+    dirty_ = true;
 }
 
 void PlotView::updateCursorLines(double y0, double y1)
@@ -251,9 +298,18 @@ QList<SeriesReadout> PlotView::readout() const
 QList<qsizetype> PlotView::drawnPointCounts() const
 {
     QList<qsizetype> n;
-    for (const QLineSeries* line : lines_)
-        n.append(line->count());
+    for (int i = 0; i < lines_.size(); ++i) {
+        qsizetype points = lines_[i]->count();
+        for (const QLineSeries* line : more_runs_[i])
+            points += line->count();
+        n.append(points);
+    }
     return n;
+}
+
+QList<qsizetype> PlotView::drawnRunCounts() const
+{
+    return drawn_runs_;
 }
 
 bool PlotView::exportCsv(const QString& path, bool visible_only, QString* error) const
@@ -299,6 +355,7 @@ ChartView* PlotView::cloneForExport() const
     copy->manual_ = true;  // the picture shows what is on screen now
     copy->cursors_[0] = cursors_[0];
     copy->cursors_[1] = cursors_[1];
+    copy->gap_ = gap_;
     for (int i = 0; i < lines_.size(); ++i)
         copy->lines_[i]->setPen(lines_[i]->pen());
     return copy;

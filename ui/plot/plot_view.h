@@ -2,14 +2,18 @@
 // A time-series plot of history columns: follows the latest samples over a time window (5 s to
 // the whole history), or holds still when paused, zoomed or panned; two cursors; statistics of
 // the visible window. The history is decimated per pixel column before QXYSeries::replace().
+// Where the samples have a gap wider than setGapSeconds() (a tare, an outage), the line breaks:
+// each run of samples is its own series of the same colour, the first one in the legend.
 //
 // Mouse: wheel zooms the time axis about the pointer, drag pans, click puts cursor 1,
 // shift+click cursor 2. Keys: +/- zoom, left/right pan, Home follows the latest data again.
 #include <QList>
 #include <QPointF>
+#include <limits>
 #include <optional>
 
 #include "plot/chart_view.h"
+#include "plot/decimation.h"  // kSampleGapS
 #include "signal/running_stats.h"
 
 class QLineSeries;
@@ -57,8 +61,13 @@ public:
     std::optional<double> cursor(int index) const { return cursors_[index]; }
     QList<SeriesReadout> readout() const;
 
-    // Points handed to each series at the last refresh (after decimation).
+    // Points handed to each series at the last refresh (after decimation), and the runs they
+    // were drawn in (more than one where the data has gaps).
     QList<qsizetype> drawnPointCounts() const;
+    QList<qsizetype> drawnRunCounts() const;
+    // Rows further apart than this in x are not joined by the line (default: always joined;
+    // the live views of the rig's samples use kSampleGapS).
+    void setGapSeconds(double gap_s);
 
     void refresh() override;
     // The next refresh redraws even if nothing seems to have changed (e.g. the history was replaced).
@@ -80,11 +89,16 @@ private:
     double xAtPixel(double px) const;
     void computeRange();
     void updateCursorLines(double y0, double y1);
+    void showRuns(int series, const QList<QList<QPointF>>& runs);
+    void raiseCursorLines();
 
     const PlotHistory* history_ = nullptr;
     QString x_column_;
     QList<SeriesSpec> specs_;
-    QList<QLineSeries*> lines_;
+    QList<QLineSeries*> lines_;  // each series' first run, the one in the legend
+    QList<QList<QLineSeries*>> more_runs_;  // each series' further runs, made as gaps need them
+    QList<qsizetype> drawn_runs_;
+    double gap_ = std::numeric_limits<double>::infinity();
     QLineSeries* cursor_lines_[2] = {nullptr, nullptr};
     QValueAxis* x_axis_;
     QValueAxis* y_axis_;

@@ -134,8 +134,8 @@ void FinComparisonView::updateChart()
     data.title = tr("Mean forward force at each fin's best regime");
     data.x_title = tr("fin (thickness in mm, size)");
     data.y_title = tr("force (N)");
-    ChartSeries measured{tr("measured"), {}, {}};
-    ChartSeries paper{tr("paper"), {}, {}};
+    ChartSeries measured{tr("measured"), {}, {}, {}};
+    ChartSeries paper{tr("paper"), {}, {}, {}};
     bool any_paper = false;
     for (const FinComparisonRow& r : rows_) {
         // The axis has a seventh of the width per fin: "1.016 large" rather than the full label.

@@ -31,6 +31,7 @@ ProfileRunPage::ProfileRunPage(ProfileWizard* wizard) : QWizardPage(wizard), wiz
                       {QStringLiteral("lateral_cycle_N"), tr("lateral (N)")}});
     live_->setAxisTitles(tr("t (s)"), tr("N"));
     live_->setWindowSeconds(60.0);
+    live_->setGapSeconds(kSampleGapS);
     auto* bar = new QHBoxLayout;
     bar->addWidget(progress_, 1);
     bar->addWidget(abort_);

@@ -37,6 +37,7 @@ SweepRunPage::SweepRunPage(SweepWizard* wizard) : QWizardPage(wizard), wizard_(w
                       {QStringLiteral("forward_cycle_N"), tr("cycle mean (N)")}});
     live_->setAxisTitles(tr("t (s)"), tr("N"));
     live_->setWindowSeconds(10.0);
+    live_->setGapSeconds(kSampleGapS);  // no line across the tare or an outage
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(progress_, 1);
     buttons->addWidget(pause_);
