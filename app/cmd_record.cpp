@@ -149,19 +149,7 @@ int runRecord(const QStringList& args)
     }
 
     // With --ride-out, an outage during the tare is waited out too, and the tare taken again.
-    OutageHandling tare_outage;
-    if (ride_out_s > 0.0) {
-        tare_outage.patience_reads = static_cast<int>(std::ceil(ride_out_s));
-        tare_outage.stop = &stopRequested();
-        tare_outage.lost = [&](const QString& why) {
-            err() << "finlab record: " << why << "; waiting up to " << ride_out_s << " s for it to return (during the tare)"
-                  << Qt::endl;
-        };
-        tare_outage.recovered = [&](QString*) {
-            err() << "finlab record: samples flow again; taring again" << Qt::endl;
-            return true;
-        };
-    }
+    const OutageHandling tare_outage = tareOutageWait(cmd, static_cast<int>(std::ceil(ride_out_s)));
     CommandRig device(cmd, rig_options);
     if (const int failed = device.open(tare_s, ride_out_s > 0.0 ? &tare_outage : nullptr); failed != kOk)
         return failed;

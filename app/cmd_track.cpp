@@ -51,7 +51,7 @@ int runTrack(const QStringList& args)
     p.addOption({"controller", "Controller: " + controllerSpecNames().join(", ") + " (default ff-pi).", "NAME", "ff-pi"});
     p.addOption({"gains", "Kp,Ki,Kd in deg/N, deg/(N s), deg s/N (parallel form). Default: tuned from --fopdt with "
                           "--rule, else the paper's gains for p, pi, ff-p, ff-pi.", "KP,KI,KD"});
-    p.addOption({"model", "Static model JSON (finlab fit-static) for the feedforward of ff-* controllers.", "STATIC.json"});
+    p.addOption({"model", "Static model JSON (finlab fit) for the feedforward of ff-* controllers.", "STATIC.json"});
     p.addOption({"fopdt", "FOPDT JSON (finlab fit-step): tunes gains, drives smith-*, bounds the reference.", "FOPDT.json"});
     p.addOption({"rule", "Tuning rule when gains come from --fopdt: " + tuningRuleNames().join(", ") + " (default simc).",
                  "RULE", "simc"});

@@ -23,6 +23,7 @@ int CommandRig::open(double tare_s, const OutageHandling* ride_out)
         return kOk;
     const bool tared = ride_out ? loop_->tareRidingOut(tare_s, *ride_out, AcquisitionLoop::kTareAttempts, &message)
                                 : loop_->tare(tare_s, &message);
+    loop_->setOutageHandling({});
     if (!tared)
         return abort(message);
     return kOk;
@@ -32,6 +33,31 @@ int CommandRig::abort(const QString& why)
 {
     rig_->close();  // centres the tail
     return fail(command_, why, kRuntimeFailure);
+}
+
+AcquisitionLoop::OutageObserver tareOutagePrinter(const QString& command, int patience_reads)
+{
+    return [command, patience_reads](bool lost, const QString& why) {
+        if (lost)
+            err() << "finlab " << command << ": " << why << "; waiting up to " << patience_reads
+                  << " s for it to return (during the tare)" << Qt::endl;
+        else
+            err() << "finlab " << command << ": samples flow again; taring again" << Qt::endl;
+    };
+}
+
+OutageHandling tareOutageWait(const QString& command, int patience_reads)
+{
+    OutageHandling wait;
+    wait.patience_reads = patience_reads;
+    wait.stop = &stopRequested();
+    const AcquisitionLoop::OutageObserver say = tareOutagePrinter(command, patience_reads);
+    wait.lost = [say](const QString& why) { say(true, why); };
+    wait.recovered = [say](QString*) {
+        say(false, {});
+        return true;
+    };
+    return wait;
 }
 
 }  // namespace finlab::cli

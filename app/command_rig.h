@@ -20,8 +20,9 @@ public:
 
     // kOk when the rig is open and, for tare_s > 0, tared over tare_s seconds; otherwise the
     // exit code (kRuntimeFailure), with "finlab COMMAND: why" on stderr and the tail centred.
-    // With `ride_out` a tare that an outage interrupts is waited out and taken again (up to three
-    // tares in all); after such an outage the loop keeps that handling until given another.
+    // With `ride_out` (e.g. tareOutageWait()) a tare that an outage interrupts is waited out and
+    // taken again (up to three tares in all). The loop has no outage handling afterwards: what
+    // rides outages out after the tare is the command's to say.
     int open(double tare_s, const OutageHandling* ride_out = nullptr);
     // Closes the rig (the tail is centred) and fails the command with `why`: kRuntimeFailure.
     int abort(const QString& why);
@@ -37,5 +38,13 @@ private:
     AcquisitionPipeline pipeline_;
     std::unique_ptr<AcquisitionLoop> loop_;
 };
+
+// A command's tare that waits a lost device out for `patience_reads` failed reads of 1 s (Ctrl-C
+// ends the wait), saying so on stderr: "finlab COMMAND: why; waiting up to N s for it to return
+// (during the tare)", then "finlab COMMAND: samples flow again; taring again". As a handling for
+// CommandRig::open, or as the loop's outage observer when a job tares (tareWaitingOut).
+OutageHandling tareOutageWait(const QString& command, int patience_reads = OutageHandling::kDefaultPatienceReads);
+AcquisitionLoop::OutageObserver tareOutagePrinter(const QString& command,
+                                                  int patience_reads = OutageHandling::kDefaultPatienceReads);
 
 }  // namespace finlab::cli

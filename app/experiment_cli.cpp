@@ -54,6 +54,7 @@ int runProfileSession(const ProfileSession& s)
         return failed;
     Rig& rig = device.rig();
     AcquisitionLoop& loop = device.loop();
+    loop.setOutageObserver(tareOutagePrinter(cmd));  // the job waits a device lost in its tare out
     ProfileJob job({cmd, s.dir, rigOptionsJson(s.rig_options), s.parameters, s.profile, s.duration_s, s.tare_s});
     for (SampleConsumer* m : s.meters)
         job.addConsumer(m);

@@ -79,7 +79,9 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     if (!QDir().mkpath(dir))
         return fail(cmd, QStringLiteral("%1: cannot create the folder").arg(dir), kRuntimeFailure);
     CommandRig device(cmd, req.rig);
-    if (const int failed = device.open(req.tare_s); failed != kOk)
+    // A device lost in the tare is waited out; one lost while tracking ends the run.
+    const OutageHandling tare_wait = tareOutageWait(cmd);
+    if (const int failed = device.open(req.tare_s, &tare_wait); failed != kOk)
         return failed;
     Rig& rig = device.rig();
     AcquisitionLoop& loop = device.loop();

@@ -182,6 +182,16 @@ bool runWizardSweep(SweepWizard& wizard)
     return ended.wait(kRunTimeoutMs) || ended.count() > 0;
 }
 
+// Simulated rigs behind a sensor lost when the test says (OutageRig::loseAfter), until release().
+RigFactory outageRigFactory(OutageRig** rig)
+{
+    return [rig](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
+        auto r = std::make_unique<OutageRig>(sim, std::numeric_limits<double>::infinity(), 1000000);
+        *rig = r.get();
+        return r;
+    };
+}
+
 // Enters the small plan into `wizard`, writing to `dir`, and starts it at twenty times real time
 // (in virtual time the whole sweep is over before the window sees its first progress), waiting
 // until `tests` tests are done or the run has ended (`ended`, the run page's runEnded).
@@ -207,6 +217,18 @@ class TestGuiWizards : public QObject {
 private:
     QTemporaryDir tmp_;
     SimRigConfig sim_;  // virtual time, seed 1
+
+    // Connected without a tare at twenty times real time: the OutageRig has no virtual-time switch.
+    bool connectInRealTime(RigSession& session)
+    {
+        SimRigConfig sim = sim_;
+        sim.speed = 20.0;
+        QString error;
+        const bool ok = session.connectRig(RigSpec{}, sim, &error, 0.0);
+        if (!ok)
+            qWarning() << error;
+        return ok;
+    }
 
     bool connect(RigSession& session)
     {
@@ -455,16 +477,8 @@ private slots:
         for (const Case& c : {Case{0.5, "the tare is taken again when it is back"},
                               Case{4.0, "the test in progress is run again when it is back"}}) {
             OutageRig* rig = nullptr;
-            RigSession session([&](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
-                auto r = std::make_unique<OutageRig>(sim, std::numeric_limits<double>::infinity(), 1000000);
-                rig = r.get();
-                return r;
-            });
-            // At twenty times real time: the rig behind the outage has no virtual-time switch.
-            SimRigConfig sim = sim_;
-            sim.speed = 20.0;
-            QString error;
-            QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.0), qPrintable(error));
+            RigSession session(outageRigFactory(&rig));
+            QVERIFY(connectInRealTime(session));
             const QString dir = tmp_.filePath(QString("outage_%1").arg(c.lose_after_s));
             SweepWizard wizard(&session, dir);
             QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
@@ -491,6 +505,43 @@ private slots:
             QCOMPARE(rig->health().sensor_losses, quint64(1));
             session.disconnectRig();
         }
+    }
+
+    // The step wizard's tare waits a lost sensor out as well: the run page says so, and once the
+    // sensor is back the tare is taken again and the step test records all its samples.
+    void theStepWizardsTareWaitsForALostSensor()
+    {
+        OutageRig* rig = nullptr;
+        RigSession session(outageRigFactory(&rig));
+        QVERIFY(connectInRealTime(session));
+        QString error;
+        const QString dir = tmp_.filePath("step_outage");
+        ProfileWizard wizard(ProfileWizard::Kind::Step, &session, dir);
+        wizard.show();
+        ProfileParamsPage* params = wizard.paramsPage();
+        params->stepKindBox()->setCurrentIndex(0);
+        params->stepBox(ProfileParamsPage::StepFrom)->setValue(20.0);
+        params->stepBox(ProfileParamsPage::StepTo)->setValue(50.0);
+        params->stepBox(ProfileParamsPage::StepPre)->setValue(1.0);
+        params->stepBox(ProfileParamsPage::StepPost)->setValue(1.0);
+        params->repeatsBox()->setValue(1);
+        params->tareBox()->setValue(2.0);
+        QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
+        rig->loseAfter(1.0);  // during the 2 s tare
+        QLabel* status = wizard.runPage()->statusLabel();
+        QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
+        QVERIFY2(status->text().contains("the tare is taken again when it is back"), qPrintable(status->text()));
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        QVERIFY(ended.isEmpty());
+        rig->release();
+        QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
+        QCOMPARE(ended.at(0).at(0).toBool(), true);
+        CsvTable csv;
+        QVERIFY2(CsvTable::read(dir + "/samples.csv", &csv, &error), qPrintable(error));
+        QCOMPARE(csv.rows(), std::size_t(200));  // (1 + 1) s at 100 Hz
+        session.disconnectRig();
     }
 
     void theWindowAndTheCommandResumeEachOthersSweeps()

@@ -32,6 +32,19 @@ QStringList recordFlapping(const FakeFt300& fake, const FakeServoFirmware& fw, c
 }
 
 const char* const kWrenchColumns[6] = {"fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm"};
+
+// Half a second into a tare (50 good frames), the FT300's cable is pulled for a second, then put
+// back. True if the tail stayed centred meanwhile (no flap command reached the firmware).
+bool pullTheCableInTheTare(FakeFt300& fake, const FakeServoFirmware& fw)
+{
+    for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    fake.vanish();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    const bool centred = fw.received().filter(QRegularExpression("^W")).isEmpty();
+    fake.reappear();
+    return centred;
+}
 }  // namespace
 
 class TestHardwareCli : public QObject {
@@ -207,12 +220,7 @@ private slots:
         QProcess p;
         p.start(FINLAB_BIN, recordFlapping(fake, fw, "1", csv, {"--tare", "1.5", "--ride-out", "20"}));
         QVERIFY(p.waitForStarted());
-        for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)  // half a second into the tare
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        fake.vanish();
-        std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-        QVERIFY(fw.received().filter(QRegularExpression("^W")).isEmpty());  // still taring, the tail centred
-        fake.reappear();
+        QVERIFY(pullTheCableInTheTare(fake, fw));
         QVERIFY(p.waitForFinished(30000));
         const QString err = QString::fromLocal8Bit(p.readAllStandardError());
         QVERIFY2(p.exitCode() == 0, qPrintable(err));
@@ -255,10 +263,7 @@ private slots:
             fake.reappear();
         };
         auto flaps = [&] { return fw.received().filter(QRegularExpression("^W 20")).size(); };
-        for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)  // half a second into the tare
-            std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        pullFor(1000);
-        QCOMPARE(flaps(), 0);  // still taring, the tail centred
+        QVERIFY(pullTheCableInTheTare(fake, fw));
         for (int i = 0; i < 1000 && flaps() == 0; ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
         std::this_thread::sleep_for(std::chrono::milliseconds(500));  // into the test
@@ -283,6 +288,39 @@ private slots:
         QVERIFY2(CsvTable::read(out + "/results.csv", &results, &e), qPrintable(e));
         QCOMPARE(results.rows(), std::size_t(1));
         QVERIFY(QFile::exists(out + "/summary.json"));
+    }
+
+    // `finlab step` waits a cable pulled during its tare out too (before anything is measured),
+    // tares again, and then runs the step as asked.
+    void stepWaitsOutALostSensorDuringItsTare()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString out = dir.filePath("step");
+        QProcess p;
+        p.start(FINLAB_BIN, {"step", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--kind",
+                             "amplitude", "--from", "20", "--to", "30", "--f", "2", "--pre", "0.5", "--post", "0.5",
+                             "--tare", "1.5", "--out", out});
+        QVERIFY(p.waitForStarted());
+        QVERIFY(pullTheCableInTheTare(fake, fw));
+        QVERIFY(p.waitForFinished(30000));
+        const QString err = QString::fromLocal8Bit(p.readAllStandardError());
+        QVERIFY2(p.exitCode() == 0, qPrintable(err));
+        QVERIFY2(err.contains(QRegularExpression("finlab step: FT300 on \\S+.*; waiting up to 120 s for it to return "
+                                                 "\\(during the tare\\)\n"
+                                                 "finlab step: samples flow again; taring again\n")),
+                 qPrintable(err));
+        // The step's two levels reached the firmware after the second tare; centred at the end.
+        const QStringList lines = fw.received().filter(QRegularExpression("^[^?]"));
+        QVERIFY2(!lines.filter(QRegularExpression("^W 20")).isEmpty() && !lines.filter(QRegularExpression("^W 30")).isEmpty(),
+                 qPrintable(lines.join(" | ")));
+        QCOMPARE(lines.back(), QStringLiteral("S"));
+        CsvTable t;
+        QVERIFY2(CsvTable::read(out + "/samples.csv", &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(100));  // 0.5 s + 0.5 s at 100 Hz
     }
 
     void silentServoLinkEndsTheRecordingWithTheTailStopped()

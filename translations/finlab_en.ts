@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>OutageText</name>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="10"/>
+        <source>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</source>
+        <translation>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="12"/>
+        <source>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</source>
+        <translation>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="20"/>
+        <source>The device is back: taring again.</source>
+        <translation>The device is back: taring again.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="21"/>
+        <source>The device is back: running the interrupted test again.</source>
+        <translation>The device is back: running the interrupted test again.</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::ChartView</name>
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="53"/>
@@ -670,7 +693,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="263"/>
+        <location filename="../ui/plot/plot_view.cpp" line="319"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -678,178 +701,178 @@
 <context>
     <name>finlab::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="152"/>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
         <source>Time window:</source>
         <translation>Time window:</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>5 s</source>
         <translation>5 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>1 min</source>
         <translation>1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>5 min</source>
         <translation>5 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>30 min</source>
         <translation>30 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>Whole history</source>
         <translation>Whole history</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="156"/>
+        <location filename="../ui/plots_panel.cpp" line="157"/>
         <source>How much of the latest data the plots show</source>
         <translation>How much of the latest data the plots show</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="157"/>
+        <location filename="../ui/plots_panel.cpp" line="158"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="158"/>
+        <location filename="../ui/plots_panel.cpp" line="159"/>
         <source>Freeze the plots to read them; acquisition and recording go on (Space)</source>
         <translation>Freeze the plots to read them; acquisition and recording go on (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="159"/>
+        <location filename="../ui/plots_panel.cpp" line="160"/>
         <source>Follow</source>
         <translation>Follow</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="160"/>
+        <location filename="../ui/plots_panel.cpp" line="161"/>
         <source>Undo zoom and pan and follow the latest data again (Home)</source>
         <translation>Undo zoom and pan and follow the latest data again (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="161"/>
+        <location filename="../ui/plots_panel.cpp" line="162"/>
         <source>Export image…</source>
         <translation>Export image…</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="162"/>
+        <location filename="../ui/plots_panel.cpp" line="163"/>
         <source>Save the active plot as PNG, SVG or PDF at a chosen size</source>
         <translation>Save the active plot as PNG, SVG or PDF at a chosen size</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="163"/>
+        <location filename="../ui/plots_panel.cpp" line="164"/>
         <source>Export data…</source>
         <translation>Export data…</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="164"/>
+        <location filename="../ui/plots_panel.cpp" line="165"/>
         <source>Save the data behind the active plot (visible range or all) as CSV</source>
         <translation>Save the data behind the active plot (visible range or all) as CSV</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="165"/>
+        <location filename="../ui/plots_panel.cpp" line="166"/>
         <source>wheel: zoom · drag: pan · click / shift+click: cursors</source>
         <translation>wheel: zoom · drag: pan · click / shift+click: cursors</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="166"/>
+        <location filename="../ui/plots_panel.cpp" line="167"/>
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="167"/>
+        <location filename="../ui/plots_panel.cpp" line="168"/>
         <source>Raw forces</source>
         <translation>Raw forces</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="168"/>
-        <location filename="../ui/plots_panel.cpp" line="172"/>
+        <location filename="../ui/plots_panel.cpp" line="169"/>
+        <location filename="../ui/plots_panel.cpp" line="173"/>
         <source>force [N]</source>
         <translation>force [N]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="169"/>
+        <location filename="../ui/plots_panel.cpp" line="170"/>
         <source>Raw torques</source>
         <translation>Raw torques</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="170"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>torque [N·m]</source>
         <translation>torque [N·m]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="171"/>
+        <location filename="../ui/plots_panel.cpp" line="172"/>
         <source>Forward and lateral force</source>
         <translation>Forward and lateral force</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="173"/>
+        <location filename="../ui/plots_panel.cpp" line="174"/>
         <source>Commanded tail angle</source>
         <translation>Commanded tail angle</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="174"/>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
         <source>θ [deg]</source>
         <translation>θ [deg]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>forward</source>
         <translation>forward</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>lateral</source>
         <translation>lateral</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>forward (cycle)</source>
         <translation>forward (cycle)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>lateral (cycle)</source>
         <translation>lateral (cycle)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <location filename="../ui/plots_panel.cpp" line="177"/>
         <source>θ commanded</source>
         <translation>θ commanded</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="177"/>
+        <location filename="../ui/plots_panel.cpp" line="178"/>
         <source>Cycle-mean force [N], 0° = forward</source>
         <translation>Cycle-mean force [N], 0° = forward</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <location filename="../ui/plots_panel.cpp" line="179"/>
         <source>latest cycle</source>
         <translation>latest cycle</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <location filename="../ui/plots_panel.cpp" line="179"/>
         <source>cycle means in the window</source>
         <translation>cycle means in the window</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="180"/>
+        <location filename="../ui/plots_panel.cpp" line="181"/>
         <source>Click to make this the active plot (statistics, export)</source>
         <translation>Click to make this the active plot (statistics, export)</translation>
     </message>
@@ -1163,77 +1186,77 @@
 <context>
     <name>finlab::ui::ProfileRunPage</name>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="20"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="21"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="24"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
         <source>%p %</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="26"/>
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="29"/>
         <source>Cycle-averaged force</source>
         <translation>Cycle-averaged force</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="30"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="83"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="87"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="95"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="99"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Taring, then %1 s of %2 into %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
         <source>step test</source>
         <translation>step test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
         <source>modulated sweep</source>
         <translation>modulated sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="132"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="150"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>The run failed: %1. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="134"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="152"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="142"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>Recorded %1 samples to %2.</translation>
     </message>
@@ -2995,131 +3018,111 @@
 <context>
     <name>finlab::ui::SweepRunPage</name>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="23"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="25"/>
         <source>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</source>
         <translation>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="29"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
         <source>%v of %m tests</source>
         <translation>%v of %m tests</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="119"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="180"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="32"/>
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="34"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="35"/>
         <source>Forward force of the test in progress</source>
         <translation>Forward force of the test in progress</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="36"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
         <source>cycle mean (N)</source>
         <translation>cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="81"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="109"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="83"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="111"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
         <source>Taring and starting in %1…</source>
         <translation>Taring and starting in %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="134"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="146"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="148"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
         <source>Paused: the tail is centred.</source>
         <translation>Paused: the tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="156"/>
-        <source>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</source>
-        <translation>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="158"/>
-        <source>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</source>
-        <translation>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
-        <source>The device is back: taring again.</source>
-        <translation>The device is back: taring again.</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="163"/>
-        <source>The device is back: running the interrupted test again.</source>
-        <translation>The device is back: running the interrupted test again.</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="174"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="168"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="189"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="212"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="206"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="215"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="209"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="222"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="216"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completed: %1 tests in %2.</translation>
     </message>

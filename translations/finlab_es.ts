@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
+    <name>OutageText</name>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="10"/>
+        <source>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</source>
+        <translation>El banco ha perdido un dispositivo: %1. La cola está centrada; la tara se repite cuando vuelva (se espera hasta dos minutos).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="12"/>
+        <source>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</source>
+        <translation>El banco ha perdido un dispositivo: %1. La cola está centrada; el ensayo en curso se repite cuando vuelva (se espera hasta dos minutos).</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="20"/>
+        <source>The device is back: taring again.</source>
+        <translation>El dispositivo ha vuelto: se repite la tara.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/outage_text.cpp" line="21"/>
+        <source>The device is back: running the interrupted test again.</source>
+        <translation>El dispositivo ha vuelto: se repite el ensayo interrumpido.</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::ChartView</name>
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="53"/>
@@ -670,7 +693,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="263"/>
+        <location filename="../ui/plot/plot_view.cpp" line="319"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -678,178 +701,178 @@
 <context>
     <name>finlab::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="152"/>
+        <location filename="../ui/plots_panel.cpp" line="153"/>
         <source>Time window:</source>
         <translation>Ventana de tiempo:</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>5 s</source>
         <translation>5 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>1 min</source>
         <translation>1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>5 min</source>
         <translation>5 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>30 min</source>
         <translation>30 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="154"/>
         <source>Whole history</source>
         <translation>Todo el historial</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="156"/>
+        <location filename="../ui/plots_panel.cpp" line="157"/>
         <source>How much of the latest data the plots show</source>
         <translation>Cuánto de los datos más recientes muestran los gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="157"/>
+        <location filename="../ui/plots_panel.cpp" line="158"/>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="158"/>
+        <location filename="../ui/plots_panel.cpp" line="159"/>
         <source>Freeze the plots to read them; acquisition and recording go on (Space)</source>
         <translation>Congelar los gráficos para leerlos; la adquisición y la grabación continúan (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="159"/>
+        <location filename="../ui/plots_panel.cpp" line="160"/>
         <source>Follow</source>
         <translation>Seguir</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="160"/>
+        <location filename="../ui/plots_panel.cpp" line="161"/>
         <source>Undo zoom and pan and follow the latest data again (Home)</source>
         <translation>Deshacer zoom y desplazamiento y seguir de nuevo los últimos datos (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="161"/>
+        <location filename="../ui/plots_panel.cpp" line="162"/>
         <source>Export image…</source>
         <translation>Exportar imagen…</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="162"/>
+        <location filename="../ui/plots_panel.cpp" line="163"/>
         <source>Save the active plot as PNG, SVG or PDF at a chosen size</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF al tamaño elegido</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="163"/>
+        <location filename="../ui/plots_panel.cpp" line="164"/>
         <source>Export data…</source>
         <translation>Exportar datos…</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="164"/>
+        <location filename="../ui/plots_panel.cpp" line="165"/>
         <source>Save the data behind the active plot (visible range or all) as CSV</source>
         <translation>Guardar los datos del gráfico activo (rango visible o todo) como CSV</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="165"/>
+        <location filename="../ui/plots_panel.cpp" line="166"/>
         <source>wheel: zoom · drag: pan · click / shift+click: cursors</source>
         <translation>rueda: zoom · arrastrar: desplazar · clic / mayús+clic: cursores</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="166"/>
+        <location filename="../ui/plots_panel.cpp" line="167"/>
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="167"/>
+        <location filename="../ui/plots_panel.cpp" line="168"/>
         <source>Raw forces</source>
         <translation>Fuerzas en bruto</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="168"/>
-        <location filename="../ui/plots_panel.cpp" line="172"/>
+        <location filename="../ui/plots_panel.cpp" line="169"/>
+        <location filename="../ui/plots_panel.cpp" line="173"/>
         <source>force [N]</source>
         <translation>fuerza [N]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="169"/>
+        <location filename="../ui/plots_panel.cpp" line="170"/>
         <source>Raw torques</source>
         <translation>Momentos en bruto</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="170"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>torque [N·m]</source>
         <translation>momento [N·m]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="171"/>
+        <location filename="../ui/plots_panel.cpp" line="172"/>
         <source>Forward and lateral force</source>
         <translation>Fuerza de avance y lateral</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="173"/>
+        <location filename="../ui/plots_panel.cpp" line="174"/>
         <source>Commanded tail angle</source>
         <translation>Ángulo de cola ordenado</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="174"/>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
         <source>θ [deg]</source>
         <translation>θ [grados]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>forward</source>
         <translation>avance</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>lateral</source>
         <translation>lateral</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>forward (cycle)</source>
         <translation>avance (ciclo)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>lateral (cycle)</source>
         <translation>lateral (ciclo)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <location filename="../ui/plots_panel.cpp" line="177"/>
         <source>θ commanded</source>
         <translation>θ ordenado</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="177"/>
+        <location filename="../ui/plots_panel.cpp" line="178"/>
         <source>Cycle-mean force [N], 0° = forward</source>
         <translation>Fuerza media por ciclo [N], 0° = avance</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <location filename="../ui/plots_panel.cpp" line="179"/>
         <source>latest cycle</source>
         <translation>último ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <location filename="../ui/plots_panel.cpp" line="179"/>
         <source>cycle means in the window</source>
         <translation>medias de ciclo en la ventana</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="180"/>
+        <location filename="../ui/plots_panel.cpp" line="181"/>
         <source>Click to make this the active plot (statistics, export)</source>
         <translation>Clic para hacer de este el gráfico activo (estadísticas, exportación)</translation>
     </message>
@@ -1163,77 +1186,77 @@
 <context>
     <name>finlab::ui::ProfileRunPage</name>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="20"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="21"/>
         <source>Run</source>
         <translation>Ejecutar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="24"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
         <source>%p %</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="26"/>
         <source>Abort</source>
         <translation>Abortar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="29"/>
         <source>Cycle-averaged force</source>
         <translation>Fuerza promediada por ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="30"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
         <source>forward (N)</source>
         <translation>avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="83"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="87"/>
         <source>Cannot start: %1</source>
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="95"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="99"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Tarando; después %1 s de %2 en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
         <source>step test</source>
         <translation>ensayo de escalón</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="97"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
         <source>modulated sweep</source>
         <translation>barrido modulado</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="132"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="150"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>La ejecución falló: %1. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="134"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="152"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Abortado; la cola está centrada y las %1 muestras tomadas están en %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="142"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>%1 muestras grabadas en %2.</translation>
     </message>
@@ -2995,131 +3018,111 @@
 <context>
     <name>finlab::ui::SweepRunPage</name>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="23"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
         <source>Run</source>
         <translation>Ejecutar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="25"/>
         <source>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</source>
         <translation>Cada ensayo se asienta; luego su fuerza de avance y lateral se promedian sobre ciclos completos y se registran en el diario.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="29"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
         <source>%v of %m tests</source>
         <translation>%v de %m ensayos</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="119"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="180"/>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="32"/>
         <source>Abort</source>
         <translation>Abortar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="34"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="35"/>
         <source>Forward force of the test in progress</source>
         <translation>Fuerza de avance del ensayo en curso</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="36"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
         <source>forward (N)</source>
         <translation>avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
         <source>cycle mean (N)</source>
         <translation>media del ciclo (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="81"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="109"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="83"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="111"/>
         <source>Cannot start: %1</source>
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
         <source>Taring and starting in %1…</source>
         <translation>Tarando e iniciando en %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="132"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="134"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 de %2 ensayos; tiempo de tanque %3, quedan unos %4.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Último: a %1, b %2, f %3 → avance %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="146"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="190"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="148"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
         <source>Paused: the tail is centred.</source>
         <translation>En pausa: la cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="156"/>
-        <source>The rig has lost a device: %1. The tail is centred; the tare is taken again when it is back (waiting up to two minutes).</source>
-        <translation>El banco ha perdido un dispositivo: %1. La cola está centrada; la tara se repite cuando vuelva (se espera hasta dos minutos).</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="158"/>
-        <source>The rig has lost a device: %1. The tail is centred; the test in progress is run again when it is back (waiting up to two minutes).</source>
-        <translation>El banco ha perdido un dispositivo: %1. La cola está centrada; el ensayo en curso se repite cuando vuelva (se espera hasta dos minutos).</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="162"/>
-        <source>The device is back: taring again.</source>
-        <translation>El dispositivo ha vuelto: se repite la tara.</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="163"/>
-        <source>The device is back: running the interrupted test again.</source>
-        <translation>El dispositivo ha vuelto: se repite el ensayo interrumpido.</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Comandado ahora: nada; el banco detuvo la cola y sigue centrada hasta que vuelva el dispositivo.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="174"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="168"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Comandado ahora: a = %1 grados, b = %2 grados, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="189"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="212"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="206"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>El barrido falló: %1. La cola está centrada; se conservan %2 ensayos en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="215"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="209"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrumpido tras %1 ensayos; la cola está centrada. Continúe con Experimentos &gt; Reanudar una sesión… o: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="222"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="216"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completado: %1 ensayos en %2.</translation>
     </message>

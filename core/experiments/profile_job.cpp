@@ -22,7 +22,9 @@ bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QStri
     if (!QDir().mkpath(spec_.dir))
         return failure(spec_.dir + ": cannot create the folder");
     QString message;
-    if (spec_.tare_s > 0.0 && !loop.tare(spec_.tare_s, &message))
+    // A device lost during the tare, before anything is measured, is waited out and the tare
+    // taken again; during the run an outage ends it (the profile cannot be taken up again).
+    if (spec_.tare_s > 0.0 && !loop.tareWaitingOut(spec_.tare_s, OutageHandling::kDefaultPatienceReads, stop, &message))
         return failure(message);
     const QJsonObject metadata =
         profileSessionMetadata(spec_.command, rig.metadata(), spec_.rig_options, spec_.parameters, spec_.tare_s);

@@ -32,7 +32,9 @@ public:
     void addConsumer(SampleConsumer* c) { consumers_.push_back(c); }
 
     // Drives the loop for the profile (or until *stop); the tail is centred at the end. False
-    // with *error on a device, command or I/O failure; the samples so far stay in the file.
+    // with *error on a device, command or I/O failure; the samples so far stay in the file. A
+    // device lost during the tare is waited out (up to two minutes of 1 s reads) and the tare
+    // taken again; one lost during the run ends it.
     bool run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString* error);
 
     // After run().

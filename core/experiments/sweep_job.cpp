@@ -31,12 +31,7 @@ bool SweepJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString
     if (options_.tare_s > 0.0) {
         // A device lost during the tare is waited out as during the tests; the tare is then taken
         // again from its start.
-        OutageHandling tare_outage;
-        tare_outage.patience_reads = options_.outage_patience_reads;
-        tare_outage.stop = stop;
-        const bool tared = loop.tareRidingOut(options_.tare_s, tare_outage, AcquisitionLoop::kTareAttempts, &message);
-        loop.setOutageHandling({});
-        if (!tared) {
+        if (!loop.tareWaitingOut(options_.tare_s, options_.outage_patience_reads, stop, &message)) {
             rig.centre();
             if (stop && stop->load() && isRecoverableOutage(rig.health()))
                 return finish(Outcome::Interrupted, {}, error);  // stopped while waiting for the device

@@ -11,7 +11,8 @@
 // Reproducibility: a test's outcome then depends only on its own command and on the test just
 // before it (the tank's lag forgets anything earlier within a test). So whenever a run starts
 // with tests already done (a resumed session, or after a pause), it first replays the last
-// completed test, unrecorded, as a warm-up: the resumed tests equal an uninterrupted run's.
+// completed tests (kWarmUpTests of them), unrecorded, as a warm-up: the resumed tests equal an
+// uninterrupted run's.
 //
 // Outages: when the rig loses a device it reconnects by itself (a pulled sensor cable, a silent
 // servo link; see OutageHandling), run() rides it out like a pause: the test in progress is

@@ -112,4 +112,14 @@ bool AcquisitionLoop::tareRidingOut(double seconds, const OutageHandling& handli
     return ok;
 }
 
+bool AcquisitionLoop::tareWaitingOut(double seconds, int patience_reads, const std::atomic<bool>* stop, QString* error)
+{
+    OutageHandling wait;
+    wait.patience_reads = patience_reads;
+    wait.stop = stop;
+    const bool ok = tareRidingOut(seconds, wait, kTareAttempts, error);
+    setOutageHandling({});
+    return ok;
+}
+
 }  // namespace finlab

@@ -71,6 +71,10 @@ public:
     // The tares in all that the live view and `finlab record --ride-out` allow when outages
     // interrupt them; a tare that no outage interrupted fails at once.
     static constexpr int kTareAttempts = 3;
+    // An experiment's tare, before anything is measured: tareRidingOut (kTareAttempts tares)
+    // with a handling that only waits, `patience_reads` failed reads or until *stop, and no
+    // handling installed afterwards. Who hears of the outage: the outage observer.
+    bool tareWaitingOut(double seconds, int patience_reads, const std::atomic<bool>* stop, QString* error);
 
     const ProcessedSample& last() const { return last_; }
     // Samples of the last read that runUntil has not handed out yet.

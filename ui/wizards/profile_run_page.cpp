@@ -11,6 +11,7 @@
 #include "experiments/session_metadata.h"
 #include "plot/plot_view.h"
 #include "session/rig_session.h"
+#include "wizards/outage_text.h"
 #include "wizards/profile_wizard.h"
 
 namespace finlab::ui {
@@ -78,9 +79,11 @@ void ProfileRunPage::initializePage()
         return job->run(loop, &stop, why);
     };
     finished_connection_ = connect(rig, &RigSession::experimentFinished, this, &ProfileRunPage::finished);
+    outage_connection_ = connect(rig, &RigSession::outageChanged, this, &ProfileRunPage::showOutage);
     QString error;
     if (!rig->startExperiment(std::move(run), &error)) {
         disconnect(finished_connection_);
+        disconnect(outage_connection_);
         status_->setText(tr("Cannot start: %1").arg(error));
         abort_->setEnabled(false);
         return;
@@ -113,6 +116,19 @@ void ProfileRunPage::tick()
     }
 }
 
+void ProfileRunPage::showOutage(bool lost, const QString& why)
+{
+    if (lost) {
+        status_->setText(outageLostText(why, OutagePhase::Tare));
+        return;
+    }
+    status_->setText(outageBackText(OutagePhase::Tare));
+    const PlotHistory& h = wizard_->rigSession()->history();
+    const int t = h.column(QStringLiteral("t_s"));
+    if (h.rows() > 0 && t >= 0)
+        t_start_ = h.values(t).back() + wizard_->state().tare_s;  // the run starts after the new tare
+}
+
 void ProfileRunPage::abortRun()
 {
     if (running_)
@@ -122,6 +138,7 @@ void ProfileRunPage::abortRun()
 void ProfileRunPage::finished(bool ok, const QString& message)
 {
     disconnect(finished_connection_);
+    disconnect(outage_connection_);
     running_ = false;
     timer_->stop();
     live_->refresh();

@@ -41,6 +41,9 @@ signals:
 private:
     void finished(bool ok, const QString& message);
     void tick();
+    // A device lost during the tare (the job waits it out and tares again; one lost later ends
+    // the run, which finished() reports).
+    void showOutage(bool lost, const QString& why);
 
     ProfileWizard* wizard_;
     QLabel* status_;
@@ -55,6 +58,7 @@ private:
     bool running_ = false;
     bool completed_ = false;
     QMetaObject::Connection finished_connection_;
+    QMetaObject::Connection outage_connection_;
 };
 
 }  // namespace finlab::ui

@@ -13,6 +13,7 @@
 #include "experiments/sweep_session.h"
 #include "plot/plot_view.h"
 #include "session/rig_session.h"
+#include "wizards/outage_text.h"
 #include "wizards/sweep_preview_page.h"
 #include "wizards/sweep_wizard.h"
 
@@ -152,16 +153,8 @@ void SweepRunPage::showOutage(bool lost, const QString& why)
 {
     in_outage_ = lost;
     tick();
-    if (lost)
-        status_->setText(
-            (taring_ ? tr("The rig has lost a device: %1. The tail is centred; the tare is taken again when it is "
-                          "back (waiting up to two minutes).")
-                     : tr("The rig has lost a device: %1. The tail is centred; the test in progress is run again "
-                          "when it is back (waiting up to two minutes)."))
-                .arg(why));
-    else
-        status_->setText(taring_ ? tr("The device is back: taring again.")
-                                 : tr("The device is back: running the interrupted test again."));
+    const OutagePhase phase = taring_ ? OutagePhase::Tare : OutagePhase::Test;
+    status_->setText(lost ? outageLostText(why, phase) : outageBackText(phase));
 }
 
 void SweepRunPage::tick()
