@@ -495,6 +495,20 @@ private slots:
         QCOMPARE(forward[1]->color(), forward[0]->color());
         QCOMPARE(chart.chart()->series().size(), 3);
         QVERIFY(!chart.chart()->legend()->markers(forward[1]).value(0)->isVisible());
+        // The break takes no colour from the series after it: lateral's is the one it has
+        // without the break.
+        auto colourOf = [](const DataChartView& v, const QString& name) {
+            for (QAbstractSeries* series : v.chart()->series())
+                if (auto* line = qobject_cast<QLineSeries*>(series); line && line->name() == name)
+                    return line->color();
+            return QColor();
+        };
+        ChartData unbroken = data;
+        unbroken.series[0].run_starts.clear();
+        DataChartView plain;
+        plain.setData(unbroken);
+        QCOMPARE(colourOf(chart, "lateral"), colourOf(plain, "lateral"));
+        QVERIFY(colourOf(chart, "lateral") != colourOf(chart, "forward"));
     }
 
     void cleanupTestCase()

@@ -182,7 +182,7 @@ bool runWizardSweep(SweepWizard& wizard)
     return ended.wait(kRunTimeoutMs) || ended.count() > 0;
 }
 
-// Simulated rigs behind a sensor lost when the test says (OutageRig::loseAfter), until release().
+// Simulated rigs behind a sensor lost when the test says (OutageRig::loseAfterTareStarts), until release().
 RigFactory outageRigFactory(OutageRig** rig)
 {
     return [rig](const RigSpec&, const SimRigConfig& sim, QString*) -> std::unique_ptr<Rig> {
@@ -471,7 +471,7 @@ private slots:
     void theRunPageSaysWhenTheSweepWaitsForALostSensor()
     {
         struct Case {
-            double lose_after_s;  // of rig time after the run starts
+            double lose_after_s;  // of rig time after the sweep's tare starts
             const char* says;
         };
         for (const Case& c : {Case{0.5, "the tare is taken again when it is back"},
@@ -485,10 +485,10 @@ private slots:
             wizard.show();
             enterSmallPlan(wizard.planPage());
             wizard.planPage()->folderEdit()->setText(dir);
+            rig->loseAfterTareStarts(c.lose_after_s);
             wizard.next();
             wizard.next();
             QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
-            rig->loseAfter(c.lose_after_s);
             QLabel* status = wizard.runPage()->statusLabel();
             QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
             QVERIFY2(status->text().contains("FT300 on /dev/test lost") && status->text().contains(c.says),
@@ -527,9 +527,9 @@ private slots:
         params->repeatsBox()->setValue(1);
         params->tareBox()->setValue(2.0);
         QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+        rig->loseAfterTareStarts(1.0);  // during the 2 s tare
         wizard.next();
         QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
-        rig->loseAfter(1.0);  // during the 2 s tare
         QLabel* status = wizard.runPage()->statusLabel();
         QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
         QVERIFY2(status->text().contains("the tare is taken again when it is back"), qPrintable(status->text()));

@@ -42,7 +42,7 @@ ExperimentJob flapFor(Rig** rig_out, double seconds, std::atomic<int>* samples_s
     };
 }
 
-constexpr double kNever = std::numeric_limits<double>::infinity();  // an OutageRig armed by loseAfter()
+constexpr double kNever = std::numeric_limits<double>::infinity();  // an OutageRig armed by loseAfterTareStarts()
 
 // A sweep of two tests (a = 20 and 30 deg at 2 Hz, about 2.5 s of rig time each) that tares for
 // `tare_s` first, run on a session's acquisition thread as the sweep wizard runs it.
@@ -73,7 +73,7 @@ struct SessionSweep {
     std::shared_ptr<SweepJob> job;
 };
 
-// A session on an OutageRig (lost when loseAfter() says, for `failed_reads` reads or until
+// A session on an OutageRig (lost when loseAfterTareStarts() says, for `failed_reads` reads or until
 // release()), connected at four times real time without a tare.
 struct OutageSession {
     explicit OutageSession(int failed_reads)
@@ -349,6 +349,39 @@ private slots:
         QCOMPARE(failed.count(), 0);
     }
 
+    // The loop's observer hears that the device is back even when the run that noticed the
+    // outage ended during it (stopped, as an Abort does) and a later run or a tare reads next:
+    // otherwise the window would stay "in an outage" and refuse to flap.
+    void theObserverHearsTheDeviceIsBackWhicheverRunReadsNext()
+    {
+        for (const bool tare_next : {false, true}) {
+            SimRigConfig config;  // virtual time
+            OutageRig rig(config, 1.0, 1000000);
+            QString error;
+            QVERIFY2(rig.open(&error), qPrintable(error));
+            AcquisitionPipeline pipeline;
+            AcquisitionLoop loop(rig, pipeline);
+            QList<bool> told;
+            loop.setOutageObserver([&](bool lost, const QString&) { told.append(lost); });
+            std::atomic<bool> stop{false};
+            OutageHandling wait;
+            wait.patience_reads = 100;
+            wait.stop = &stop;
+            wait.lost = [&](const QString&) { stop = true; };  // Abort pressed as it is noticed
+            loop.setOutageHandling(wait);
+            QVERIFY(!loop.runUntil([](const ProcessedSample&) { return false; }, &error));
+            QVERIFY2(error.contains("stopped while waiting"), qPrintable(error));
+            QCOMPARE(told, QList<bool>{true});
+            loop.setOutageHandling({});
+            rig.release();  // back before anyone reads again
+            if (tare_next)
+                QVERIFY2(loop.tare(0.5, &error), qPrintable(error));
+            else
+                QVERIFY2(loop.runUntil([](const ProcessedSample&) { return true; }, &error), qPrintable(error));
+            QCOMPARE(told, (QList<bool>{true, false}));
+        }
+    }
+
     // A sweep rides an outage out with its own handling (the test in progress is run again), and
     // the window hears of it as of one outside an experiment: the status bar and the refusal to
     // flap rely on it. No cycle mean spans the outage.
@@ -362,8 +395,8 @@ private slots:
         QSignalSpy outage(&session, &RigSession::outageChanged);
         QSignalSpy finished(&session, &RigSession::experimentFinished);
         SessionSweep sweep(1.0);
+        rig->loseAfterTareStarts(2.0);  // the 1 s tare, then during the first test
         QVERIFY2(sweep.start(session, &error), qPrintable(error));
-        rig->loseAfter(2.0);  // the 1 s tare, then during the first test
         QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 1, 10000);
         QCOMPARE(outage.at(0).at(0).toBool(), true);
         QVERIFY2(outage.at(0).at(1).toString().contains("lost"), qPrintable(outage.at(0).at(1).toString()));
@@ -403,8 +436,8 @@ private slots:
         QSignalSpy outage(&session, &RigSession::outageChanged);
         QSignalSpy finished(&session, &RigSession::experimentFinished);
         SessionSweep sweep(2.0);
+        rig->loseAfterTareStarts(0.6);  // during the 2 s tare
         QVERIFY2(sweep.start(session, &error), qPrintable(error));
-        rig->loseAfter(0.6);  // during the 2 s tare
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
         QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
         QCOMPARE(sweep.job->outcome(), SweepJob::Outcome::Completed);
@@ -427,8 +460,8 @@ private slots:
             QSignalSpy outage(&session, &RigSession::outageChanged);
             QSignalSpy finished(&session, &RigSession::experimentFinished);
             SessionSweep sweep(1.0);
+            rig->loseAfterTareStarts(lose_after_s);
             QVERIFY2(sweep.start(session, &error), qPrintable(error));
-            rig->loseAfter(lose_after_s);
             QTRY_COMPARE_WITH_TIMEOUT(outage.count(), 1, 10000);
             QElapsedTimer wait;
             wait.start();

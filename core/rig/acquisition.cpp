@@ -28,8 +28,9 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
                     const QString why = error ? *error : QString();
                     if (outage_.lost)
                         outage_.lost(why);
-                    if (observer_)
+                    if (observer_ && !outage_told_)
                         observer_(true, why);
+                    outage_told_ = true;
                 }
                 if (outage_.stop && outage_.stop->load()) {
                     if (error)
@@ -43,11 +44,9 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
                 }
                 continue;
             }
+            samplesFlow();
             if (failed_reads > 0) {
                 failed_reads = 0;
-                pipeline_.resetAverages();  // the rig stopped the tail; no mean across the gap
-                if (observer_)
-                    observer_(false, QString());
                 if (outage_.recovered && !outage_.recovered(error))
                     return false;
             }
@@ -63,6 +62,18 @@ bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>
     }
 }
 
+void AcquisitionLoop::samplesFlow()
+{
+    // Also when the run that noticed the outage ended during it (stopped, out of patience) and
+    // this is a later run or a tare: the observer hears the device is back whoever reads.
+    if (!outage_told_)
+        return;
+    outage_told_ = false;
+    pipeline_.resetAverages();  // the rig stopped the tail; no mean across the gap
+    if (observer_)
+        observer_(false, QString());
+}
+
 bool AcquisitionLoop::tare(double seconds, QString* error)
 {
     rig_.centre();
@@ -74,6 +85,7 @@ bool AcquisitionLoop::tare(double seconds, QString* error)
         batch_.clear();
         if (!rig_.read(batch_, 1000, error))
             return false;
+        samplesFlow();
         for (std::size_t i = 0; i < batch_.size(); ++i) {
             const Sample& s = batch_[i];
             if (t_end < 0.0)

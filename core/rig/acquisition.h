@@ -85,6 +85,8 @@ public:
     const AcquisitionPipeline& pipeline() const { return pipeline_; }
 
 private:
+    void samplesFlow();  // a read succeeded: the end of an outage noticed before, if any
+
     Rig& rig_;
     AcquisitionPipeline& pipeline_;
     std::vector<SampleConsumer*> consumers_;
@@ -93,6 +95,7 @@ private:
     ProcessedSample last_;
     OutageHandling outage_;
     OutageObserver observer_;
+    bool outage_told_ = false;  // an outage was noticed and no read has succeeded since
     quint64 outages_ = 0;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 // The simulator behind a sensor that is lost once `lose_at_s` of rig time has been read (or
-// loseAfter() seconds after the next read), as the hardware rig reports it: the tail is stopped,
-// reads fail with health().connected false, and after `failed_reads` of them, or release(),
-// samples flow again (time runs on).
+// loseAfterTareStarts() seconds into the next tare), as the hardware rig reports it: the tail is
+// stopped, reads fail with health().connected false, and after `failed_reads` of them, or
+// release(), samples flow again (time runs on).
 #include <QString>
 #include <atomic>
 #include <chrono>
@@ -31,13 +31,14 @@ public:
     }
     void centre() override
     {
+        // A tare starts by centring the tail (AcquisitionLoop::tare), on the reading thread.
+        if (const double after = lose_after_centre_s_.exchange(-1.0); after >= 0.0)
+            lose_at_s_ = last_t_ + after;
         sim.centre();
         amplitude_deg_ = 0.0;
     }
     bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override
     {
-        if (const double after = lose_after_s_.exchange(-1.0); after >= 0.0)
-            lose_at_s_ = last_t_ + after;
         if (last_t_ >= lose_at_s_ && failed_reads_left_ > 0) {
             if (!out_) {
                 out_ = true;
@@ -65,9 +66,10 @@ public:
     }
     double amplitudeDeg() const { return amplitude_deg_; }  // of the last command
     void release() { failed_reads_left_ = 0; }  // the sensor is back (any thread)
-    // Any thread: lost `seconds` of rig time after the time of the next read (a virtual-time
-    // rig runs ahead of any wall-clock arrangement).
-    void loseAfter(double seconds) { lose_after_s_ = seconds; }
+    // Any thread, before the experiment starts: lost `seconds` of rig time after the tail is
+    // next centred, i.e. into its tare (tied to the rig's own time and events, not to when the
+    // test's thread gets to run).
+    void loseAfterTareStarts(double seconds) { lose_after_centre_s_ = seconds; }
 
 private:
     double lose_at_s_;
@@ -76,7 +78,7 @@ private:
     std::atomic<quint64> losses_{0};
     std::atomic<double> amplitude_deg_{0.0};
     double last_t_ = 0.0;
-    std::atomic<double> lose_after_s_{-1.0};
+    std::atomic<double> lose_after_centre_s_{-1.0};
 };
 
 }  // namespace finlab::testing

@@ -62,40 +62,46 @@ void DataChartView::setData(const ChartData& data)
     auto* x_axis = new QValueAxis;
     x_axis->setTitleText(data.x_title);
     double x_min = INFINITY, x_max = -INFINITY;
-    for (const ChartSeries& s : data.series) {
-        // One QLineSeries per run (Qt Charts cannot break a line): the first in the legend, the
-        // others in its colour.
-        QLineSeries* first = nullptr;
+    // One QLineSeries per run (Qt Charts cannot break a line): each series' first run is added
+    // before any further run, so the theme's colours go to the series, and the further runs take
+    // their series' pen, out of the legend.
+    std::vector<std::vector<QList<QPointF>>> runs(data.series.size());
+    for (std::size_t k = 0; k < data.series.size(); ++k) {
+        const ChartSeries& s = data.series[k];
+        runs[k].emplace_back();
         auto next_start = s.run_starts.begin();
-        QLineSeries* line = nullptr;
         for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-            const bool starts_run = next_start != s.run_starts.end() && *next_start == i;
-            if (starts_run)
+            if (next_start != s.run_starts.end() && *next_start == i) {
                 ++next_start;
-            if (!line || starts_run) {
-                line = new QLineSeries;
-                line->setName(s.label);
-                line->setPointsVisible(data.markers);
-                c->addSeries(line);
-                if (first) {
-                    line->setPen(first->pen());
-                    c->legend()->markers(line).value(0)->setVisible(false);
-                } else {
-                    first = line;
-                }
+                if (!runs[k].back().isEmpty())
+                    runs[k].emplace_back();
             }
             if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-                line->append(s.x[i], s.y[i]);
+                runs[k].back().append(QPointF(s.x[i], s.y[i]));
                 x_min = std::min(x_min, s.x[i]);
                 x_max = std::max(x_max, s.x[i]);
             }
         }
-        if (!first) {  // no points: still in the legend
-            first = new QLineSeries;
-            first->setName(s.label);
-            c->addSeries(first);
-        }
     }
+    std::vector<QLineSeries*> firsts;
+    for (std::size_t k = 0; k < data.series.size(); ++k) {
+        auto* line = new QLineSeries;
+        line->setName(data.series[k].label);
+        line->setPointsVisible(data.markers);
+        line->append(runs[k].front());
+        c->addSeries(line);
+        firsts.push_back(line);
+    }
+    for (std::size_t k = 0; k < data.series.size(); ++k)
+        for (std::size_t r = 1; r < runs[k].size(); ++r) {
+            auto* line = new QLineSeries;
+            line->setName(data.series[k].label);
+            line->setPointsVisible(data.markers);
+            line->append(runs[k][r]);
+            c->addSeries(line);
+            line->setPen(firsts[k]->pen());
+            c->legend()->markers(line).value(0)->setVisible(false);
+        }
     if (x_min < x_max)
         x_axis->setRange(x_min, x_max);
     c->addAxis(x_axis, Qt::AlignBottom);

@@ -54,7 +54,9 @@ private:
     std::shared_ptr<ProfileJob> job_;
     std::shared_ptr<StepLevelMeter> levels_;
     std::shared_ptr<FollowMeter> follow_;
-    double t_start_ = 0.0;
+    double t_start_ = 0.0;  // rig time the profile starts at, for the progress bar
+    bool rebasing_ = false;  // a tare after an outage: t_start_ follows the first samples back
+    double rebase_after_t_ = 0.0;
     bool running_ = false;
     bool completed_ = false;
     QMetaObject::Connection finished_connection_;
