@@ -49,8 +49,9 @@ public:
     void setOutageHandling(OutageHandling handling) { outage_ = std::move(handling); }
     // Told of every outage runUntil rides out, whichever handling is installed (the live view's,
     // a sweep's, a tare's): (true, the rig's error) when it is noticed, after the handling's
-    // `lost`; (false, {}) when samples flow again, before its `recovered`. The live view's status
-    // uses it, so an outage during an experiment shows as one outside it.
+    // `lost`; (false, {}) at the next read that succeeds, in whichever run or tare reads next,
+    // before the handling's `recovered`. The live view's status uses it, so an outage during an
+    // experiment shows as one outside it.
     using OutageObserver = std::function<void(bool lost, const QString& why)>;
     void setOutageObserver(OutageObserver observer) { observer_ = std::move(observer); }
     quint64 outages() const { return outages_; }  // outages ridden out so far
