@@ -24,6 +24,11 @@ int CommandRig::open(double tare_s, const OutageHandling* ride_out)
     const bool tared = ride_out ? loop_->tareRidingOut(tare_s, *ride_out, AcquisitionLoop::kTareAttempts, &message)
                                 : loop_->tare(tare_s, &message);
     loop_->setOutageHandling({});
+    if (!tared && ride_out && ride_out->stop && ride_out->stop->load() && isRecoverableOutage(rig_->health())) {
+        // Ctrl-C while the tare waited for a lost device: the operator's stop, not a rig failure.
+        rig_->close();  // centres the tail
+        return interruptedInTheTare(command_);
+    }
     if (!tared)
         return abort(message);
     return kOk;
@@ -33,6 +38,13 @@ int CommandRig::abort(const QString& why)
 {
     rig_->close();  // centres the tail
     return fail(command_, why, kRuntimeFailure);
+}
+
+int interruptedInTheTare(const QString& command)
+{
+    err() << "finlab " << command << ": interrupted during the tare; nothing was recorded and the tail is centred"
+          << Qt::endl;
+    return kRuntimeFailure;
 }
 
 AcquisitionLoop::OutageObserver tareOutagePrinter(const QString& command, int patience_reads)

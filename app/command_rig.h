@@ -21,8 +21,9 @@ public:
     // kOk when the rig is open and, for tare_s > 0, tared over tare_s seconds; otherwise the
     // exit code (kRuntimeFailure), with "finlab COMMAND: why" on stderr and the tail centred.
     // With `ride_out` (e.g. tareOutageWait()) a tare that an outage interrupts is waited out and
-    // taken again (up to three tares in all). The loop has no outage handling afterwards: what
-    // rides outages out after the tare is the command's to say.
+    // taken again (up to three tares in all); Ctrl-C during that wait ends the command with
+    // interruptedInTheTare(). The loop has no outage handling afterwards: what rides outages out
+    // after the tare is the command's to say.
     int open(double tare_s, const OutageHandling* ride_out = nullptr);
     // Closes the rig (the tail is centred) and fails the command with `why`: kRuntimeFailure.
     int abort(const QString& why);
@@ -38,6 +39,10 @@ private:
     AcquisitionPipeline pipeline_;
     std::unique_ptr<AcquisitionLoop> loop_;
 };
+
+// "finlab COMMAND: interrupted during the tare; nothing was recorded and the tail is centred" on
+// stderr (the tail is the caller's to centre): kRuntimeFailure, as for any interrupted run.
+int interruptedInTheTare(const QString& command);
 
 // A command's tare that waits a lost device out for `patience_reads` failed reads of 1 s (Ctrl-C
 // ends the wait), saying so on stderr: "finlab COMMAND: why; waiting up to N s for it to return

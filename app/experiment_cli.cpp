@@ -64,6 +64,8 @@ int runProfileSession(const ProfileSession& s)
     rig.close();  // centres the tail
     if (!ok)
         return fail(cmd, message, kRuntimeFailure);
+    if (job.aborted() && !job.hasSamplesFile())
+        return interruptedInTheTare(cmd);
     out() << "recorded " << job.rows() << " samples (" << formatDuration(job.rows() / rig.sampleRateHz()) << ") to "
           << job.samplesPath() << " in " << wall.elapsed() << " ms" << Qt::endl;
     if (job.aborted()) {

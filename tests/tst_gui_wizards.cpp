@@ -5,6 +5,7 @@
 // one, and a bad plan is refused with the field and the reason.
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -541,6 +542,39 @@ private slots:
         CsvTable csv;
         QVERIFY2(CsvTable::read(dir + "/samples.csv", &csv, &error), qPrintable(error));
         QCOMPARE(csv.rows(), std::size_t(200));  // (1 + 1) s at 100 Hz
+        session.disconnectRig();
+    }
+
+    // Abort while the step wizard's tare waits for a lost sensor: the run ends at once as aborted,
+    // not failed, says nothing was recorded, writes no samples file and leaves the tail centred.
+    void abortingTheStepWizardsTareWhileItWaitsRecordsNothing()
+    {
+        OutageRig* rig = nullptr;
+        RigSession session(outageRigFactory(&rig));
+        QVERIFY(connectInRealTime(session));
+        const QString dir = tmp_.filePath("step_outage_abort");
+        ProfileWizard wizard(ProfileWizard::Kind::Step, &session, dir);
+        wizard.show();
+        wizard.paramsPage()->tareBox()->setValue(2.0);
+        QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+        rig->loseAfterTareStarts(1.0);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
+        QLabel* status = wizard.runPage()->statusLabel();
+        QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
+        QVERIFY(wizard.runPage()->abortButton()->isEnabled());
+        QElapsedTimer clock;
+        clock.start();
+        wizard.runPage()->abortButton()->click();
+        QVERIFY(ended.wait(5000) || ended.count() > 0);
+        QVERIFY2(clock.elapsed() < 3000, qPrintable(QString::number(clock.elapsed())));  // not the 120 s wait
+        QCOMPARE(ended.at(0).at(0).toBool(), false);
+        QCOMPARE(status->text(), QStringLiteral("Aborted during the tare; nothing was recorded. The tail is centred."));
+        QVERIFY(!QFile::exists(dir + "/samples.csv"));
+        QVERIFY(!QFile::exists(dir + "/metadata.json"));
+        QCOMPARE(rig->amplitudeDeg(), 0.0);
+        QVERIFY(!wizard.runPage()->isComplete());
+        rig->release();
         session.disconnectRig();
     }
 

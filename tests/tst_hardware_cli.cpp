@@ -1,10 +1,12 @@
 // `finlab record` and `finlab probe` on the hardware rig, end to end: the real binary talks to a
 // simulated FT300 (and servo firmware) running on pseudo-terminals in this test process.
 #include "support/finlab_process.h"
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <csignal>
 #include <numbers>
 #include <thread>
 
@@ -321,6 +323,61 @@ private slots:
         CsvTable t;
         QVERIFY2(CsvTable::read(out + "/samples.csv", &t, &e), qPrintable(e));
         QCOMPARE(t.rows(), std::size_t(100));  // 0.5 s + 0.5 s at 100 Hz
+    }
+
+    // Ctrl-C while a command's tare waits for a pulled cable: it ends at once, says it was
+    // interrupted before anything was recorded (not that the rig failed), writes no samples file
+    // and never flaps the tail. `finlab step` (whose job tares) and `finlab record --ride-out`
+    // (whose CommandRig tares) take the two paths there are.
+    void interruptedWhileTheTareWaitsRecordsNothing_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::newRow("step") << "step";
+        QTest::newRow("record --ride-out") << "record";
+    }
+    void interruptedWhileTheTareWaitsRecordsNothing()
+    {
+        QFETCH(QString, command);
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out");
+        const QString samples = command == "step" ? out + "/samples.csv" : out;
+        QProcess p;
+        if (command == "step")
+            p.start(FINLAB_BIN, {"step", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--kind",
+                                 "amplitude", "--from", "20", "--to", "30", "--f", "2", "--pre", "0.5", "--post", "0.5",
+                                 "--tare", "1.5", "--out", out});
+        else
+            p.start(FINLAB_BIN, recordFlapping(fake, fw, "1", out, {"--tare", "1.5", "--ride-out", "120"}));
+        QVERIFY(p.waitForStarted());
+        for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        fake.vanish();
+        QByteArray err;
+        for (int i = 0; i < 100 && !err.contains("waiting up to 120 s"); ++i) {
+            p.waitForReadyRead(100);
+            err += p.readAllStandardError();
+        }
+        QVERIFY2(err.contains("(during the tare)"), err.constData());
+        QElapsedTimer clock;
+        clock.start();
+        ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(10000));
+        QVERIFY2(clock.elapsed() < 5000, qPrintable(QString::number(clock.elapsed())));  // not the 120 s wait
+        err += p.readAllStandardError();
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QVERIFY2(p.exitCode() == 1, err.constData());
+        const QByteArray said = "finlab " + command.toUtf8() +
+                                ": interrupted during the tare; nothing was recorded and the tail is centred\n";
+        QVERIFY2(err.endsWith(said), err.constData());
+        QVERIFY2(!err.contains("stopped while waiting"), err.constData());
+        QVERIFY(!QFile::exists(samples));
+        const QStringList lines = fw.received().filter(QRegularExpression("^[^?]"));
+        QVERIFY2(lines.filter(QRegularExpression("^W")).isEmpty(), qPrintable(lines.join(" | ")));
+        fake.reappear();
     }
 
     void silentServoLinkEndsTheRecordingWithTheTailStopped()

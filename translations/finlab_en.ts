@@ -1186,77 +1186,82 @@
 <context>
     <name>finlab::ui::ProfileRunPage</name>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="21"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="23"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="27"/>
         <source>%p %</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="26"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="29"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
         <source>Cycle-averaged force</source>
         <translation>Cycle-averaged force</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="34"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="87"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="89"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="99"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Taring, then %1 s of %2 into %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
         <source>step test</source>
         <translation>step test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
         <source>modulated sweep</source>
         <translation>modulated sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="150"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>The run failed: %1. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="152"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
+        <translation>Aborted during the tare; nothing was recorded. The tail is centred.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>Recorded %1 samples to %2.</translation>
     </message>

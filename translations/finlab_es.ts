@@ -1186,77 +1186,82 @@
 <context>
     <name>finlab::ui::ProfileRunPage</name>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="21"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="23"/>
         <source>Run</source>
         <translation>Ejecutar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="25"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="27"/>
         <source>%p %</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="26"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
         <source>Abort</source>
         <translation>Abortar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="29"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
         <source>Cycle-averaged force</source>
         <translation>Fuerza promediada por ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
         <source>forward (N)</source>
         <translation>avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="34"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="87"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="89"/>
         <source>Cannot start: %1</source>
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="99"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Tarando; después %1 s de %2 en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
         <source>step test</source>
         <translation>ensayo de escalón</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
         <source>modulated sweep</source>
         <translation>barrido modulado</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="150"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>La ejecución falló: %1. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="152"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
+        <translation>Abortado durante la tara; no se ha registrado nada. La cola está centrada.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Abortado; la cola está centrada y las %1 muestras tomadas están en %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>%1 muestras grabadas en %2.</translation>
     </message>

@@ -14,6 +14,8 @@ QString ProfileJob::samplesPath() const { return QDir(QDir(spec_.dir).absolutePa
 bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString* error)
 {
     Rig& rig = loop.rig();
+    aborted_ = has_samples_file_ = false;
+    rows_ = 0;
     auto failure = [&](const QString& why) {
         rig.centre();
         *error = why;
@@ -24,8 +26,16 @@ bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QStri
     QString message;
     // A device lost during the tare, before anything is measured, is waited out and the tare
     // taken again; during the run an outage ends it (the profile cannot be taken up again).
-    if (spec_.tare_s > 0.0 && !loop.tareWaitingOut(spec_.tare_s, OutageHandling::kDefaultPatienceReads, stop, &message))
+    if (spec_.tare_s > 0.0 && !loop.tareWaitingOut(spec_.tare_s, OutageHandling::kDefaultPatienceReads, stop, &message)) {
+        // Stopped while the tare waited for the device: the operator's abort, before anything
+        // was recorded, not a failure of the rig.
+        if (stop && stop->load() && isRecoverableOutage(rig.health())) {
+            rig.centre();
+            aborted_ = true;
+            return true;
+        }
         return failure(message);
+    }
     const QJsonObject metadata =
         profileSessionMetadata(spec_.command, rig.metadata(), spec_.rig_options, spec_.parameters, spec_.tare_s);
     if (!SweepSession::writeJson(QDir(QDir(spec_.dir).absolutePath()).filePath("metadata.json"), metadata, &message))
@@ -34,6 +44,7 @@ bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QStri
     if (!samples.open(samplesPath(), {rig.metadata(), loop.pipeline().mapping(), loop.pipeline().tare(), spec_.parameters},
                       forceVectorColumnNames(), &message))
         return failure(message);
+    has_samples_file_ = true;
     SampleRecorder recorder(samples, rig.sampleRateHz(), forceVectorColumnNames());
     loop.addConsumer(&recorder);
     for (SampleConsumer* c : consumers_)

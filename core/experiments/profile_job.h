@@ -34,11 +34,14 @@ public:
     // Drives the loop for the profile (or until *stop); the tail is centred at the end. False
     // with *error on a device, command or I/O failure; the samples so far stay in the file. A
     // device lost during the tare is waited out (up to two minutes of 1 s reads) and the tare
-    // taken again; one lost during the run ends it.
+    // taken again; one lost during the run ends it. A stop while the tare waits is an abort
+    // with no files written.
     bool run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString* error);
 
     // After run().
     bool aborted() const { return aborted_; }
+    // False when the run ended before its samples file was opened (an abort during the tare).
+    bool hasSamplesFile() const { return has_samples_file_; }
     quint64 rows() const { return rows_; }
     QString samplesPath() const;
     const ProfileJobSpec& spec() const { return spec_; }
@@ -47,6 +50,7 @@ private:
     ProfileJobSpec spec_;
     std::vector<SampleConsumer*> consumers_;
     bool aborted_ = false;
+    bool has_samples_file_ = false;
     quint64 rows_ = 0;
 };
 

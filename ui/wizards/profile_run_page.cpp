@@ -154,10 +154,12 @@ void ProfileRunPage::finished(bool ok, const QString& message)
     live_->refresh();
     abort_->setEnabled(false);
     ProfileWizardState& state = wizard_->state();
-    state.samples_path = job_->samplesPath();
+    state.samples_path = job_->hasSamplesFile() ? job_->samplesPath() : QString();
     state.rows = job_->rows();
     if (!ok) {
         status_->setText(tr("The run failed: %1. The tail is centred.").arg(message));
+    } else if (job_->aborted() && !job_->hasSamplesFile()) {
+        status_->setText(tr("Aborted during the tare; nothing was recorded. The tail is centred."));
     } else if (job_->aborted()) {
         status_->setText(tr("Aborted; the tail is centred and the %1 samples so far are in %2.")
                              .arg(state.rows).arg(state.samples_path));
