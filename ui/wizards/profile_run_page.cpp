@@ -26,7 +26,7 @@ ProfileRunPage::ProfileRunPage(ProfileWizard* wizard) : QWizardPage(wizard), wiz
     progress_ = new QProgressBar;
     progress_->setFormat(tr("%p %"));
     abort_ = new QPushButton(tr("Abort"));
-    abort_->setStyleSheet(QStringLiteral("QPushButton { color: #b00020; font-weight: bold }"));
+    abort_->setStyleSheet(QStringLiteral("QPushButton:enabled { color: #b00020; font-weight: bold }"));
     live_ = new PlotView;
     live_->setTitle(tr("Cycle-averaged force"));
     live_->setSource(&wizard_->rigSession()->history(), QStringLiteral("t_s"),

@@ -30,7 +30,7 @@ SweepRunPage::SweepRunPage(SweepWizard* wizard) : QWizardPage(wizard), wizard_(w
     progress_->setFormat(tr("%v of %m tests"));
     pause_ = new QPushButton(tr("Pause"));
     abort_ = new QPushButton(tr("Abort"));
-    abort_->setStyleSheet(QStringLiteral("QPushButton { color: #b00020; font-weight: bold }"));
+    abort_->setStyleSheet(QStringLiteral("QPushButton:enabled { color: #b00020; font-weight: bold }"));
     live_ = new PlotView;
     live_->setTitle(tr("Forward force of the test in progress"));
     live_->setSource(&wizard_->rigSession()->history(), QStringLiteral("t_s"),
