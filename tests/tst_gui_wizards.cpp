@@ -371,7 +371,7 @@ private slots:
             session.setSimSpeed(0.0);
             QCOMPARE(ended.at(0).at(0).toBool(), false);
             QVERIFY(!wizard.runPage()->isComplete());
-        QVERIFY(!wizard.runPage()->abortButton()->isEnabled());
+            QVERIFY(!wizard.runPage()->abortButton()->isEnabled());
             QVERIFY2(wizard.runPage()->statusLabel()->text().contains("Interrupted"),
                      qPrintable(wizard.runPage()->statusLabel()->text()));
             // The tail is centred: the samples after the run command theta = 0 with no stroke.
