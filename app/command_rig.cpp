@@ -22,10 +22,11 @@ int CommandRig::open(double tare_s, const OutageHandling* ride_out)
     if (tare_s <= 0.0)
         return kOk;
     const bool tared = ride_out ? loop_->tareRidingOut(tare_s, *ride_out, AcquisitionLoop::kTareAttempts, &message)
-                                : loop_->tare(tare_s, &message);
+                                : loop_->tare(tare_s, &message, &stopRequested());
     loop_->setOutageHandling({});
-    if (!tared && ride_out && ride_out->stop && ride_out->stop->load() && isRecoverableOutage(rig_->health())) {
-        // Ctrl-C while the tare waited for a lost device: the operator's stop, not a rig failure.
+    if (stopRequested().load()) {
+        // Ctrl-C during the tare, or while it waited for a lost device: the operator's stop,
+        // before anything was recorded, not a rig failure.
         rig_->close();  // centres the tail
         return interruptedInTheTare(command_);
     }

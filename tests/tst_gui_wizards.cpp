@@ -546,29 +546,42 @@ private slots:
         session.disconnectRig();
     }
 
-    // Abort while the step wizard's tare waits for a lost sensor: the run ends at once as aborted,
-    // not failed, says nothing was recorded, writes no samples file and leaves the tail centred.
-    void abortingTheStepWizardsTareWhileItWaitsRecordsNothing()
+    // Abort in the step wizard's tare, while it waits for a lost sensor or while it tares: the run
+    // ends at once as aborted, not failed, says nothing was recorded, writes no files and leaves
+    // the tail centred.
+    void abortingTheStepWizardsTareRecordsNothing_data()
     {
+        QTest::addColumn<bool>("lost");
+        QTest::newRow("waiting for the sensor") << true;
+        QTest::newRow("taring") << false;
+    }
+    void abortingTheStepWizardsTareRecordsNothing()
+    {
+        QFETCH(bool, lost);
         OutageRig* rig = nullptr;
         RigSession session(outageRigFactory(&rig));
         QVERIFY(connectInRealTime(session));
-        const QString dir = tmp_.filePath("step_outage_abort");
+        const QString dir = tmp_.filePath(lost ? "step_abort_waiting" : "step_abort_taring");
         ProfileWizard wizard(ProfileWizard::Kind::Step, &session, dir);
         wizard.show();
-        wizard.paramsPage()->tareBox()->setValue(2.0);
+        wizard.paramsPage()->tareBox()->setValue(60.0);  // 3 s at twenty times real time
         QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
-        rig->loseAfterTareStarts(1.0);
+        if (lost)
+            rig->loseAfterTareStarts(1.0);
         wizard.next();
         QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
         QLabel* status = wizard.runPage()->statusLabel();
-        QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
+        if (lost)
+            QVERIFY(QTest::qWaitFor([&] { return status->text().contains("lost a device"); }, 10000));
+        else
+            QTest::qWait(300);
+        QVERIFY(ended.isEmpty());
         QVERIFY(wizard.runPage()->abortButton()->isEnabled());
         QElapsedTimer clock;
         clock.start();
         wizard.runPage()->abortButton()->click();
         QVERIFY(ended.wait(5000) || ended.count() > 0);
-        QVERIFY2(clock.elapsed() < 3000, qPrintable(QString::number(clock.elapsed())));  // not the 120 s wait
+        QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));  // not the wait, nor the tare
         QCOMPARE(ended.at(0).at(0).toBool(), false);
         QCOMPARE(status->text(), QStringLiteral("Aborted during the tare; nothing was recorded. The tail is centred."));
         QVERIFY(!QFile::exists(dir + "/samples.csv"));

@@ -325,19 +325,24 @@ private slots:
         QCOMPARE(t.rows(), std::size_t(100));  // 0.5 s + 0.5 s at 100 Hz
     }
 
-    // Ctrl-C while a command's tare waits for a pulled cable: it ends at once, says it was
-    // interrupted before anything was recorded (not that the rig failed), writes no samples file
-    // and never flaps the tail. `finlab step` (whose job tares) and `finlab record --ride-out`
-    // (whose CommandRig tares) take the two paths there are.
-    void interruptedWhileTheTareWaitsRecordsNothing_data()
+    // Ctrl-C in a command's tare, while it waits for a pulled cable or while it tares: it ends
+    // at once, says it was interrupted before anything was recorded (not that the rig failed),
+    // writes no samples file and never flaps the tail. `finlab step` (whose job tares) and
+    // `finlab record` (whose CommandRig tares, riding outages out or not) take the paths there are.
+    void interruptedInTheTareRecordsNothing_data()
     {
         QTest::addColumn<QString>("command");
-        QTest::newRow("step") << "step";
-        QTest::newRow("record --ride-out") << "record";
+        QTest::addColumn<bool>("pulled");
+        QTest::newRow("step, waiting for the cable") << "step" << true;
+        QTest::newRow("step, taring") << "step" << false;
+        QTest::newRow("record --ride-out, waiting for the cable") << "record" << true;
+        QTest::newRow("record --ride-out, taring") << "record" << false;
+        QTest::newRow("record, taring") << "record-plain" << false;
     }
-    void interruptedWhileTheTareWaitsRecordsNothing()
+    void interruptedInTheTareRecordsNothing()
     {
         QFETCH(QString, command);
+        QFETCH(bool, pulled);
         FakeFt300 fake;
         FakeServoFirmware fw;
         QString e;
@@ -345,39 +350,43 @@ private slots:
         QTemporaryDir dir;
         const QString out = dir.filePath("out");
         const QString samples = command == "step" ? out + "/samples.csv" : out;
+        const QStringList ride_out = command == "record" ? QStringList{"--ride-out", "120"} : QStringList{};
         QProcess p;
-        if (command == "step")
+        if (command == "step")  // a 30 s tare: far longer than the test waits
             p.start(FINLAB_BIN, {"step", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--kind",
                                  "amplitude", "--from", "20", "--to", "30", "--f", "2", "--pre", "0.5", "--post", "0.5",
-                                 "--tare", "1.5", "--out", out});
+                                 "--tare", "30", "--out", out});
         else
-            p.start(FINLAB_BIN, recordFlapping(fake, fw, "1", out, {"--tare", "1.5", "--ride-out", "120"}));
+            p.start(FINLAB_BIN, recordFlapping(fake, fw, "1", out, QStringList{"--tare", "30"} + ride_out));
         QVERIFY(p.waitForStarted());
         for (int i = 0; i < 1000 && fake.goodFrameCount() < 50; ++i)
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        fake.vanish();
         QByteArray err;
-        for (int i = 0; i < 100 && !err.contains("waiting up to 120 s"); ++i) {
-            p.waitForReadyRead(100);
-            err += p.readAllStandardError();
+        if (pulled) {
+            fake.vanish();
+            for (int i = 0; i < 100 && !err.contains("waiting up to 120 s"); ++i) {
+                p.waitForReadyRead(100);
+                err += p.readAllStandardError();
+            }
+            QVERIFY2(err.contains("(during the tare)"), err.constData());
         }
-        QVERIFY2(err.contains("(during the tare)"), err.constData());
         QElapsedTimer clock;
         clock.start();
         ::kill(static_cast<pid_t>(p.processId()), SIGINT);
         QVERIFY(p.waitForFinished(10000));
-        QVERIFY2(clock.elapsed() < 5000, qPrintable(QString::number(clock.elapsed())));  // not the 120 s wait
+        QVERIFY2(clock.elapsed() < 5000, qPrintable(QString::number(clock.elapsed())));  // not the wait, nor the tare
         err += p.readAllStandardError();
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
         QVERIFY2(p.exitCode() == 1, err.constData());
-        const QByteArray said = "finlab " + command.toUtf8() +
+        const QByteArray said = "finlab " + command.section('-', 0, 0).toUtf8() +
                                 ": interrupted during the tare; nothing was recorded and the tail is centred\n";
         QVERIFY2(err.endsWith(said), err.constData());
-        QVERIFY2(!err.contains("stopped while waiting"), err.constData());
+        QVERIFY2(!err.contains("stopped"), err.constData());
         QVERIFY(!QFile::exists(samples));
         const QStringList lines = fw.received().filter(QRegularExpression("^[^?]"));
         QVERIFY2(lines.filter(QRegularExpression("^W")).isEmpty(), qPrintable(lines.join(" | ")));
-        fake.reappear();
+        if (pulled)
+            fake.reappear();
     }
 
     void silentServoLinkEndsTheRecordingWithTheTailStopped()

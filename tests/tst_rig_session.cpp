@@ -476,6 +476,31 @@ private slots:
             session.disconnectRig();
         }
     }
+
+    // Abort during a sweep's tare ends it at once too (at the next read), as an interruption with
+    // nothing measured, not when the tare would have ended.
+    void abortingASweepInItsTareEndsItAtOnce()
+    {
+        OutageSession fixture(0);  // never lost
+        RigSession& session = fixture.session;
+        QString error;
+        QVERIFY2(fixture.connect(&error), qPrintable(error));
+        QSignalSpy finished(&session, &RigSession::experimentFinished);
+        SessionSweep sweep(40.0);  // 10 s at four times real time
+        QVERIFY2(sweep.start(session, &error), qPrintable(error));
+        QTest::qWait(300);
+        QVERIFY(finished.isEmpty());
+        QElapsedTimer wait;
+        wait.start();
+        session.abortExperiment();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 15000);
+        QVERIFY2(wait.elapsed() < 2000, qPrintable(QString::number(wait.elapsed())));
+        QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+        QCOMPARE(sweep.job->outcome(), SweepJob::Outcome::Interrupted);
+        QVERIFY(sweep.sweep.completed().empty());
+        QCOMPARE(fixture.rig->amplitudeDeg(), 0.0);
+        session.disconnectRig();
+    }
 };
 
 QTEST_GUILESS_MAIN(TestRigSession)

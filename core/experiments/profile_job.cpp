@@ -26,16 +26,17 @@ bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QStri
     QString message;
     // A device lost during the tare, before anything is measured, is waited out and the tare
     // taken again; during the run an outage ends it (the profile cannot be taken up again).
-    if (spec_.tare_s > 0.0 && !loop.tareWaitingOut(spec_.tare_s, OutageHandling::kDefaultPatienceReads, stop, &message)) {
-        // Stopped while the tare waited for the device: the operator's abort, before anything
-        // was recorded, not a failure of the rig.
-        if (stop && stop->load() && isRecoverableOutage(rig.health())) {
-            rig.centre();
-            aborted_ = true;
-            return true;
-        }
-        return failure(message);
+    const bool tared =
+        spec_.tare_s <= 0.0 || loop.tareWaitingOut(spec_.tare_s, OutageHandling::kDefaultPatienceReads, stop, &message);
+    if (stop && stop->load()) {
+        // Stopped during the tare, or while it waited for a lost device: the operator's abort,
+        // before anything was recorded, not a failure of the rig.
+        rig.centre();
+        aborted_ = true;
+        return true;
     }
+    if (!tared)
+        return failure(message);
     const QJsonObject metadata =
         profileSessionMetadata(spec_.command, rig.metadata(), spec_.rig_options, spec_.parameters, spec_.tare_s);
     if (!SweepSession::writeJson(QDir(QDir(spec_.dir).absolutePath()).filePath("metadata.json"), metadata, &message))

@@ -34,8 +34,8 @@ public:
     // Drives the loop for the profile (or until *stop); the tail is centred at the end. False
     // with *error on a device, command or I/O failure; the samples so far stay in the file. A
     // device lost during the tare is waited out (up to two minutes of 1 s reads) and the tare
-    // taken again; one lost during the run ends it. A stop while the tare waits is an abort
-    // with no files written.
+    // taken again; one lost during the run ends it. A stop during the tare (waiting or not) is
+    // an abort with no files written.
     bool run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString* error);
 
     // After run().

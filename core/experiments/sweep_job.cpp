@@ -33,8 +33,8 @@ bool SweepJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString
         // again from its start.
         if (!loop.tareWaitingOut(options_.tare_s, options_.outage_patience_reads, stop, &message)) {
             rig.centre();
-            if (stop && stop->load() && isRecoverableOutage(rig.health()))
-                return finish(Outcome::Interrupted, {}, error);  // stopped while waiting for the device
+            if (stop && stop->load())
+                return finish(Outcome::Interrupted, {}, error);  // stopped in the tare or while it waited
             return finish(Outcome::Failed, message, error);
         }
     }

@@ -74,7 +74,7 @@ void AcquisitionLoop::samplesFlow()
         observer_(false, QString());
 }
 
-bool AcquisitionLoop::tare(double seconds, QString* error)
+bool AcquisitionLoop::tare(double seconds, QString* error, const std::atomic<bool>* stop)
 {
     rig_.centre();
     TareEstimator estimator;
@@ -86,6 +86,12 @@ bool AcquisitionLoop::tare(double seconds, QString* error)
         if (!rig_.read(batch_, 1000, error))
             return false;
         samplesFlow();
+        if (stop && stop->load()) {
+            batch_.clear();
+            if (error)
+                *error = QStringLiteral("stopped during the tare");
+            return false;
+        }
         for (std::size_t i = 0; i < batch_.size(); ++i) {
             const Sample& s = batch_[i];
             if (t_end < 0.0)
@@ -105,7 +111,7 @@ bool AcquisitionLoop::tare(double seconds, QString* error)
 bool AcquisitionLoop::tareRidingOut(double seconds, const OutageHandling& handling, int attempts, QString* error,
                                     const std::function<void()>& after_wait)
 {
-    bool ok = tare(seconds, error);
+    bool ok = tare(seconds, error, handling.stop);
     auto stopped = [&] { return handling.stop && handling.stop->load(); };
     for (int attempt = 1; !ok && attempt < attempts && handling.patience_reads > 0 && !stopped() &&
                           isRecoverableOutage(rig_.health());
@@ -119,7 +125,7 @@ bool AcquisitionLoop::tareRidingOut(double seconds, const OutageHandling& handli
             after_wait();
         if (error)
             error->clear();
-        ok = tare(seconds, error);
+        ok = tare(seconds, error, handling.stop);
     }
     return ok;
 }

@@ -62,10 +62,13 @@ public:
                   int read_timeout_ms = 1000);
 
     // Averages `seconds` of raw wrenches with the tail centred and installs them as the tare.
-    bool tare(double seconds, QString* error);
+    // False with *error on a device failure, or once *stop is set (checked at every read; the
+    // tare in place is kept).
+    bool tare(double seconds, QString* error, const std::atomic<bool>* stop = nullptr);
     // tare(), riding out a lost sensor or a silent servo link with `handling` (installed as the
     // loop's outage handling once an outage interrupts a tare): a tare an outage interrupts is
-    // taken again from its start once samples flow, up to `attempts` tares in all. The samples read in between go to the
+    // taken again from its start once samples flow, up to `attempts` tares in all. The
+    // handling's stop ends the tare too. The samples read in between go to the
     // consumers, and `after_wait` runs when they have (e.g. to hand them on).
     bool tareRidingOut(double seconds, const OutageHandling& handling, int attempts, QString* error,
                        const std::function<void()>& after_wait = {});
