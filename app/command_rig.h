@@ -22,8 +22,8 @@ public:
     // exit code (kRuntimeFailure), with "finlab COMMAND: why" on stderr and the tail centred.
     // With `ride_out` (e.g. tareOutageWait()) a tare that an outage interrupts is waited out and
     // taken again (up to three tares in all). Ctrl-C during the tare, or during that wait, ends
-    // the command with interruptedInTheTare(). The loop has no outage handling afterwards: what rides outages out
-    // after the tare is the command's to say.
+    // the command with interruptedInTheTare(). The loop has no outage handling afterwards: what
+    // rides outages out after the tare is the command's to say.
     int open(double tare_s, const OutageHandling* ride_out = nullptr);
     // Closes the rig (the tail is centred) and fails the command with `why`: kRuntimeFailure.
     int abort(const QString& why);

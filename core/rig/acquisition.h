@@ -68,8 +68,8 @@ public:
     // tare(), riding out a lost sensor or a silent servo link with `handling` (installed as the
     // loop's outage handling once an outage interrupts a tare): a tare an outage interrupts is
     // taken again from its start once samples flow, up to `attempts` tares in all. The
-    // handling's stop ends the tare too. The samples read in between go to the
-    // consumers, and `after_wait` runs when they have (e.g. to hand them on).
+    // handling's stop ends the tare too. The samples read in between go to the consumers, and
+    // `after_wait` runs when they have (e.g. to hand them on).
     bool tareRidingOut(double seconds, const OutageHandling& handling, int attempts, QString* error,
                        const std::function<void()>& after_wait = {});
     // The tares in all that the live view and `finlab record --ride-out` allow when outages
