@@ -51,7 +51,6 @@ void PlotView::setSource(const PlotHistory* history, const QString& x_column, co
         }
     lines_.clear();
     more_runs_ = QList<QList<QLineSeries*>>(series.size());
-    drawn_runs_ = QList<qsizetype>(series.size(), 0);
     // The chart's theme has five colours and would give a sixth series the first one's: from the
     // sixth on, colours of their own (the rest of the usual ten-colour categorical palette).
     static const QColor more_colours[] = {QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
@@ -257,7 +256,6 @@ void PlotView::showRuns(int series, const QList<QList<QPointF>>& runs)
             more[k]->replace(runs[k + 1]);
         else if (more[k]->count() > 0)
             more[k]->clear();
-    drawn_runs_[series] = runs.size();
 }
 
 void PlotView::setGapSeconds(double gap_s)
@@ -309,7 +307,16 @@ QList<qsizetype> PlotView::drawnPointCounts() const
 
 QList<qsizetype> PlotView::drawnRunCounts() const
 {
-    return drawn_runs_;
+    // Every run has points (decimateInRuns starts one only to append to it), so the series
+    // holding points are the runs drawn.
+    QList<qsizetype> n;
+    for (int i = 0; i < lines_.size(); ++i) {
+        qsizetype runs = lines_[i]->count() > 0 ? 1 : 0;
+        for (const QLineSeries* line : more_runs_[i])
+            runs += line->count() > 0 ? 1 : 0;
+        n.append(runs);
+    }
+    return n;
 }
 
 bool PlotView::exportCsv(const QString& path, bool visible_only, QString* error) const

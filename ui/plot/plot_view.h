@@ -97,7 +97,6 @@ private:
     QList<SeriesSpec> specs_;
     QList<QLineSeries*> lines_;  // each series' first run, the one in the legend
     QList<QList<QLineSeries*>> more_runs_;  // each series' further runs, made as gaps need them
-    QList<qsizetype> drawn_runs_;
     double gap_ = std::numeric_limits<double>::infinity();
     QLineSeries* cursor_lines_[2] = {nullptr, nullptr};
     QValueAxis* x_axis_;
