@@ -1,6 +1,7 @@
 // finlab record: hold the tail still for the tare, flap it, write every sample to a CSV.
 #include <QElapsedTimer>
 #include <QJsonObject>
+#include <array>
 #include <cmath>
 
 #include "command_line.h"
@@ -96,6 +97,28 @@ private:
     QString error_;
 };
 
+// --tow VX[,VY,VZ]: one number is a speed along the fish's heading (x).
+bool towOption(const QCommandLineParser& parser, std::array<double, 3>* velocity, QString* message)
+{
+    const QString text = parser.value("tow");
+    const QStringList parts = text.split(QLatin1Char(','));
+    if (parts.size() != 1 && parts.size() != 3) {
+        *message = QStringLiteral("--tow: give a speed in m/s along the heading (VX) or a velocity VX,VY,VZ, not '%1'").arg(text);
+        return false;
+    }
+    *velocity = {};
+    for (int i = 0; i < parts.size(); ++i) {
+        bool ok = false;
+        const double v = parts[i].trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(v)) {
+            *message = QStringLiteral("--tow: '%1' is not a number").arg(parts[i].trimmed());
+            return false;
+        }
+        (*velocity)[i] = v;
+    }
+    return true;
+}
+
 }  // namespace
 
 int runRecord(const QStringList& args)
@@ -113,6 +136,10 @@ int runRecord(const QStringList& args)
                              "stops, and flaps again when samples return; the recording goes on. An outage during "
                              "the tare is waited out the same way and the tare taken again (default 0: the "
                              "recording ends at the first outage, its rows kept).", "S"});
+    p.addOption({"tow", "Tow the rig through the tank for the whole recording, to simulate a current: a speed in "
+                        "m/s along the fish's heading, or VX,VY,VZ (the UR5's base frame, x the heading). The "
+                        "simulated rig tows too. At most 0.25 m/s, and no farther than the tank's 0.3048 m.",
+                 "M/S"});
     int code = 0;
     if (!parseOrExit(p, args, cmd,
                      "Flap the tail with theta = b + a sin(2 pi f t) and record every sensor sample.\n"
@@ -147,6 +174,20 @@ int runRecord(const QStringList& args)
         if (!why.isEmpty())
             return fail(cmd, why, kBadInput);
     }
+    const bool towing = p.isSet("tow");
+    TowCommand tow;
+    tow.duration_s = duration;
+    if (towing) {
+        if (!towOption(p, &tow.velocity_m_s, &message))
+            return fail(cmd, message, kBadInput);
+        if (!rig_options.spec.simulated && rig_options.spec.ur5_host.isEmpty())
+            return fail(cmd, "--tow: this rig has no UR5 to tow it (--rig ft300:PORT,servo:PORT,ur5:HOST)", kBadInput);
+        if (const QString why = rig_options.limits().tow.check(tow); !why.isEmpty())
+            return fail(cmd, "--tow: " + why, kBadInput);
+        // The tank is too short to carry a tow on over an outage's wait.
+        if (ride_out_s > 0.0)
+            return fail(cmd, "--tow and --ride-out: a tow cannot wait an outage out; record without one of them", kBadInput);
+    }
 
     // With --ride-out, an outage during the tare is waited out too, and the tare taken again.
     const OutageHandling tare_outage = tareOutageWait(cmd, static_cast<int>(std::ceil(ride_out_s)));
@@ -163,11 +204,20 @@ int runRecord(const QStringList& args)
     header.tare = pipeline.tare();
     header.parameters = {{"a_deg", w.a_deg}, {"b_deg", w.b_deg}, {"f_Hz", w.f_hz}, {"duration_s", duration},
                          {"tare_s", tare_s}, {"rig_spec", rig_options.spec.toString()}};
+    if (towing) {
+        header.parameters.insert("tow_x_m_s", tow.velocity_m_s[0]);
+        header.parameters.insert("tow_y_m_s", tow.velocity_m_s[1]);
+        header.parameters.insert("tow_z_m_s", tow.velocity_m_s[2]);
+    }
     SampleCsvWriter writer;
     if (!writer.open(p.value("out"), header, &message))
         return device.abort(message);
 
     if (drives_tail && !rig.setWaveform(w, &message))
+        return device.abort(message);
+    // The tow starts with the flapping, after the tare, and lasts the recording; closing the
+    // rig (at the end, on an error, on Ctrl-C) stops it.
+    if (towing && !rig.tow(tow, &message))
         return device.abort(message);
 
     QElapsedTimer wall;
@@ -214,6 +264,9 @@ int runRecord(const QStringList& args)
 
     out() << "recorded " << writer.rows() << " samples (" << QString::number(duration, 'g', 6) << " s) to "
           << p.value("out") << " in " << wall.elapsed() << " ms" << Qt::endl;
+    if (towing)
+        out() << "towed at " << QString::number(tow.speed(), 'g', 6) << " m/s for " << QString::number(duration, 'g', 6)
+              << " s (" << QString::number(tow.travel_m(), 'f', 3) << " m)" << Qt::endl;
     double forward = 0, lateral = 0;
     long cycles = 0;
     if (means.compute(&forward, &lateral, &cycles))

@@ -70,6 +70,28 @@ private slots:
         QVERIFY2(printedForward(r.out) < 0, qPrintable(r.out));
     }
 
+    // --tow on the simulated rig: the same seed with and without a tow differs by the body's
+    // drag, -c v^2 = -0.01 N at 0.1 m/s, once the tow is up to speed; the header says so.
+    void aTowedRecordingMeasuresTheBodysDrag()
+    {
+        QTemporaryDir dir;
+        const QStringList args{"record", "--rig", "sim", "--seed", "3", "--a", "40", "--f", "1.4", "--duration", "3"};
+        const Run still = runFinlab(args + QStringList{"--out", dir.filePath("still.csv")});
+        const Run towed = runFinlab(args + QStringList{"--tow", "0.1", "--out", dir.filePath("towed.csv")});
+        QVERIFY2(still.code == 0 && towed.code == 0, qPrintable(still.err + towed.err));
+        QVERIFY2(towed.out.contains("towed at 0.1 m/s for 3 s (0.300 m)"), qPrintable(towed.out));
+        CsvTable a, b;
+        QString e;
+        QVERIFY2(CsvTable::read(dir.filePath("still.csv"), &a, &e) && CsvTable::read(dir.filePath("towed.csv"), &b, &e), qPrintable(e));
+        QCOMPARE(b.rows(), a.rows());
+        QVERIFY2(b.meta.value("parameters").contains("\"tow_x_m_s\":0.1"), qPrintable(b.meta.value("parameters")));
+        double diff = 0;
+        int n = 0;
+        for (std::size_t i = 50; i < 290; ++i, ++n)  // up to speed after 0.2 s
+            diff += b.values("forward_N")[i] - a.values("forward_N")[i];
+        QVERIFY2(std::abs(diff / n - (-0.01)) < 0.002, qPrintable(QString::number(diff / n)));
+    }
+
     void badInputExitsTwoWithAClearLine()
     {
         QTemporaryDir dir;
@@ -85,6 +107,12 @@ private slots:
             {{"record", "--a", "30", "--f", "1", "--duration", "1"}, "--out"},
             {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--fin", "carbon"}, "carbon"},
             {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--rig", "laser:1"}, "laser"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--tow", "0.3"}, "--tow: tow speed 0.3 m/s is above the limit 0.25 m/s"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "10", "--out", out, "--tow", "0.05"}, "--tow: a tow at 0.05 m/s for 10 s travels 0.500 m, more than the tank's 0.3048 m"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--tow", "fast"}, "--tow: 'fast' is not a number"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--tow", "0.1,0"}, "--tow: give a speed in m/s"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--tow", "0.1", "--ride-out", "5"}, "--tow and --ride-out"},
+            {{"record", "--rig", "ft300:/dev/null", "--duration", "1", "--out", out, "--tow", "0.1"}, "--tow: this rig has no UR5"},
             {{"nonsense"}, "unknown command"},
         };
         for (const Case& c : cases) {

@@ -262,6 +262,56 @@ private slots:
         rig.close();
         QVERIFY(!rig.read(out, 10, &e));
     }
+
+    // A tow (the simulated UR5): the body's drag -c v^2 at a steady speed, the fish's mass
+    // against the ramps (m = 2 N / g, 0.5 m/s^2), nothing once it has stopped by itself; a
+    // stop ends it early, and a tow outside the speed or the tank's length is refused.
+    void aTowDragsTheBodyAndStopsByItself()
+    {
+        SimRigConfig c;
+        c.noise = false;
+        SimRig rig(c);
+        QString e;
+        QVERIFY(rig.open(&e));
+        QVERIFY(rig.canTow());
+        std::vector<Sample> still;
+        QVERIFY(rig.read(still, 10, &e));
+        const double L = c.sensor.bar_length_m;
+        // Forward and side force from the torques (0.001 N m counts: 0.0067 N), the tail centred.
+        auto forces = [&](int n) {
+            std::vector<Sample> out;
+            while (static_cast<int>(out.size()) < n)
+                rig.read(out, 10, &e);
+            std::vector<std::pair<double, double>> f;
+            for (const Sample& s : out)
+                f.push_back({-(s.wrench[My] - still[0].wrench[My]) / L, (s.wrench[Mx] - still[0].wrench[Mx]) / L});
+            return f;
+        };
+        const double mass = 2.0 / 9.81, drag = 1.0, tolerance = 0.0075;  // one torque count: 0.0067 N
+        QVERIFY2(rig.tow({{0.2, 0, 0}, 1.5}, &e), qPrintable(e));  // 0.3 m: the whole tank
+        const auto towed = forces(300);                             // 3 s
+        QVERIFY2(std::abs(towed[19].first - (-mass * 0.5 - drag * 0.1 * 0.1)) < tolerance, qPrintable(QString::number(towed[19].first)));
+        for (int k = 60; k < 145; ++k)  // 0.6 .. 1.45 s: at 0.2 m/s
+            QVERIFY2(std::abs(towed[k].first - (-drag * 0.04)) < tolerance, qPrintable(QString("%1: %2").arg(k).arg(towed[k].first)));
+        QVERIFY(std::abs(towed[169].first - (mass * 0.5 - drag * 0.1 * 0.1)) < tolerance);  // slowing down
+        for (int k = 200; k < 300; ++k)
+            QVERIFY(std::abs(towed[k].first) < tolerance && std::abs(towed[k].second) < tolerance);
+
+        QVERIFY(rig.tow({{0, 0.1, 0}, 3.0}, &e));  // sideways, stopped after 1 s
+        const auto sideways = forces(100);
+        QVERIFY(std::abs(sideways[80].second - (-drag * 0.01)) < tolerance && std::abs(sideways[80].first) < tolerance);
+        rig.stopTow();
+        const auto stopped = forces(100);
+        QVERIFY(std::abs(stopped[10].second - mass * 0.5 + drag * 0.06 * 0.06) < tolerance);
+        QVERIFY(std::abs(stopped[50].second) < tolerance);
+
+        QVERIFY(!rig.tow({{0.3, 0, 0}, 1}, &e));
+        QVERIFY2(e.contains("0.3 m/s is above the limit 0.25 m/s"), qPrintable(e));
+        QVERIFY(!rig.tow({{0.2, 0, 0}, 2}, &e));
+        QVERIFY2(e.contains("travels 0.400 m"), qPrintable(e));
+        QVERIFY(!rig.tow({{0.1, 0, 0}, 0}, &e));
+        QVERIFY2(e.contains("duration"), qPrintable(e));
+    }
 };
 
 QTEST_APPLESS_MAIN(TestSimTargets)

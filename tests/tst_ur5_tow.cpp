@@ -96,14 +96,16 @@ private slots:
         Ur5Tow ur5(c);
         QString e;
         QVERIFY2(ur5.connect(&e), qPrintable(e));
-        QVERIFY2(ur5.tow({0.1, 0, 0}, 5, &e), qPrintable(e));
-        const QString tow = Ur5Tow::towProgram({0.1, 0, 0}, 0.5, 5);
+        QVERIFY2(ur5.tow({{0.05, 0, 0}, 5}, &e), qPrintable(e));  // 0.25 m of the tank's 0.3048
+        const QString tow = Ur5Tow::towProgram({0.05, 0, 0}, 0.5, 5);
         QVERIFY(eventually([&] { return server.received() == tow.toUtf8(); }));
         QVERIFY(eventually([&] { return ur5.bytesDiscarded() >= 1220; }));  // state read and dropped
-        QVERIFY(!ur5.tow({0.3, 0, 0}, 5, &e));  // above 0.25 m/s
+        QVERIFY(!ur5.tow({{0.3, 0, 0}, 1}, &e));  // above 0.25 m/s
         QVERIFY2(e.contains("0.3 m/s") && e.contains("refused"), qPrintable(e));
-        QVERIFY(!ur5.tow({0.1, 0, 0}, 0, &e));
+        QVERIFY(!ur5.tow({{0.1, 0, 0}, 0}, &e));
         QVERIFY2(e.contains("duration"), qPrintable(e));
+        QVERIFY(!ur5.tow({{0.06, 0, 0.08}, 4}, &e));  // 0.1 m/s for 4 s: 0.4 m, into the wall
+        QVERIFY2(e.contains("travels 0.400 m, more than the tank's 0.3048 m"), qPrintable(e));
         ur5.close();  // a tow was running: the stop program goes out first
         QVERIFY(eventually([&] { return server.closed(); }));
         QCOMPARE(server.received(), (tow + Ur5Tow::stopProgram(0.5)).toUtf8());
@@ -122,7 +124,7 @@ private slots:
         QString e;
         QVERIFY(!ur5.connect(&e));
         QVERIFY2(e.contains(QString("127.0.0.1:%1").arg(port)), qPrintable(e));
-        QVERIFY(!ur5.tow({0.1, 0, 0}, 1, &e));
+        QVERIFY(!ur5.tow({{0.1, 0, 0}, 1}, &e));
         QVERIFY2(e.contains("not connected"), qPrintable(e));
     }
 };

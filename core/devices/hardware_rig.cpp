@@ -13,6 +13,7 @@ HardwareRigConfig withSpec(HardwareRigConfig c)
     c.servo.port = c.spec.servo_port;
     c.ur5.host = c.spec.ur5_host;
     c.ur5.port = c.spec.ur5_port;
+    c.ur5.limits = c.limits.tow;
     return c;
 }
 }  // namespace
@@ -245,22 +246,18 @@ StreamHealth HardwareRig::health() const
     return h;
 }
 
-bool HardwareRig::tow(const std::array<double, 3>& v, double duration_s, QString* error)
+bool HardwareRig::tow(const TowCommand& tow, QString* error)
 {
-    if (!tow_) {
-        if (error) *error = QStringLiteral("no UR5 on this rig (--rig ...,ur5:HOST)");
-        return false;
-    }
-    return tow_->tow(v, duration_s, error);
+    if (!tow_)
+        return Rig::tow(tow, error);
+    return tow_->tow(tow, error);
 }
 
-bool HardwareRig::stopTow(QString* error)
+void HardwareRig::stopTow()
 {
-    if (!tow_) {
-        if (error) *error = QStringLiteral("no UR5 on this rig (--rig ...,ur5:HOST)");
-        return false;
-    }
-    return tow_->stop(error);
+    QString ignored;  // a controller that cannot be reached is not towing either
+    if (tow_)
+        tow_->stop(&ignored);
 }
 
 }  // namespace finlab

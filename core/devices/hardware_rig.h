@@ -52,11 +52,12 @@ public:
     bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override;
     StreamHealth health() const override;
 
+    // The UR5 tows at a constant speed for a time; refused without a configured UR5.
+    bool canTow() const override { return tow_ != nullptr; }
+    bool tow(const TowCommand& tow, QString* error) override;
+    void stopTow() override;
+
     bool hasServo() const { return servo_ != nullptr; }
-    bool hasTow() const { return tow_ != nullptr; }
-    // UR5 tow at a constant speed for a time; refused without a configured UR5.
-    bool tow(const std::array<double, 3>& velocity_m_s, double duration_s, QString* error);
-    bool stopTow(QString* error);
     Ft300Info sensorInfo() const { return sensor_.info(); }
 
 private:

@@ -133,19 +133,13 @@ bool Ur5Tow::send(const QString& program, QString* error)
     return true;
 }
 
-bool Ur5Tow::tow(const std::array<double, 3>& v, double duration_s, QString* error)
+bool Ur5Tow::tow(const TowCommand& tow, QString* error)
 {
-    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    QString why;
-    if (!std::isfinite(speed) || speed > config_.max_speed_m_s)
-        why = QStringLiteral("tow speed %1 m/s is above the limit %2 m/s").arg(speed).arg(config_.max_speed_m_s);
-    else if (!std::isfinite(duration_s) || duration_s <= 0.0 || duration_s > config_.max_duration_s)
-        why = QStringLiteral("tow duration %1 s is outside (0, %2] s").arg(duration_s).arg(config_.max_duration_s);
-    if (!why.isEmpty()) {
+    if (const QString why = config_.limits.check(tow); !why.isEmpty()) {
         if (error) *error = QStringLiteral("UR5 tow refused: ") + why;
         return false;
     }
-    if (!send(towProgram(v, config_.acceleration_m_s2, duration_s), error))
+    if (!send(towProgram(tow.velocity_m_s, config_.acceleration_m_s2, tow.duration_s), error))
         return false;
     towing_ = true;
     return true;

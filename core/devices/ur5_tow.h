@@ -11,15 +11,16 @@
 #include <mutex>
 #include <thread>
 
+#include "rig/tow.h"
+
 namespace finlab {
 
 struct Ur5TowConfig {
     QString host;
     quint16 port = 30002;
     int connect_timeout_ms = 3000;
-    double max_speed_m_s = 0.25;  // the tank is 0.30 m long: anything faster is a mistake
+    TowLimits limits;  // every tow is checked against these before a byte is sent
     double acceleration_m_s2 = 0.5;
-    double max_duration_s = 600.0;
 };
 
 class Ur5Tow {
@@ -33,8 +34,8 @@ public:
     // Sends the stop program if a tow was started, then disconnects. Safe to call twice.
     void close();
 
-    // Tool speed (m/s, base frame) held for duration_s, then a stop. Refused outside the limits.
-    bool tow(const std::array<double, 3>& velocity_m_s, double duration_s, QString* error);
+    // Tool speed (m/s, base frame) held for the tow's duration, then a stop. Refused outside the limits.
+    bool tow(const TowCommand& tow, QString* error);
     bool stop(QString* error);
 
     bool connected() const { return connected_.load(); }

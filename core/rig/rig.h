@@ -55,6 +55,19 @@ public:
 
     virtual StreamHealth health() const = 0;
 
+    // Towing the rig through the tank to simulate a current: the simulator, and the hardware rig
+    // with a UR5. The tow starts at once, holds the speed for its duration and then stops by
+    // itself; stopTow() stops it early, and close() stops it too. A tow outside limits().tow, or
+    // on a rig that cannot tow, is refused (false, *error set).
+    virtual bool canTow() const { return false; }
+    virtual bool tow(const TowCommand& tow, QString* error)
+    {
+        (void)tow;
+        if (error) *error = QStringLiteral("this rig cannot tow (the hardware rig tows with --rig ...,ur5:HOST)");
+        return false;
+    }
+    virtual void stopTow() {}
+
     // Tells the rig a new test of an experiment starts. The simulator reseeds its noise from
     // (seed, index) so a resumed experiment reproduces the tests an uninterrupted one would run.
     virtual void beginTest(quint64 index) { (void)index; }

@@ -4,6 +4,7 @@
 // before it reaches a servo; a refused command is reported, never silently changed.
 #include <QString>
 
+#include "rig/tow.h"
 #include "signal/waveform.h"
 
 namespace finlab {
@@ -16,6 +17,7 @@ struct RigLimits {
     double speed_limit_deg_hz = 84.0;
     double f_max_hz = 20.0;
     static constexpr double tolerance = 1e-9;  // 60 * 1.4 is 84.00000000000001 in doubles
+    TowLimits tow;  // for a rig that can tow (Rig::canTow)
 
     // Empty when the waveform is allowed; otherwise one sentence naming the offending field.
     QString check(const TailWaveform& w) const;

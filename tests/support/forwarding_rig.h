@@ -25,6 +25,9 @@ public:
     bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override { return inner_.read(out, timeout_ms, error); }
     StreamHealth health() const override { return inner_.health(); }
     void beginTest(quint64 index) override { inner_.beginTest(index); }
+    bool canTow() const override { return inner_.canTow(); }
+    bool tow(const TowCommand& tow, QString* error) override { return inner_.tow(tow, error); }
+    void stopTow() override { inner_.stopTow(); }
 
 protected:
     Rig& inner() const { return inner_; }

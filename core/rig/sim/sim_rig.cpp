@@ -66,8 +66,30 @@ bool SimRig::open(QString*)
 void SimRig::close()
 {
     centre();
+    stopTow();
     std::lock_guard lock(command_mutex_);
     open_ = false;
+}
+
+bool SimRig::tow(const TowCommand& tow, QString* error)
+{
+    const QString why = config_.limits.tow.check(tow);
+    if (!why.isEmpty()) {
+        if (error) *error = QStringLiteral("tow refused: ") + why;
+        return false;
+    }
+    std::lock_guard lock(command_mutex_);
+    pending_tow_ = tow;
+    has_pending_tow_ = true;
+    stop_tow_pending_ = false;
+    return true;
+}
+
+void SimRig::stopTow()
+{
+    std::lock_guard lock(command_mutex_);
+    has_pending_tow_ = false;
+    stop_tow_pending_ = true;
 }
 
 bool SimRig::setWaveform(const TailWaveform& w, QString* error)
@@ -154,6 +176,33 @@ double SimRig::delayed(double delay_s, TankTargets* out) const
     return t;
 }
 
+std::array<double, 3> SimRig::towForce(double t, double dt)
+{
+    const std::array<double, 3> target = t < tow_end_s_ ? tow_target_ : std::array<double, 3>{};
+    std::array<double, 3> change{};
+    double norm = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        change[i] = target[i] - tow_velocity_[i];
+        norm += change[i] * change[i];
+    }
+    norm = std::sqrt(norm);
+    const double max_change = config_.tow.acceleration_m_s2 * dt;
+    const double share = norm > max_change ? max_change / norm : 1.0;  // along the change, at most a dt
+    const double mass_kg = config_.sensor.robot_weight_N / config_.tow.gravity_m_s2;
+    double speed = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        tow_velocity_[i] += share * change[i];
+        speed += tow_velocity_[i] * tow_velocity_[i];
+    }
+    speed = std::sqrt(speed);
+    // The water drags against the motion, and the bar pulls the fish's mass along: the fish
+    // pushes back on the sensor by both.
+    std::array<double, 3> force{};
+    for (int i = 0; i < 3; ++i)
+        force[i] = -config_.tank.body_drag_N_per_m2_s2 * speed * tow_velocity_[i] - mass_kg * share * change[i] / dt;
+    return force;
+}
+
 Sample SimRig::step()
 {
     const double rate = config_.sensor.rate_hz;
@@ -167,6 +216,15 @@ Sample SimRig::step()
                 oscillator_.setWaveform(pending_);
                 changes_.push_back({t, tank_.targets(pending_)});
             }
+        }
+        if (has_pending_tow_) {
+            has_pending_tow_ = false;
+            tow_target_ = pending_tow_.velocity_m_s;
+            tow_end_s_ = t + pending_tow_.duration_s;
+        }
+        if (stop_tow_pending_) {
+            stop_tow_pending_ = false;
+            tow_end_s_ = t;
         }
     }
 
@@ -209,8 +267,9 @@ Sample SimRig::step()
     const double lateral = TankModel::lateralMean(now)
                            - p.lateral_swing_N_per_deg_s * config_.fin.lateral_swing_factor * servo_speed;
 
+    const std::array<double, 3> tow = towForce(t, dt);
     const double L = config_.sensor.bar_length_m;
-    Wrench w{forward, lateral, 0.0, L * lateral, -L * forward, 0.0};
+    Wrench w{forward + tow[0], lateral + tow[1], tow[2], L * (lateral + tow[1]), -L * (forward + tow[0]), 0.0};
     for (int i = 0; i < 6; ++i) {
         w[i] += offset_[i];
         if (config_.noise)

@@ -26,6 +26,13 @@ struct SensorParams {
     double robot_weight_N = 2.0;  // hangs on the bar: Fz is far from zero before tare
 };
 
+// The simulated UR5: like speedl / stopl, the velocity ramps at a constant acceleration to the
+// commanded one, is held until the tow's duration has passed, then ramps back to rest.
+struct TowParams {
+    double acceleration_m_s2 = 0.5;  // the UR5 client's
+    double gravity_m_s2 = 9.81;      // the towed mass is the robot's weight over g
+};
+
 struct SimRigConfig {
     FinPreset fin = defaultFinPreset();
     quint64 seed = 1;
@@ -35,6 +42,7 @@ struct SimRigConfig {
     ServoParams servo;
     SensorParams sensor;
     TankModelParams tank;
+    TowParams tow;
 };
 
 class SimRig final : public Rig {
@@ -54,6 +62,9 @@ public:
     bool read(std::vector<Sample>& out, int timeout_ms, QString* error) override;
     StreamHealth health() const override;
     void beginTest(quint64 index) override;
+    bool canTow() const override { return true; }
+    bool tow(const TowCommand& tow, QString* error) override;
+    void stopTow() override;
 
     const SimRigConfig& config() const { return config_; }
     const TankModel& tank() const { return tank_; }
@@ -68,6 +79,8 @@ private:
     };
     Sample step();
     double delayed(double delay_s, TankTargets* out) const;
+    // Advances the tow by one sample; returns the force it puts on the fish (drag and inertia).
+    std::array<double, 3> towForce(double t, double dt);
 
     SimRigConfig config_;
     TankModel tank_;
@@ -80,6 +93,9 @@ private:
     TailWaveform pending_;
     bool has_pending_ = false;
     bool open_ = false;
+    TowCommand pending_tow_;
+    bool has_pending_tow_ = false;
+    bool stop_tow_pending_ = false;
 
     quint64 k_ = 0;  // index of the next sample
     double servo_deg_ = 0.0;
@@ -89,6 +105,8 @@ private:
     double magnitude_alpha_ = 0.0;
     double angle_alpha_ = 0.0;
     quint64 frames_ = 0;
+    std::array<double, 3> tow_target_{}, tow_velocity_{};  // m/s
+    double tow_end_s_ = 0.0;  // the commanded velocity is held until then
 
     QElapsedTimer wall_;
     double wall_origin_virtual_s_ = 0.0;

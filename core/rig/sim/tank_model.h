@@ -32,6 +32,10 @@ struct TankModelParams {
     double magnitude_tau_s = 0.20;
     double angle_delay_s = 0.12;
     double angle_tau_s = 0.13;
+    // A tow (a simulated current) drags the body: F = -c |v| v with c = rho C_d A / 2, for a body
+    // some 5 cm across (A = 2e-3 m^2, C_d = 1) in water. It acts at once, with no lag: it is the
+    // body's, not the wake's.
+    double body_drag_N_per_m2_s2 = 1.0;
 };
 
 // Steady-state means for a held waveform.
