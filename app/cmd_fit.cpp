@@ -119,6 +119,8 @@ int runFit(const QStringList& args)
     const QString path = p.value("in");
     if (!QFileInfo::exists(path))
         return fail(cmd, path + ": no such file", kBadInput);
+    if (const QString clash = sameFileClash({{"--in", path}, {"--json", p.value("json")}}); !clash.isEmpty())
+        return fail(cmd, clash, kBadInput);
     StaticFitColumns columns;
     columns.target = p.value("target");
     columns.a_column = p.value("a-column");

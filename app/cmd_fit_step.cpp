@@ -51,7 +51,7 @@ int runFitStep(const QStringList& args)
     if (!parseOrExit(p, args, cmd,
                      "Fit K exp(-L s) / (tau s + 1) to step tests: the steps are found in the input column; a "
                      "two-point start, then Levenberg-Marquardt with the delay continuous.",
-                     &code))
+                     &code, {"in"}))
         return code;
     for (const char* o : {"in", "input", "output", "json"})
         if (!p.isSet(o))
@@ -65,6 +65,11 @@ int runFitStep(const QStringList& args)
     std::size_t rows = 0, skipped = 0;
     QString message;
     StepColumns columns{t_col, in_col, out_parts};
+    QList<std::pair<QString, QString>> files{{"--json", p.value("json")}, {"--residuals", p.value("residuals")}};
+    for (const QString& path : p.values("in"))
+        files.prepend({"--in", path});
+    if (const QString clash = sameFileClash(files); !clash.isEmpty())
+        return fail(cmd, clash, kBadInput);
     for (const QString& path : p.values("in")) {
         if (!QFileInfo::exists(path))
             return fail(cmd, path + ": no such file", kBadInput);

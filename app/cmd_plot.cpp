@@ -31,6 +31,8 @@ int runPlot(const QStringList& args)
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output image (.png, .svg or .pdf)", kBadInput);
     const QString out_path = p.value("out");
+    if (const QString clash = sameFileClash({{"--in", p.value("in")}, {"--out", out_path}}); !clash.isEmpty())
+        return fail(cmd, clash, kBadInput);
     if (!ui::ChartView::imageSuffixes().contains(QFileInfo(out_path).suffix().toLower()))
         return fail(cmd, QStringLiteral("--out: %1 does not end in .png, .svg or .pdf").arg(out_path), kBadInput);
     qint64 width = 1200, height = 700;

@@ -163,10 +163,11 @@ int runRecord(const QStringList& args)
         return fail(cmd, "--ride-out: give 0 to 86400 s", kBadInput);
     if (drives_tail && (!p.isSet("a") || !p.isSet("f")))
         return fail(cmd, "--a and --f are required to drive the tail", kBadInput);
-    if (!p.isSet("duration") || duration <= 0.0)
-        return fail(cmd, "--duration: give a recording length greater than 0 s", kBadInput);
-    if (tare_s < 0.0)
-        return fail(cmd, "--tare: must not be negative", kBadInput);
+    if (!p.isSet("duration") || duration <= 0.0 || duration > kMaxRunSeconds)
+        return fail(cmd, QStringLiteral("--duration: give a recording length greater than 0 s and at most %1 s (a week)")
+                             .arg(kMaxRunSeconds), kBadInput);
+    if (tare_s < 0.0 || tare_s > kMaxTareSeconds)
+        return fail(cmd, QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds), kBadInput);
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output CSV file", kBadInput);
     if (drives_tail) {
@@ -262,7 +263,7 @@ int runRecord(const QStringList& args)
         return fail(cmd, message + QStringLiteral(" (%1 samples kept in %2)").arg(writer.rows()).arg(p.value("out")),
                     kRuntimeFailure);
 
-    out() << "recorded " << writer.rows() << " samples (" << QString::number(duration, 'g', 6) << " s) to "
+    out() << "recorded " << writer.rows() << " samples (" << QString::number(writer.rows() / rig.sampleRateHz(), 'g', 6) << " s) to "
           << p.value("out") << " in " << wall.elapsed() << " ms" << Qt::endl;
     if (towing)
         out() << "towed at " << QString::number(tow.speed(), 'g', 6) << " m/s for " << QString::number(duration, 'g', 6)

@@ -81,8 +81,10 @@ int runSweep(const QStringList& args)
     double tare_s = 2.0;
     if (!numberOption(p, "tare", &tare_s, &message) || !numberOption(p, "sim-speed", &rig_options.sim_speed, &message))
         return fail(cmd, message, kBadInput);
-    if (tare_s < 0.0 || rig_options.sim_speed < 0.0)
-        return fail(cmd, tare_s < 0.0 ? "--tare: must not be negative" : "--sim-speed: must not be negative", kBadInput);
+    if (tare_s < 0.0 || tare_s > kMaxTareSeconds)
+        return fail(cmd, QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds), kBadInput);
+    if (rig_options.sim_speed < 0.0)
+        return fail(cmd, "--sim-speed: must not be negative", kBadInput);
     const bool resume = p.isSet("resume");
     if (!p.isSet("out") && !p.isSet("save-plan"))
         return fail(cmd, "--out: give the session folder", kBadInput);
@@ -120,6 +122,8 @@ int runSweep(const QStringList& args)
         }
     }
 
+    if (!rig_options.spec.simulated && rig_options.spec.servo_port.isEmpty())
+        return fail(cmd, "--rig: a sweep drives the tail: add servo:PORT", kBadInput);
     std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
     if (!rig)
         return fail(cmd, message, kRuntimeFailure);

@@ -92,12 +92,18 @@ int runTrack(const QStringList& args)
         return fail(cmd, message, kBadInput);
     if (!p.isSet("reference"))
         return fail(cmd, "--reference: give the force reference (e.g. half-sine:min=0.2,max=0.45,period=10)", kBadInput);
-    if (!p.isSet("duration") || req.config.duration_s <= 0.0)
-        return fail(cmd, "--duration: give a tracking time greater than 0 s", kBadInput);
+    if (!p.isSet("duration") || req.config.duration_s <= 0.0 || req.config.duration_s > kMaxRunSeconds)
+        return fail(cmd, QStringLiteral("--duration: give a tracking time greater than 0 s and at most %1 s (a week)")
+                             .arg(kMaxRunSeconds), kBadInput);
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output folder", kBadInput);
+    if (const QString in_use = sessionFolderInUse(p.value("out")); !in_use.isEmpty())
+        return fail(cmd, in_use, kBadInput);
     if (req.config.control_period_s < 0.0 || req.config.pid.Tt_s < 0.0 || req.tare_s < 0.0 || req.pre_roll_s < 0.0)
         return fail(cmd, "--period, --tt, --tare and --pre-roll must not be negative", kBadInput);
+    if (req.tare_s > kMaxTareSeconds || req.pre_roll_s > kMaxRunSeconds)
+        return fail(cmd, QStringLiteral("--tare: give at most %1 s; --pre-roll at most %2 s").arg(kMaxTareSeconds).arg(kMaxRunSeconds),
+                    kBadInput);
     req.config.limits = rig_options.limits();
     if (req.config.f_hz <= 0.0)
         return fail(cmd, QStringLiteral("--f: %1 Hz must be greater than 0").arg(req.config.f_hz), kBadInput);
@@ -132,6 +138,8 @@ int runTrack(const QStringList& args)
             return fail(cmd, "--reference goes below 0 N: the loop pushes forward", kBadInput);
         return runTrackAuto(req, p.value("out"));
     }
+    if (!rig_options.spec.simulated && rig_options.spec.servo_port.isEmpty())
+        return fail(cmd, "--rig: tracking drives the tail: add servo:PORT", kBadInput);
     if (!parseControllerSpec(p.value("controller"), &req.controller, &message))
         return fail(cmd, message, kBadInput);
     if (p.isSet("fopdt")) {

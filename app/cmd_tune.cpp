@@ -14,6 +14,8 @@
 namespace finlab::cli {
 
 namespace {
+constexpr double kMaxResponseSeconds = 3600.0;
+
 QString num(double v, int precision = 4)
 {
     return std::isfinite(v) ? QString::number(v, 'g', precision) : QStringLiteral("inf");
@@ -89,6 +91,14 @@ int runTune(const QStringList& args)
         return fail(cmd, "--N: must be greater than 0", kBadInput);
     if (a_max <= 0.0 || duration <= 0.0)
         return fail(cmd, "--a-max and --duration must be greater than 0", kBadInput);
+    // Each response is simulated at 1 ms and kept whole for the JSON and the CSV.
+    if (duration > kMaxResponseSeconds)
+        return fail(cmd, QStringLiteral("--duration: %1 s is longer than the %2 s a simulated response may last")
+                             .arg(duration).arg(kMaxResponseSeconds), kBadInput);
+    if (const QString clash = sameFileClash({{"--model", p.value("model")}, {"--json", p.value("json")},
+                                             {"--responses", p.value("responses")}});
+        !clash.isEmpty())
+        return fail(cmd, clash, kBadInput);
 
     FopdtPlant model;
     if (!FopdtPlant::readJson(p.value("model"), &model, &message))

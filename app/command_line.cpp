@@ -1,5 +1,7 @@
 #include "command_line.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -30,7 +32,7 @@ int fail(const QString& command, const QString& message, int code)
 }
 
 bool parseOrExit(QCommandLineParser& parser, const QStringList& args, const QString& command,
-                 const QString& description, int* exit_code)
+                 const QString& description, int* exit_code, const QStringList& repeatable)
 {
     parser.setApplicationDescription(description);
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
@@ -50,7 +52,45 @@ bool parseOrExit(QCommandLineParser& parser, const QStringList& args, const QStr
         *exit_code = fail(command, "unexpected argument '" + parser.positionalArguments().first() + "'", kBadInput);
         return false;
     }
+    // The last of two values winning in silence would run something the operator did not ask for.
+    const QStringList given = parser.optionNames();
+    for (const QString& name : given)
+        if (given.count(name) > 1 && !repeatable.contains(name)) {
+            *exit_code = fail(command, QStringLiteral("--%1 is given %2 times; give it once").arg(name).arg(given.count(name)),
+                              kBadInput);
+            return false;
+        }
     return true;
+}
+
+QString sameFileClash(const QList<std::pair<QString, QString>>& options)
+{
+    // An existing file is compared by its canonical path (links, "./", ".."), one still to be
+    // written by its absolute one.
+    auto key = [](const QString& path) {
+        const QFileInfo info(path);
+        return info.exists() ? info.canonicalFilePath() : QDir::cleanPath(info.absoluteFilePath());
+    };
+    for (qsizetype i = 0; i < options.size(); ++i)
+        for (qsizetype j = 0; j < i; ++j) {
+            const auto& [later, later_path] = options[i];
+            const auto& [earlier, earlier_path] = options[j];
+            if (later_path.isEmpty() || earlier_path.isEmpty() || key(later_path) != key(earlier_path))
+                continue;
+            if (later == earlier)
+                return QStringLiteral("%1: %2 is given twice").arg(later, later_path);
+            return QStringLiteral("%1: %2 is also the %3 file; writing it would overwrite it").arg(later, later_path, earlier);
+        }
+    return {};
+}
+
+QString sessionFolderInUse(const QString& dir)
+{
+    for (const char* name : {"metadata.json", "samples.csv", "journal.jsonl", "results.csv", "track.csv", "metrics.json",
+                             "comparison.json"})
+        if (QFileInfo::exists(QDir(dir).filePath(QString::fromLatin1(name))))
+            return QStringLiteral("--out: %1 already holds a session (%2); give a new folder").arg(dir, QString::fromLatin1(name));
+    return {};
 }
 
 bool numberOption(const QCommandLineParser& parser, const QString& name, double* value, QString* message)

@@ -48,6 +48,10 @@ QString rigOptionsFromJson(const QJsonObject& stored, const QCommandLineParser& 
 int runProfileSession(const ProfileSession& s)
 {
     const QString& cmd = s.command;
+    if (!(s.duration_s <= kMaxRunSeconds))
+        return fail(cmd, QStringLiteral("%1: the run would last %2 s, longer than a week (%3 s): shorten it")
+                             .arg(cmd == "step" ? "--pre, --post and --repeats" : "--duration")
+                             .arg(s.duration_s).arg(kMaxRunSeconds), kBadInput);
     QString message;
     CommandRig device(cmd, s.rig_options);
     if (const int failed = device.open(0.0); failed != kOk)  // the job tares
@@ -92,12 +96,18 @@ bool beginProfileOptions(QCommandLineParser& p, const QStringList& args, const Q
 
 bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check, ProfileSession* s, int* exit_code)
 {
-    QString message = profile_check;
-    if (!p.isSet("out"))
-        message = "--out: give the output folder";
-    else if (s->tare_s < 0.0)
-        message = "--tare: must not be negative";
-    if (!message.isEmpty()) {
+    auto check = [&]() -> QString {
+        if (!profile_check.isEmpty())
+            return profile_check;
+        if (!p.isSet("out"))
+            return QStringLiteral("--out: give the output folder");
+        if (s->tare_s < 0.0 || s->tare_s > kMaxTareSeconds)
+            return QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds);
+        if (!s->rig_options.spec.simulated && s->rig_options.spec.servo_port.isEmpty())
+            return QStringLiteral("--rig: a %1 drives the tail: add servo:PORT").arg(s->command == "step" ? "step test" : "modulated sweep");
+        return sessionFolderInUse(p.value("out"));
+    };
+    if (const QString message = check(); !message.isEmpty()) {
         *exit_code = fail(s->command, message, kBadInput);
         return false;
     }

@@ -63,6 +63,13 @@ int main(int argc, char** argv)
     const bool gui = argc < 2 || (argv[1][0] == '-' && std::strcmp(argv[1], "--help") != 0 && std::strcmp(argv[1], "-h") != 0
                                   && std::strcmp(argv[1], "--version") != 0);
     if (gui) {
+        // Without one, Qt would abort with several lines about its platform plugins.
+        if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")
+            && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+            finlab::cli::err() << "finlab: no display to open the window on (DISPLAY is not set); the headless "
+                                  "commands need none (finlab --help)" << Qt::endl;
+            return finlab::cli::kRuntimeFailure;
+        }
         QApplication app(argc, argv);
         QApplication::setOrganizationName("FinLab");
         QApplication::setApplicationName("FinLab");

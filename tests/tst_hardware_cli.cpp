@@ -24,13 +24,16 @@ quint64 printed(const QString& out, const char* what)
     return m.hasMatch() ? m.captured(1).toULongLong() : ~0ull;
 }
 
-// `finlab record` flapping a = 20 deg at 1 Hz on the two fakes, after a 0.2 s tare.
+// `finlab record` flapping a = 20 deg at 1 Hz on the two fakes, after a 0.2 s tare unless
+// `extra` gives its own.
 QStringList recordFlapping(const FakeFt300& fake, const FakeServoFirmware& fw, const QString& duration_s,
                            const QString& csv, const QStringList& extra = {})
 {
-    return QStringList{"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
-                       "--f", "1", "--duration", duration_s, "--tare", "0.2", "--out", csv}
-           + extra;
+    QStringList args{"record", "--rig", QString("ft300:%1,servo:%2").arg(fake.portPath(), fw.portPath()), "--a", "20",
+                     "--f", "1", "--duration", duration_s, "--out", csv};
+    if (!extra.contains("--tare"))
+        args << "--tare" << "0.2";
+    return args + extra;
 }
 
 const char* const kWrenchColumns[6] = {"fx_N", "fy_N", "fz_N", "mx_Nm", "my_Nm", "mz_Nm"};

@@ -131,6 +131,22 @@ private slots:
         QVERIFY2(r.err.contains("/nonexistent-dir/x.csv") && r.err.contains("cannot open"), qPrintable(r.err));
     }
 
+    // The window needs a display; without one, one line saying so instead of Qt's abort.
+    void theWindowWithoutADisplaySaysSo()
+    {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+            env.remove(name);
+        p.setProcessEnvironment(env);
+        p.start(FINLAB_BIN, QStringList{});
+        QVERIFY(p.waitForFinished(20000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 1);
+        const QString err = QString::fromUtf8(p.readAllStandardError()).trimmed();
+        QVERIFY2(err.startsWith("finlab: no display to open the window on") && !err.contains('\n'), qPrintable(err));
+    }
+
     void helpListsCommandsAndOptions()
     {
         Run r = runFinlab({"--help"});

@@ -298,6 +298,81 @@ private slots:
         QCOMPARE(off.code, 2);
         QVERIFY2(off.err.contains("--to") && off.err.contains("a = 50"), qPrintable(off.err));
     }
+
+    // Nothing recorded is lost to a second command: a session folder is never written over, an
+    // output never replaces an input, and a run refused for its options leaves no folder.
+    void outputsNeverOverwriteInputsOrSessions()
+    {
+        QTemporaryDir dir;
+        const QString st = dir.filePath("st");
+        const Run first = runFinlab({"step", "--kind", "amplitude", "--from", "20", "--to", "40", "--pre", "2", "--post", "3",
+                                     "--out", st});
+        QVERIFY2(first.code == 0, qPrintable(first.err));
+        QFile samples(st + "/samples.csv");
+        QVERIFY(samples.open(QIODevice::ReadOnly));
+        const QByteArray recorded = samples.readAll();
+        samples.close();
+        const QString fopdt = dir.filePath("fopdt.json");
+        const Run fit = runFinlab({"fit-step", "--in", st + "/samples.csv", "--input", "a_deg", "--output", "forward_cycle_N",
+                                   "--json", fopdt});
+        QVERIFY2(fit.code == 0, qPrintable(fit.err));
+        struct Case { QStringList args; QString says; };
+        const QList<Case> cases = {
+            {{"step", "--kind", "offset", "--from", "0", "--to", "10", "--out", st}, "--out: " + st + " already holds a session (metadata.json)"},
+            {{"modulate", "--profile", "amplitude", "--out", st}, "already holds a session"},
+            {{"track", "--controller", "pi", "--gains", "50,100", "--reference", "step:to=0.3", "--duration", "5", "--out", st},
+             "already holds a session"},
+            {{"fit", "--in", st + "/samples.csv", "--target", "forward_cycle_N", "--json", st + "/../st/samples.csv"},
+             "--json: " + st + "/../st/samples.csv is also the --in file"},
+            {{"fit-step", "--in", st + "/samples.csv", "--input", "a_deg", "--output", "forward_cycle_N", "--json", st + "/samples.csv"},
+             "is also the --in file"},
+            {{"fit-step", "--in", st + "/samples.csv", "--input", "a_deg", "--output", "forward_cycle_N", "--json",
+              dir.filePath("o.json"), "--residuals", dir.filePath("o.json")},
+             "--residuals: " + dir.filePath("o.json") + " is also the --json file"},
+            {{"tune", "--model", fopdt, "--json", fopdt}, "--json: " + fopdt + " is also the --model file"},
+            {{"plot", "--in", st + "/samples.csv", "--y", "forward_N", "--out", st + "/samples.csv"}, "is also the --in file"},
+        };
+        for (const Case& c : cases) {
+            const Run r = runFinlab(c.args);
+            QVERIFY2(r.code == 2, qPrintable(c.args.join(' ') + " -> " + QString::number(r.code) + ": " + r.err));
+            QVERIFY2(r.err.contains(c.says), qPrintable(r.err));
+            QCOMPARE(r.err.trimmed().count('\n'), 0);
+        }
+        QVERIFY(samples.open(QIODevice::ReadOnly));
+        QVERIFY(samples.readAll() == recorded);
+        QVERIFY(!QFileInfo::exists(st + "/track.csv") && !QFileInfo::exists(dir.filePath("o.json")));
+    }
+
+    // Numbers far beyond any run (a week; a tare of ten minutes; a simulated response of an
+    // hour), an option given twice, and a rig that cannot drive the tail: refused at once, with
+    // no folder left behind, instead of filling the disk, running out of memory or taring first.
+    void runawayNumbersAndRepeatedOptionsAreRefusedUpFront()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("x");
+        struct Case { QStringList args; QString says; };
+        const QList<Case> cases = {
+            {{"record", "--a", "30", "--f", "1", "--duration", "1e300", "--out", out}, "--duration: give a recording length greater than 0 s and at most 604800 s"},
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--tare", "1e12", "--out", out}, "--tare: give 0 to 600 s"},
+            {{"record", "--a", "30", "--a", "40", "--f", "1", "--duration", "1", "--out", out}, "--a is given 2 times; give it once"},
+            {{"step", "--kind", "amplitude", "--from", "0", "--to", "40", "--pre", "1e300", "--out", out},
+             "--pre, --post and --repeats: the run would last 1e+300 s, longer than a week"},
+            {{"modulate", "--profile", "amplitude", "--duration", "1e9", "--out", out}, "--duration: the run would last 1e+09 s"},
+            {{"track", "--controller", "pi", "--gains", "50,100", "--reference", "step:to=0.3", "--duration", "1e300", "--out", out},
+             "--duration: give a tracking time greater than 0 s and at most 604800 s"},
+            {{"tune", "--model", "m.json", "--duration", "1e9"}, "--duration: 1e+09 s is longer than the 3600 s"},
+            {{"step", "--rig", "ft300:/dev/null", "--kind", "amplitude", "--from", "0", "--to", "40", "--out", out},
+             "--rig: a step test drives the tail: add servo:PORT"},
+            {{"sweep", "--rig", "ft300:/dev/null", "--plan", "adaptive", "--out", out}, "--rig: a sweep drives the tail"},
+            {{"fit", "--in", "a.csv", "--in", "b.csv", "--target", "forward_N", "--json", "o.json"}, "--in is given 2 times"},
+        };
+        for (const Case& c : cases) {
+            const Run r = runFinlab(c.args);
+            QVERIFY2(r.code == 2, qPrintable(c.args.join(' ') + " -> " + QString::number(r.code) + ": " + r.err));
+            QVERIFY2(r.err.contains(c.says), qPrintable(r.err));
+            QVERIFY2(!QFileInfo::exists(out), qPrintable(c.args.join(' ')));
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSweepCli)
