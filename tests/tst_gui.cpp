@@ -108,7 +108,8 @@ private slots:
         QTest::mouseClick(child<QPushButton>(w_.get(), "connectButton"), Qt::LeftButton);
         QVERIFY(session()->isConnected());
         QCOMPARE(child<QPushButton>(w_.get(), "connectButton")->text(), QString("Disconnect"));
-        QVERIFY(child<QLabel>(w_.get(), "identityLabel")->text().contains("rig: sim"));
+        QCOMPARE(child<QLabel>(w_.get(), "identityLabel")->text(), QString("simulated tank, Polyester 1.016 mm, large, seed 1"));
+        QVERIFY(child<QLabel>(w_.get(), "identityLabel")->toolTip().contains("\nrig: sim\n"));
         QTRY_VERIFY(!session()->isTaring());
         QVERIFY(session()->tareOffsets().valid);
         // The simulated robot hangs on the bar: the tare takes its weight off Fz.
@@ -331,6 +332,40 @@ private slots:
         QCOMPARE(child<QPushButton>(w_.get(), "connectButton")->text(), QString("Connect"));
         QCOMPARE(thrust()->title(), QString("Forward and lateral force"));
         QCOMPARE(w_->stopButton()->text(), QString("STOP"));
+    }
+
+    // A lab laptop's 1280 x 800 screen holds the whole window, in either language, connected
+    // or not, and switching language back and forth does not widen it.
+    void theWindowFitsALaptopScreen()
+    {
+        auto report = [&] {
+            QString parts;
+            for (QWidget* child : w_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+                parts += QString(" %1 %2x%3;").arg(child->objectName().isEmpty() ? child->metaObject()->className() : child->objectName())
+                             .arg(child->minimumSizeHint().width()).arg(child->minimumSizeHint().height());
+            QString bar;
+            for (QWidget* child : w_->findChild<QWidget*>("plotsPanel")->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+                bar += QString(" %1 %2;").arg(child->objectName()).arg(child->minimumSizeHint().width());
+            return QString("%4 window %1x%2:%3 |%5").arg(w_->minimumSizeHint().width()).arg(w_->minimumSizeHint().height()).arg(parts, settings_->value("language").toString(), bar);
+        };
+        if (!session()->isConnected())
+            QTest::mouseClick(child<QPushButton>(w_.get(), "connectButton"), Qt::LeftButton);
+        QVERIFY(session()->isConnected());
+        for (const char* language : {"en", "es", "en", "es", "en"}) {
+            w_->setLanguage(language);
+            QApplication::processEvents();
+            QVERIFY2(w_->minimumSizeHint().width() <= 1280 && w_->minimumSizeHint().height() <= 760, qPrintable(report()));
+            w_->resize(1280, 760);
+            QApplication::processEvents();
+            QVERIFY2(w_->width() <= 1280 && w_->height() <= 760, qPrintable(QString("%1x%2 ").arg(w_->width()).arg(w_->height()) + report()));
+            // Nothing in the docks is squeezed below its own size.
+            for (const char* name : {"simSeed", "finPreset", "simSpeed", "connectButton"}) {
+                auto* widget = child<QWidget>(w_.get(), name);
+                QVERIFY2(widget->height() >= widget->minimumSizeHint().height(),
+                         qPrintable(QString("%1: %2 px high, needs %3").arg(name).arg(widget->height()).arg(widget->minimumSizeHint().height())));
+            }
+        }
+        qInfo("%s", qPrintable(report()));
     }
 
     void everyControlHasATooltip()

@@ -329,300 +329,300 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="85"/>
+        <location filename="../ui/main_window.cpp" line="87"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="88"/>
+        <location filename="../ui/main_window.cpp" line="90"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="89"/>
+        <location filename="../ui/main_window.cpp" line="91"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>The rig is back; samples flow again. The tail stays centred until you start it.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="224"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
-        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="260"/>
+        <location filename="../ui/main_window.cpp" line="273"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="254"/>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="262"/>
+        <location filename="../ui/main_window.cpp" line="275"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303"/>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="311"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="304"/>
+        <location filename="../ui/main_window.cpp" line="312"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="357"/>
         <source>Close FinLab?</source>
         <translation>Close FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="350"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="387"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="379"/>
+        <location filename="../ui/main_window.cpp" line="387"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="380"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="400"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="401"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="394"/>
+        <location filename="../ui/main_window.cpp" line="402"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="394"/>
+        <location filename="../ui/main_window.cpp" line="402"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="395"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="395"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="398"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="398"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="407"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="407"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>Sessions…</source>
         <translation>Sessions…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="413"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="413"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="63"/>
+        <location filename="../ui/main_window_analysis.cpp" line="64"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analysis</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="64"/>
+        <location filename="../ui/main_window_analysis.cpp" line="65"/>
         <source>Models…</source>
         <translation>Models…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="65"/>
+        <location filename="../ui/main_window_analysis.cpp" line="66"/>
         <source>Fitted static and FOPDT models of a session folder</source>
         <translation>Fitted static and FOPDT models of a session folder</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="66"/>
+        <location filename="../ui/main_window_analysis.cpp" line="67"/>
         <source>Controller tuning…</source>
         <translation>Controller tuning…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="67"/>
+        <location filename="../ui/main_window_analysis.cpp" line="68"/>
         <source>Tune a controller on a FOPDT model and run it on the rig</source>
         <translation>Tune a controller on a FOPDT model and run it on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="68"/>
+        <location filename="../ui/main_window_analysis.cpp" line="69"/>
         <source>FinLab — Models</source>
         <translation>FinLab — Models</translation>
     </message>
     <message>
-        <location filename="../ui/main_window_analysis.cpp" line="69"/>
+        <location filename="../ui/main_window_analysis.cpp" line="70"/>
         <source>FinLab — Controller tuning</source>
         <translation>FinLab — Controller tuning</translation>
     </message>
@@ -693,7 +693,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="319"/>
+        <location filename="../ui/plot/plot_view.cpp" line="326"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -701,178 +701,178 @@
 <context>
     <name>finlab::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="153"/>
+        <location filename="../ui/plots_panel.cpp" line="170"/>
         <source>Time window:</source>
         <translation>Time window:</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>5 s</source>
         <translation>5 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>10 s</source>
         <translation>10 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>30 s</source>
         <translation>30 s</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>1 min</source>
         <translation>1 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>5 min</source>
         <translation>5 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>30 min</source>
         <translation>30 min</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="154"/>
+        <location filename="../ui/plots_panel.cpp" line="171"/>
         <source>Whole history</source>
         <translation>Whole history</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="157"/>
+        <location filename="../ui/plots_panel.cpp" line="174"/>
         <source>How much of the latest data the plots show</source>
         <translation>How much of the latest data the plots show</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="158"/>
+        <location filename="../ui/plots_panel.cpp" line="175"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="159"/>
+        <location filename="../ui/plots_panel.cpp" line="176"/>
         <source>Freeze the plots to read them; acquisition and recording go on (Space)</source>
         <translation>Freeze the plots to read them; acquisition and recording go on (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="160"/>
+        <location filename="../ui/plots_panel.cpp" line="177"/>
         <source>Follow</source>
         <translation>Follow</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="161"/>
+        <location filename="../ui/plots_panel.cpp" line="178"/>
         <source>Undo zoom and pan and follow the latest data again (Home)</source>
         <translation>Undo zoom and pan and follow the latest data again (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="162"/>
+        <location filename="../ui/plots_panel.cpp" line="179"/>
         <source>Export image…</source>
         <translation>Export image…</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="163"/>
+        <location filename="../ui/plots_panel.cpp" line="180"/>
         <source>Save the active plot as PNG, SVG or PDF at a chosen size</source>
         <translation>Save the active plot as PNG, SVG or PDF at a chosen size</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="164"/>
+        <location filename="../ui/plots_panel.cpp" line="181"/>
         <source>Export data…</source>
         <translation>Export data…</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="165"/>
+        <location filename="../ui/plots_panel.cpp" line="182"/>
         <source>Save the data behind the active plot (visible range or all) as CSV</source>
         <translation>Save the data behind the active plot (visible range or all) as CSV</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="166"/>
+        <location filename="../ui/plots_panel.cpp" line="183"/>
         <source>wheel: zoom · drag: pan · click / shift+click: cursors</source>
         <translation>wheel: zoom · drag: pan · click / shift+click: cursors</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="167"/>
+        <location filename="../ui/plots_panel.cpp" line="185"/>
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="168"/>
+        <location filename="../ui/plots_panel.cpp" line="186"/>
         <source>Raw forces</source>
         <translation>Raw forces</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="169"/>
-        <location filename="../ui/plots_panel.cpp" line="173"/>
+        <location filename="../ui/plots_panel.cpp" line="187"/>
+        <location filename="../ui/plots_panel.cpp" line="191"/>
         <source>force [N]</source>
         <translation>force [N]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="170"/>
+        <location filename="../ui/plots_panel.cpp" line="188"/>
         <source>Raw torques</source>
         <translation>Raw torques</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="171"/>
+        <location filename="../ui/plots_panel.cpp" line="189"/>
         <source>torque [N·m]</source>
         <translation>torque [N·m]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="172"/>
+        <location filename="../ui/plots_panel.cpp" line="190"/>
         <source>Forward and lateral force</source>
         <translation>Forward and lateral force</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="174"/>
+        <location filename="../ui/plots_panel.cpp" line="192"/>
         <source>Commanded tail angle</source>
         <translation>Commanded tail angle</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="175"/>
+        <location filename="../ui/plots_panel.cpp" line="193"/>
         <source>θ [deg]</source>
         <translation>θ [deg]</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <location filename="../ui/plots_panel.cpp" line="194"/>
         <source>forward</source>
         <translation>forward</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <location filename="../ui/plots_panel.cpp" line="194"/>
         <source>lateral</source>
         <translation>lateral</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <location filename="../ui/plots_panel.cpp" line="194"/>
         <source>forward (cycle)</source>
         <translation>forward (cycle)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="176"/>
+        <location filename="../ui/plots_panel.cpp" line="194"/>
         <source>lateral (cycle)</source>
         <translation>lateral (cycle)</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="177"/>
+        <location filename="../ui/plots_panel.cpp" line="195"/>
         <source>θ commanded</source>
         <translation>θ commanded</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="178"/>
+        <location filename="../ui/plots_panel.cpp" line="196"/>
         <source>Cycle-mean force [N], 0° = forward</source>
         <translation>Cycle-mean force [N], 0° = forward</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="179"/>
+        <location filename="../ui/plots_panel.cpp" line="197"/>
         <source>latest cycle</source>
         <translation>latest cycle</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="179"/>
+        <location filename="../ui/plots_panel.cpp" line="197"/>
         <source>cycle means in the window</source>
         <translation>cycle means in the window</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="181"/>
+        <location filename="../ui/plots_panel.cpp" line="199"/>
         <source>Click to make this the active plot (statistics, export)</source>
         <translation>Click to make this the active plot (statistics, export)</translation>
     </message>
@@ -1269,12 +1269,12 @@
 <context>
     <name>finlab::ui::ProfileWizard</name>
     <message>
-        <location filename="../ui/wizards/profile_wizard.cpp" line="12"/>
+        <location filename="../ui/wizards/profile_wizard.cpp" line="13"/>
         <source>Step test</source>
         <translation>Step test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_wizard.cpp" line="12"/>
+        <location filename="../ui/wizards/profile_wizard.cpp" line="13"/>
         <source>Modulated sweep</source>
         <translation>Modulated sweep</translation>
     </message>
@@ -1405,183 +1405,178 @@
 <context>
     <name>finlab::ui::RigPanel</name>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="115"/>
+        <location filename="../ui/rig_panel.cpp" line="118"/>
         <source>Taring: the tail is held still for 2 s</source>
         <translation>Taring: the tail is held still for 2 s</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="119"/>
+        <location filename="../ui/rig_panel.cpp" line="122"/>
         <source>Tare done</source>
         <translation>Tare done</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="119"/>
+        <location filename="../ui/rig_panel.cpp" line="122"/>
         <source>Tare failed: %1</source>
         <translation>Tare failed: %1</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="169"/>
+        <location filename="../ui/rig_panel.cpp" line="172"/>
         <source>Choose the FT300&apos;s serial port first</source>
         <translation>Choose the FT300&apos;s serial port first</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="174"/>
+        <location filename="../ui/rig_panel.cpp" line="177"/>
         <source>Cannot connect: %1</source>
         <translation>Cannot connect: %1</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="177"/>
+        <location filename="../ui/rig_panel.cpp" line="180"/>
         <source>Connected: %1</source>
         <translation>Connected: %1</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="192"/>
-        <location filename="../ui/rig_panel.cpp" line="264"/>
+        <location filename="../ui/rig_panel.cpp" line="195"/>
+        <location filename="../ui/rig_panel.cpp" line="270"/>
         <source>(none)</source>
         <translation>(none)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="201"/>
+        <location filename="../ui/rig_panel.cpp" line="204"/>
         <source>Not connected</source>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="205"/>
+        <location filename="../ui/rig_panel.cpp" line="208"/>
         <source>Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps, %6 stalls</source>
         <translation>Stream: %1 frames, %2 frames/s, %3 CRC errors, %4 resyncs, %5 gaps, %6 stalls</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="228"/>
+        <location filename="../ui/rig_panel.cpp" line="231"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="228"/>
+        <location filename="../ui/rig_panel.cpp" line="231"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="234"/>
-        <source>Sensor and rig:</source>
-        <translation>Sensor and rig:</translation>
-    </message>
-    <message>
-        <location filename="../ui/rig_panel.cpp" line="247"/>
+        <location filename="../ui/rig_panel.cpp" line="253"/>
         <source>Rig:</source>
         <translation>Rig:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="248"/>
+        <location filename="../ui/rig_panel.cpp" line="254"/>
         <source>Simulated tank</source>
         <translation>Simulated tank</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="249"/>
+        <location filename="../ui/rig_panel.cpp" line="255"/>
         <source>Hardware (FT300, servo, UR5)</source>
         <translation>Hardware (FT300, servo, UR5)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="250"/>
+        <location filename="../ui/rig_panel.cpp" line="256"/>
         <source>The simulated tank rig, or the hardware on serial ports and the network</source>
         <translation>The simulated tank rig, or the hardware on serial ports and the network</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="251"/>
+        <location filename="../ui/rig_panel.cpp" line="257"/>
         <source>Simulator</source>
         <translation>Simulator</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="252"/>
+        <location filename="../ui/rig_panel.cpp" line="258"/>
         <source>Fin:</source>
         <translation>Fin:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="253"/>
+        <location filename="../ui/rig_panel.cpp" line="259"/>
         <source>The fin design the simulated tank reproduces (the paper&apos;s fin table)</source>
         <translation>The fin design the simulated tank reproduces (the paper&apos;s fin table)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="254"/>
+        <location filename="../ui/rig_panel.cpp" line="260"/>
         <source>Seed:</source>
         <translation>Seed:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="255"/>
+        <location filename="../ui/rig_panel.cpp" line="261"/>
         <source>Seed of the simulated sensor noise: the same seed gives the same run</source>
         <translation>Seed of the simulated sensor noise: the same seed gives the same run</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="256"/>
+        <location filename="../ui/rig_panel.cpp" line="262"/>
         <source>Speed:</source>
         <translation>Speed:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="257"/>
+        <location filename="../ui/rig_panel.cpp" line="263"/>
         <source>How much faster than real time the simulated rig runs</source>
         <translation>How much faster than real time the simulated rig runs</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="258"/>
+        <location filename="../ui/rig_panel.cpp" line="264"/>
         <source>Hardware</source>
         <translation>Hardware</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="259"/>
+        <location filename="../ui/rig_panel.cpp" line="265"/>
         <source>FT300 port:</source>
         <translation>FT300 port:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="260"/>
+        <location filename="../ui/rig_panel.cpp" line="266"/>
         <source>Serial port of the Robotiq FT300 force-torque sensor</source>
         <translation>Serial port of the Robotiq FT300 force-torque sensor</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="261"/>
+        <location filename="../ui/rig_panel.cpp" line="267"/>
         <source>Servo port:</source>
         <translation>Servo port:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="262"/>
+        <location filename="../ui/rig_panel.cpp" line="268"/>
         <source>Serial port of the Arduino driving the tail servo (none: sensor only)</source>
         <translation>Serial port of the Arduino driving the tail servo (none: sensor only)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="265"/>
+        <location filename="../ui/rig_panel.cpp" line="271"/>
         <source>UR5 host:</source>
         <translation>UR5 host:</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="266"/>
+        <location filename="../ui/rig_panel.cpp" line="272"/>
         <source>none</source>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="267"/>
+        <location filename="../ui/rig_panel.cpp" line="273"/>
         <source>Host name or address of the UR5 arm that tows the rig (empty: no tow)</source>
         <translation>Host name or address of the UR5 arm that tows the rig (empty: no tow)</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="268"/>
+        <location filename="../ui/rig_panel.cpp" line="274"/>
         <source>Open the rig and start acquiring, or centre the tail and close it</source>
         <translation>Open the rig and start acquiring, or centre the tail and close it</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="269"/>
+        <location filename="../ui/rig_panel.cpp" line="275"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="270"/>
+        <location filename="../ui/rig_panel.cpp" line="276"/>
         <source>Hold the tail still for 2 s and take the mean as the sensor&apos;s zero</source>
         <translation>Hold the tail still for 2 s and take the mean as the sensor&apos;s zero</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="271"/>
+        <location filename="../ui/rig_panel.cpp" line="240"/>
         <source>What the rig reports about itself; written into every recording</source>
         <translation>What the rig reports about itself; written into every recording</translation>
     </message>
     <message>
-        <location filename="../ui/rig_panel.cpp" line="272"/>
+        <location filename="../ui/rig_panel.cpp" line="277"/>
         <source>Frames received, rate, frames rejected by their CRC, bytes skipped to find a frame, 10 ms slots with no frame, and pauses the stream recovered from</source>
         <translation>Frames received, rate, frames rejected by their CRC, bytes skipped to find a frame, 10 ms slots with no frame, and pauses the stream recovered from</translation>
     </message>
@@ -2163,23 +2158,23 @@
 <context>
     <name>finlab::ui::SessionsWindow</name>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="53"/>
-        <location filename="../ui/sessions/sessions_window.cpp" line="71"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="54"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="72"/>
         <source>Fin comparison</source>
         <translation>Fin comparison</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="69"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="70"/>
         <source>FinLab — Sessions</source>
         <translation>FinLab — Sessions</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="70"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="71"/>
         <source>Sessions</source>
         <translation>Sessions</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="73"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="74"/>
         <source>Show more tabs</source>
         <translation>Show more tabs</translation>
     </message>
@@ -2385,67 +2380,67 @@
 <context>
     <name>finlab::ui::StatsPanel</name>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="48"/>
+        <location filename="../ui/stats_panel.cpp" line="51"/>
         <source>The polar view has no cursors; pick a time plot for statistics</source>
         <translation>The polar view has no cursors; pick a time plot for statistics</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="67"/>
+        <location filename="../ui/stats_panel.cpp" line="70"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
         <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="69"/>
+        <location filename="../ui/stats_panel.cpp" line="72"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
         <translation>Click a plot for cursor 1, shift+click for cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>Series</source>
         <translation>Series</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>Mean</source>
         <translation>Mean</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>SD</source>
         <translation>SD</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>Min</source>
         <translation>Min</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>Max</source>
         <translation>Max</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>Cursor 1</source>
         <translation>Cursor 1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="83"/>
+        <location filename="../ui/stats_panel.cpp" line="86"/>
         <source>Δ 2−1</source>
         <translation>Δ 2−1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="84"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
         <translation>Statistics of the data visible in the active plot, and the values at the cursors</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="85"/>
+        <location filename="../ui/stats_panel.cpp" line="88"/>
         <source>Time between the two cursors</source>
         <translation>Time between the two cursors</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="89"/>
         <source>The active plot</source>
         <translation>The active plot</translation>
     </message>
@@ -3135,32 +3130,32 @@
 <context>
     <name>finlab::ui::SweepWizard</name>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="21"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="22"/>
         <source>Sweep</source>
         <translation>Sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="41"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="42"/>
         <source>Connect the rig the session was recorded on first.</source>
         <translation>Connect the rig the session was recorded on first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="58"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="59"/>
         <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
         <translation>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="81"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="82"/>
         <source>%1: not a sweep session (%2)</source>
         <translation>%1: not a sweep session (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="89"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="90"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="96"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="97"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: the session has no completed test yet</translation>
     </message>

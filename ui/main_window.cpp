@@ -19,6 +19,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "dock_scroll_area.h"
 #include "export_dialog.h"
 #include "language.h"
 #include "plots_panel.h"
@@ -33,6 +34,7 @@
 #include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
 #include "wizards/experiments_menu.h"
+#include "screen_fit.h"
 
 // resources/finlab.qrc is compiled into this static library: its initialiser must be called
 // explicitly, and outside any namespace.
@@ -100,7 +102,7 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
     connect(refresh_timer_, &QTimer::timeout, this, &MainWindow::tick);
     refresh_timer_->start();
 
-    resize(1600, 1000);
+    resizeWithinScreen(this, {1600, 1000});
     loadSettings();
     retranslate();
 }
@@ -126,10 +128,16 @@ void MainWindow::createDocks()
     for (int i = 0; i < 5; ++i) {
         docks_[i] = new QDockWidget(this);
         docks_[i]->setObjectName(specs[i].name);
-        docks_[i]->setWidget(specs[i].widget);
+        if (specs[i].area == Qt::LeftDockWidgetArea) {
+            // The three panels on the left are taller together than a laptop screen leaves them:
+            // each scrolls rather than squeezing its controls below their size.
+            docks_[i]->setWidget(new DockScrollArea(specs[i].widget, docks_[i]));
+        } else {
+            docks_[i]->setWidget(specs[i].widget);
+        }
         addDockWidget(specs[i].area, docks_[i]);
     }
-    polar_->setMinimumSize(300, 300);
+    polar_->setMinimumSize(260, 260);
     resizeDocks({docks_[0], docks_[3]}, {330, 470}, Qt::Horizontal);
 }
 

@@ -10,6 +10,7 @@
 #include "sessions/sessions_window.h"
 #include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
+#include "screen_fit.h"
 
 namespace finlab::ui {
 
@@ -17,10 +18,10 @@ void MainWindow::createAnalysisViews()
 {
     model_view_ = new ModelView(this);
     model_view_->setWindowFlag(Qt::Window);
-    model_view_->resize(1400, 900);
+    resizeWithinScreen(model_view_, {1400, 900});
     tuning_panel_ = new TuningPanel(session_, this);
     tuning_panel_->setWindowFlag(Qt::Window);
-    tuning_panel_->resize(1500, 950);
+    resizeWithinScreen(tuning_panel_, {1500, 950});
     // Its rig runs are saved as they end, beside the window's recordings and experiments.
     tuning_panel_->comparison()->setSessionsFolder([this] { return recording_panel_->baseFolder(); });
     connect(model_view_, &ModelView::tuneRequested, this, [this](const FopdtModel& m) {

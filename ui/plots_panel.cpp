@@ -5,13 +5,30 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
 #include <QPushButton>
 
 namespace finlab::ui {
 
 namespace {
 const double kWindows[] = {5, 10, 30, 60, 300, 1800, 0};
-}
+
+// A one-line label that never widens its row: cut with "…" when the row is short, whole in its
+// tooltip. QLabel has no eliding of its own.
+class ElidingLabel final : public QLabel {
+public:
+    using QLabel::QLabel;
+    QSize minimumSizeHint() const override { return {fontMetrics().averageCharWidth() * 4, QLabel::minimumSizeHint().height()}; }
+
+protected:
+    void paintEvent(QPaintEvent*) override
+    {
+        QPainter painter(this);
+        painter.setPen(palette().color(QPalette::Disabled, QPalette::WindowText));
+        painter.drawText(contentsRect(), static_cast<int>(alignment()), fontMetrics().elidedText(text(), Qt::ElideRight, contentsRect().width()));
+    }
+};
+}  // namespace
 
 PlotsPanel::PlotsPanel(const PlotHistory* history, PolarView* polar, QWidget* parent) : QWidget(parent), polar_(polar)
 {
@@ -32,8 +49,9 @@ PlotsPanel::PlotsPanel(const PlotHistory* history, PolarView* polar, QWidget* pa
     export_image_->setObjectName("exportImageButton");
     export_data_ = new QPushButton(this);
     export_data_->setObjectName("exportDataButton");
-    hint_ = new QLabel(this);
-    hint_->setStyleSheet("color: gray");
+    hint_ = new ElidingLabel(this);
+    hint_->setObjectName("plotHint");
+    hint_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     top->addWidget(window_label_);
     top->addWidget(window_box_);
     top->addWidget(pause_);
@@ -41,8 +59,7 @@ PlotsPanel::PlotsPanel(const PlotHistory* history, PolarView* polar, QWidget* pa
     top->addSpacing(12);
     top->addWidget(export_image_);
     top->addWidget(export_data_);
-    top->addStretch();
-    top->addWidget(hint_);
+    top->addWidget(hint_, 1);  // takes what the buttons leave
 
     auto* grid = new QGridLayout;
     grid->setSpacing(4);
@@ -164,6 +181,7 @@ void PlotsPanel::retranslate()
     export_data_->setText(tr("Export data…"));
     export_data_->setToolTip(tr("Save the data behind the active plot (visible range or all) as CSV"));
     hint_->setText(tr("wheel: zoom · drag: pan · click / shift+click: cursors"));
+    hint_->setToolTip(hint_->text());
     const QString t = tr("t [s]");
     plots_[0]->setTitle(tr("Raw forces"));
     plots_[0]->setAxisTitles(t, tr("force [N]"));

@@ -34,6 +34,9 @@ RigPanel::RigPanel(RigSession* session, QWidget* parent) : QWidget(parent), sess
     for (const FinPreset& p : finPresets())
         fin_->addItem(p.label, p.name);
     fin_->setCurrentIndex(fin_->findData(defaultFinPreset().name));
+    // The fin's long names show whole in the open list; closed, the box keeps the dock narrow.
+    fin_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    fin_->setMinimumContentsLength(16);
     seed_label_ = new QLabel(sim_box_);
     seed_ = new QSpinBox(sim_box_);
     seed_->setObjectName("simSeed");
@@ -226,12 +229,15 @@ void RigPanel::updateState()
     hw_box_->setEnabled(!connected);
     tare_->setEnabled(connected);
     connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
+    // One readable line; everything the rig reports (what each recording's header holds) in the
+    // tooltip, one field a line.
     QStringList identity;
     const QJsonObject meta = session_->rigMetadata();
     for (auto it = meta.begin(); it != meta.end(); ++it)
         identity << QStringLiteral("%1: %2").arg(it.key(), it.value().isDouble() ? QString::number(it.value().toDouble())
                                                                                    : it.value().toVariant().toString());
-    identity_->setText(connected ? tr("Sensor and rig:") + QLatin1Char(' ') + identity.join(QStringLiteral(" · ")) : QString());
+    identity_->setText(connected ? session_->rigDescription() : QString());
+    identity_->setToolTip(tr("What the rig reports about itself; written into every recording") + (connected ? "\n" + identity.join('\n') : QString()));
     updateHealth();
 }
 
@@ -268,7 +274,6 @@ void RigPanel::retranslate()
     connect_->setToolTip(tr("Open the rig and start acquiring, or centre the tail and close it"));
     tare_->setText(tr("Tare"));
     tare_->setToolTip(tr("Hold the tail still for 2 s and take the mean as the sensor's zero"));
-    identity_->setToolTip(tr("What the rig reports about itself; written into every recording"));
     health_->setToolTip(tr("Frames received, rate, frames rejected by their CRC, bytes skipped to find a frame, 10 ms slots with no frame, and pauses the stream recovered from"));
     updateState();
 }

@@ -18,6 +18,9 @@ StatsPanel::StatsPanel(QWidget* parent) : QWidget(parent)
     title_ = new QLabel(this);
     delta_ = new QLabel(this);
     delta_->setObjectName("cursorDelta");
+    // Wrapped, so that a longer readout (cursors set, another language) never widens the window.
+    title_->setWordWrap(true);
+    delta_->setWordWrap(true);
     table_ = new QTableWidget(0, 7, this);
     table_->setObjectName("statsTable");
     table_->verticalHeader()->setVisible(false);

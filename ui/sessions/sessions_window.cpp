@@ -10,6 +10,7 @@
 
 #include "sessions/fin_comparison_view.h"
 #include "sessions/sessions_browser.h"
+#include "screen_fit.h"
 
 namespace finlab::ui {
 
@@ -32,7 +33,7 @@ SessionsWindow::SessionsWindow(QSettings* settings, QWidget* parent) : QDialog(p
             added << folder;
         settings_->setValue("sessions/folders", added);
     });
-    resize(1280, 760);
+    resizeWithinScreen(this, {1280, 760});
     retranslate();
 }
 

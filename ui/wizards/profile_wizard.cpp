@@ -3,6 +3,7 @@
 #include "wizards/profile_params_page.h"
 #include "wizards/profile_result_page.h"
 #include "wizards/profile_run_page.h"
+#include "screen_fit.h"
 
 namespace finlab::ui {
 
@@ -23,7 +24,7 @@ ProfileWizard::ProfileWizard(Kind kind, RigSession* session, const QString& defa
     setPage(Params, params_);
     setPage(Run, run_);
     setPage(Result, result_);
-    resize(1100, 760);
+    resizeWithinScreen(this, {1100, 760});
 }
 
 QJsonObject ProfileWizard::parameters() const

@@ -12,6 +12,7 @@
 #include "wizards/sweep_preview_page.h"
 #include "wizards/sweep_results_page.h"
 #include "wizards/sweep_run_page.h"
+#include "screen_fit.h"
 
 namespace finlab::ui {
 
@@ -30,7 +31,7 @@ SweepWizard::SweepWizard(RigSession* session, const QString& default_dir, QWidge
     setPage(Preview, preview_page_);
     setPage(Run, run_page_);
     setPage(Results, results_page_);
-    resize(1100, 760);
+    resizeWithinScreen(this, {1100, 760});
 }
 
 SweepWizard::~SweepWizard() = default;
