@@ -36,6 +36,7 @@
 #include "session_status_bar.h"
 #include "stats_panel.h"
 #include "tail_panel.h"
+#include "tow_controls.h"
 #include "support/find_widget.h"
 
 using namespace finlab;
@@ -384,6 +385,49 @@ private slots:
                 missing << QStringLiteral("%1 (%2)").arg(c->objectName(), c->metaObject()->className());
         }
         QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
+    }
+
+    // The tow on the simulated rig: the travel shown against the tank, a tow beyond it refused
+    // with the reason, a tow that ends by itself after its time (in sample time), one that Esc
+    // stops, and a recording started while towing says so in its parameters.
+    void towsTheRigAndStopsTheTow()
+    {
+        if (!session()->isConnected())
+            QVERIFY(w_->rigPanel()->connectRig());
+        QTRY_VERIFY(!session()->isTaring());
+        auto* controls = w_->tailPanel()->towControls();
+        QVERIFY(controls->isVisibleTo(w_.get()));
+        auto* button = child<QPushButton>(w_.get(), "towButton");
+        auto* travel = child<QLabel>(w_.get(), "towTravel");
+        controls->setTow(0.2, 5.0);
+        QCOMPARE(travel->text(), QString("a tow at 0.2 m/s for 5 s travels 1.000 m, more than the tank's 0.3048 m: slow it or shorten it"));
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(!session()->isTowing());
+        controls->setTow(0.1, 1.0);
+        QCOMPARE(travel->text(), QString("Travels 0.100 m of the tank's 0.3048 m"));
+        const double t0 = lastValue(session()->history(), "t_s");
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(session()->isTowing());
+        QCOMPARE(button->text(), QString("Stop tow"));
+        QVERIFY(!child<QWidget>(w_.get(), "towSpeed")->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(!session()->isTowing(), 5000);  // after 1 s of samples
+        QVERIFY(lastValue(session()->history(), "t_s") >= t0 + 1.0);
+        QCOMPARE(button->text(), QString("Tow"));
+
+        controls->setTow(0.05, 6.0);
+        QVERIFY(controls->toggle());
+        const QString folder = w_->recordingPanel()->baseFolder();
+        w_->recordingPanel()->setBaseFolder(dir_.filePath("towed"));
+        QVERIFY(w_->recordingPanel()->startRecording());
+        const QString csv = session()->recordingCsv();
+        QVERIFY(w_->recordingPanel()->stopRecording());
+        w_->recordingPanel()->setBaseFolder(folder);
+        QTest::keyClick(w_.get(), Qt::Key_Escape);
+        QVERIFY(!session()->isTowing());
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QVERIFY2(t.meta.value("parameters").contains("\"tow_x_m_s\":0.05"), qPrintable(t.meta.value("parameters")));
     }
 
     void escStopsAndCentresTheTail()

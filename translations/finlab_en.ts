@@ -329,265 +329,265 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="87"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="90"/>
+        <location filename="../ui/main_window.cpp" line="95"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="96"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>The rig is back; samples flow again. The tail stays centred until you start it.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="237"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="260"/>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="278"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="262"/>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="311"/>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="312"/>
+        <location filename="../ui/main_window.cpp" line="317"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Close FinLab?</source>
         <translation>Close FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="387"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="387"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="407"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="407"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="413"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="413"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>Sessions…</source>
         <translation>Sessions…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="418"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="418"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="416"/>
+        <location filename="../ui/main_window.cpp" line="421"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
@@ -3163,99 +3163,143 @@
 <context>
     <name>finlab::ui::TailPanel</name>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="124"/>
+        <location filename="../ui/tail_panel.cpp" line="116"/>
         <source>Largest a at b = %1°, f = %2 Hz: %3° (a + |b| ≤ %4°, a·f ≤ %5 °·Hz)</source>
         <translation>Largest a at b = %1°, f = %2 Hz: %3° (a + |b| ≤ %4°, a·f ≤ %5 °·Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="140"/>
+        <location filename="../ui/tail_panel.cpp" line="132"/>
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="143"/>
+        <location filename="../ui/tail_panel.cpp" line="135"/>
         <source>Flapping: a = %1°, b = %2°, f = %3 Hz</source>
         <translation>Flapping: a = %1°, b = %2°, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="150"/>
+        <location filename="../ui/tail_panel.cpp" line="142"/>
         <source>Tail centred</source>
         <translation>Tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="159"/>
+        <location filename="../ui/tail_panel.cpp" line="151"/>
         <source>Apply</source>
         <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="159"/>
+        <location filename="../ui/tail_panel.cpp" line="151"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="174"/>
+        <location filename="../ui/tail_panel.cpp" line="163"/>
         <source>a [deg]</source>
         <translation>a [deg]</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="175"/>
+        <location filename="../ui/tail_panel.cpp" line="164"/>
         <source>b [deg]</source>
         <translation>b [deg]</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="176"/>
+        <location filename="../ui/tail_panel.cpp" line="165"/>
         <source>f [Hz]</source>
         <translation>f [Hz]</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="177"/>
+        <location filename="../ui/tail_panel.cpp" line="166"/>
         <source>Amplitude of the tail&apos;s oscillation</source>
         <translation>Amplitude of the tail&apos;s oscillation</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="179"/>
+        <location filename="../ui/tail_panel.cpp" line="168"/>
         <source>Offset of the oscillation: steers the robot left or right</source>
         <translation>Offset of the oscillation: steers the robot left or right</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="181"/>
+        <location filename="../ui/tail_panel.cpp" line="170"/>
         <source>Flapping frequency</source>
         <translation>Flapping frequency</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="183"/>
+        <location filename="../ui/tail_panel.cpp" line="172"/>
         <source>The rig&apos;s limits for the current offset and frequency</source>
         <translation>The rig&apos;s limits for the current offset and frequency</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="184"/>
+        <location filename="../ui/tail_panel.cpp" line="173"/>
         <source>Why the rig would refuse this command</source>
         <translation>Why the rig would refuse this command</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="185"/>
+        <location filename="../ui/tail_panel.cpp" line="174"/>
         <source>Stop flapping</source>
         <translation>Stop flapping</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="186"/>
+        <location filename="../ui/tail_panel.cpp" line="175"/>
         <source>Stop flapping and centre the tail</source>
         <translation>Stop flapping and centre the tail</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="187"/>
+        <location filename="../ui/tail_panel.cpp" line="176"/>
         <source>Send a, b, f to the tail (phase-continuous when already flapping)</source>
         <translation>Send a, b, f to the tail (phase-continuous when already flapping)</translation>
     </message>
+</context>
+<context>
+    <name>finlab::ui::TowControls</name>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="188"/>
-        <source>Tow speed</source>
-        <translation>Tow speed</translation>
+        <location filename="../ui/tow_controls.cpp" line="67"/>
+        <source>Tow stopped</source>
+        <translation>Tow stopped</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="189"/>
-        <source>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</source>
-        <translation>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</translation>
+        <location filename="../ui/tow_controls.cpp" line="74"/>
+        <source>Tow refused: %1</source>
+        <translation>Tow refused: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="77"/>
+        <source>Towing at %1 m/s for %2 s</source>
+        <translation>Towing at %1 m/s for %2 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="85"/>
+        <source>Stop tow</source>
+        <translation>Stop tow</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="85"/>
+        <location filename="../ui/tow_controls.cpp" line="104"/>
+        <source>Tow</source>
+        <translation>Tow</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="91"/>
+        <source>Travels %1 m of the tank&apos;s %2 m</source>
+        <translation>Travels %1 m of the tank&apos;s %2 m</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="105"/>
+        <source>Speed along the fish&apos;s heading at which the rig is towed through the tank (a simulated current)</source>
+        <translation>Speed along the fish&apos;s heading at which the rig is towed through the tank (a simulated current)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="106"/>
+        <source>How long the tow lasts; it stops by itself then</source>
+        <translation>How long the tow lasts; it stops by itself then</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="107"/>
+        <source>Tow the rig at this speed for this time, or stop the tow</source>
+        <translation>Tow the rig at this speed for this time, or stop the tow</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="108"/>
+        <source>How far the tow takes the fish, against the tank&apos;s length</source>
+        <translation>How far the tow takes the fish, against the tank&apos;s length</translation>
     </message>
 </context>
 <context>

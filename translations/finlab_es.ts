@@ -329,265 +329,265 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="87"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="90"/>
+        <location filename="../ui/main_window.cpp" line="95"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Corte del equipo, cola detenida: %1. Esperando hasta dos minutos a que vuelva.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="91"/>
+        <location filename="../ui/main_window.cpp" line="96"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>El equipo ha vuelto; las muestras llegan de nuevo. La cola sigue centrada hasta que la ponga en marcha.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="237"/>
         <source>Stopped: tail centred</source>
         <translation>Detenido: cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="260"/>
-        <location filename="../ui/main_window.cpp" line="273"/>
+        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="278"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="262"/>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="311"/>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="312"/>
+        <location filename="../ui/main_window.cpp" line="317"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Close FinLab?</source>
         <translation>¿Cerrar FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="363"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Ejecuciones en el banco del panel de ajuste del controlador que no se pudieron guardar: %1. Al cerrar se pierden. ¿Cerrar de todos modos?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="387"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="387"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="396"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="399"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="400"/>
+        <location filename="../ui/main_window.cpp" line="405"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="401"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="407"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="402"/>
+        <location filename="../ui/main_window.cpp" line="407"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="408"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="409"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="412"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="413"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="413"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="414"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="416"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>Sessions…</source>
         <translation>Sesiones…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="417"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Sesiones anteriores: abrir, informe, comparar aletas (Ctrl+Mayús+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="418"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="418"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="416"/>
+        <location filename="../ui/main_window.cpp" line="421"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>
@@ -3163,99 +3163,143 @@
 <context>
     <name>finlab::ui::TailPanel</name>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="124"/>
+        <location filename="../ui/tail_panel.cpp" line="116"/>
         <source>Largest a at b = %1°, f = %2 Hz: %3° (a + |b| ≤ %4°, a·f ≤ %5 °·Hz)</source>
         <translation>a máxima con b = %1°, f = %2 Hz: %3° (a + |b| ≤ %4°, a·f ≤ %5 °·Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="140"/>
+        <location filename="../ui/tail_panel.cpp" line="132"/>
         <source>Refused: %1</source>
         <translation>Rechazado: %1</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="143"/>
+        <location filename="../ui/tail_panel.cpp" line="135"/>
         <source>Flapping: a = %1°, b = %2°, f = %3 Hz</source>
         <translation>Oscilando: a = %1°, b = %2°, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="150"/>
+        <location filename="../ui/tail_panel.cpp" line="142"/>
         <source>Tail centred</source>
         <translation>Cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="159"/>
+        <location filename="../ui/tail_panel.cpp" line="151"/>
         <source>Apply</source>
         <translation>Aplicar</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="159"/>
+        <location filename="../ui/tail_panel.cpp" line="151"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="174"/>
+        <location filename="../ui/tail_panel.cpp" line="163"/>
         <source>a [deg]</source>
         <translation>a [grados]</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="175"/>
+        <location filename="../ui/tail_panel.cpp" line="164"/>
         <source>b [deg]</source>
         <translation>b [grados]</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="176"/>
+        <location filename="../ui/tail_panel.cpp" line="165"/>
         <source>f [Hz]</source>
         <translation>f [Hz]</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="177"/>
+        <location filename="../ui/tail_panel.cpp" line="166"/>
         <source>Amplitude of the tail&apos;s oscillation</source>
         <translation>Amplitud de la oscilación de la cola</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="179"/>
+        <location filename="../ui/tail_panel.cpp" line="168"/>
         <source>Offset of the oscillation: steers the robot left or right</source>
         <translation>Desplazamiento de la oscilación: gira el robot a izquierda o derecha</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="181"/>
+        <location filename="../ui/tail_panel.cpp" line="170"/>
         <source>Flapping frequency</source>
         <translation>Frecuencia de oscilación</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="183"/>
+        <location filename="../ui/tail_panel.cpp" line="172"/>
         <source>The rig&apos;s limits for the current offset and frequency</source>
         <translation>Los límites del banco para el desplazamiento y la frecuencia actuales</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="184"/>
+        <location filename="../ui/tail_panel.cpp" line="173"/>
         <source>Why the rig would refuse this command</source>
         <translation>Por qué el banco rechazaría esta orden</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="185"/>
+        <location filename="../ui/tail_panel.cpp" line="174"/>
         <source>Stop flapping</source>
         <translation>Parar la oscilación</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="186"/>
+        <location filename="../ui/tail_panel.cpp" line="175"/>
         <source>Stop flapping and centre the tail</source>
         <translation>Parar la oscilación y centrar la cola</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="187"/>
+        <location filename="../ui/tail_panel.cpp" line="176"/>
         <source>Send a, b, f to the tail (phase-continuous when already flapping)</source>
         <translation>Enviar a, b, f a la cola (con fase continua si ya oscila)</translation>
     </message>
+</context>
+<context>
+    <name>finlab::ui::TowControls</name>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="188"/>
-        <source>Tow speed</source>
-        <translation>Velocidad de remolque</translation>
+        <location filename="../ui/tow_controls.cpp" line="67"/>
+        <source>Tow stopped</source>
+        <translation>Remolque detenido</translation>
     </message>
     <message>
-        <location filename="../ui/tail_panel.cpp" line="189"/>
-        <source>Speed at which the UR5 tows the rig, written into the recording&apos;s parameters</source>
-        <translation>Velocidad a la que el UR5 remolca el banco, escrita en los parámetros de la grabación</translation>
+        <location filename="../ui/tow_controls.cpp" line="74"/>
+        <source>Tow refused: %1</source>
+        <translation>Remolque rechazado: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="77"/>
+        <source>Towing at %1 m/s for %2 s</source>
+        <translation>Remolcando a %1 m/s durante %2 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="85"/>
+        <source>Stop tow</source>
+        <translation>Detener remolque</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="85"/>
+        <location filename="../ui/tow_controls.cpp" line="104"/>
+        <source>Tow</source>
+        <translation>Remolcar</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="91"/>
+        <source>Travels %1 m of the tank&apos;s %2 m</source>
+        <translation>Recorre %1 m de los %2 m del tanque</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="105"/>
+        <source>Speed along the fish&apos;s heading at which the rig is towed through the tank (a simulated current)</source>
+        <translation>Velocidad, en la dirección del pez, a la que se remolca el banco por el tanque (una corriente simulada)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="106"/>
+        <source>How long the tow lasts; it stops by itself then</source>
+        <translation>Cuánto dura el remolque; después se detiene solo</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="107"/>
+        <source>Tow the rig at this speed for this time, or stop the tow</source>
+        <translation>Remolcar el banco a esta velocidad durante este tiempo, o detener el remolque</translation>
+    </message>
+    <message>
+        <location filename="../ui/tow_controls.cpp" line="108"/>
+        <source>How far the tow takes the fish, against the tank&apos;s length</source>
+        <translation>Hasta dónde lleva el remolque al pez, frente a la longitud del tanque</translation>
     </message>
 </context>
 <context>

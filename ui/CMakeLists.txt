@@ -1,6 +1,6 @@
 # libfinlab_ui: Qt Widgets + Qt Charts on top of core. No device or math code here.
 add_library(finlab_ui STATIC
-  main_window.cpp dock_scroll_area.h screen_fit.h rig_panel.cpp tail_panel.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
+  main_window.cpp dock_scroll_area.h screen_fit.h rig_panel.cpp tail_panel.cpp tow_controls.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
   session_status_bar.cpp export_dialog.cpp language.cpp
   plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp
   main_window_analysis.cpp models/model_view.cpp models/static_model_page.cpp models/step_model_page.cpp

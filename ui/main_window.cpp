@@ -59,8 +59,13 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
         const TailWaveform w = tail_panel_->waveform();
         QJsonObject p{{"a_deg", w.a_deg}, {"b_deg", w.b_deg}, {"f_Hz", w.f_hz}, {"flapping", session_->isFlapping()},
                       {"rig_spec", session_->spec().toString()}};
-        if (tail_panel_->towVisible())
-            p.insert("tow_speed_m_s", tail_panel_->towSpeed());
+        if (session_->isTowing()) {  // as finlab record --tow writes it
+            const TowCommand& tow = session_->towCommand();
+            p.insert("tow_x_m_s", tow.velocity_m_s[0]);
+            p.insert("tow_y_m_s", tow.velocity_m_s[1]);
+            p.insert("tow_z_m_s", tow.velocity_m_s[2]);
+            p.insert("tow_duration_s", tow.duration_s);
+        }
         return p;
     }, this);
     stats_ = new StatsPanel(this);

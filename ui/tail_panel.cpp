@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "session/rig_session.h"
+#include "tow_controls.h"
 
 namespace finlab::ui {
 
@@ -52,13 +53,8 @@ TailPanel::TailPanel(RigSession* session, QWidget* parent) : QWidget(parent), se
     start_->setObjectName("startFlappingButton");
     stop_ = new QPushButton(this);
     stop_->setObjectName("stopFlappingButton");
-    tow_label_ = new QLabel(this);
-    tow_ = new QDoubleSpinBox(this);
-    tow_->setObjectName("towSpeed");
-    tow_->setRange(0.0, 0.5);
-    tow_->setSingleStep(0.01);
-    tow_->setDecimals(3);
-    tow_->setSuffix(QStringLiteral(" m/s"));
+    tow_ = new TowControls(session_, this);
+    connect(tow_, &TowControls::message, this, &TailPanel::message);
 
     auto* grid = new QGridLayout;
     int row = 0;
@@ -68,8 +64,6 @@ TailPanel::TailPanel(RigSession* session, QWidget* parent) : QWidget(parent), se
         grid->addWidget(f->slider, row, 2);
         ++row;
     }
-    grid->addWidget(tow_label_, row, 0);
-    grid->addWidget(tow_, row, 1);
     grid->setColumnStretch(2, 1);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(start_);
@@ -79,6 +73,7 @@ TailPanel::TailPanel(RigSession* session, QWidget* parent) : QWidget(parent), se
     layout->addWidget(limit_);
     layout->addWidget(refusal_);
     layout->addLayout(buttons);
+    layout->addWidget(tow_);
     layout->addStretch();
 
     connect(start_, &QPushButton::clicked, this, &TailPanel::start);
@@ -102,9 +97,6 @@ void TailPanel::setWaveform(const TailWaveform& w)
     f_.spin->setValue(w.f_hz);
     updateLimits();
 }
-
-double TailPanel::towSpeed() const { return tow_->value(); }
-bool TailPanel::towVisible() const { return !tow_->isHidden(); }
 
 void TailPanel::updateLimits()
 {
@@ -157,9 +149,6 @@ void TailPanel::updateState()
     start_->setEnabled(drives_tail);
     stop_->setEnabled(connected);
     start_->setText(session_->isFlapping() ? tr("Apply") : tr("Start flapping"));
-    const bool tow = connected && !session_->spec().ur5_host.isEmpty();
-    tow_label_->setVisible(tow);
-    tow_->setVisible(tow);
 }
 
 void TailPanel::changeEvent(QEvent* e)
@@ -185,8 +174,6 @@ void TailPanel::retranslate()
     stop_->setText(tr("Stop flapping"));
     stop_->setToolTip(tr("Stop flapping and centre the tail"));
     start_->setToolTip(tr("Send a, b, f to the tail (phase-continuous when already flapping)"));
-    tow_label_->setText(tr("Tow speed"));
-    tow_->setToolTip(tr("Speed at which the UR5 tows the rig, written into the recording's parameters"));
     updateLimits();
     updateState();
 }

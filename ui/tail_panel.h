@@ -2,7 +2,7 @@
 // The tail's command theta = b + a sin(2 pi f t): a, b, f with spin boxes and sliders inside the
 // rig's limits. The largest a the rig allows for the current b and f is shown; a command
 // outside the limits is refused with RigLimits' message, never clamped. Start/stop flapping;
-// the tow speed when a UR5 is configured.
+// below them the tow, for a rig that can tow (TowControls).
 #include <QWidget>
 
 #include "signal/waveform.h"
@@ -18,6 +18,8 @@ class RigSession;
 
 namespace finlab::ui {
 
+class TowControls;
+
 class TailPanel : public QWidget {
     Q_OBJECT
 public:
@@ -25,9 +27,7 @@ public:
 
     TailWaveform waveform() const;
     void setWaveform(const TailWaveform& w);
-    // Tow speed in m/s; only meaningful when visible (a UR5 is configured).
-    double towSpeed() const;
-    bool towVisible() const;
+    TowControls* towControls() const { return tow_; }
 
     // Sends the waveform (Start / Apply). Returns false with the limit's message shown.
     bool start();
@@ -56,8 +56,7 @@ private:
     QLabel* refusal_;
     QPushButton* start_;
     QPushButton* stop_;
-    QLabel* tow_label_;
-    QDoubleSpinBox* tow_;
+    TowControls* tow_;
 };
 
 }  // namespace finlab::ui

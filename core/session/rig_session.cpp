@@ -108,8 +108,9 @@ void RigSession::disconnectRig()
         recorder_.stop(notes_, &ignored);
         emit recordingChanged(false);
     }
-    rig_->close();
+    rig_->close();  // stops a tow too
     rig_.reset();
+    endTow();
     taring_ = false;
     after_tare_.reset();
     experiment_running_ = false;  // the thread has ended any job (and said so, or never started it)
@@ -120,6 +121,51 @@ void RigSession::disconnectRig()
         emit flappingChanged(false);
     }
     emit connectionChanged(false);
+}
+
+bool RigSession::tow(const TowCommand& tow, QString* error)
+{
+    if (!rig_ || !rig_->canTow()) {
+        *error = rig_ ? QStringLiteral("this rig cannot tow: the hardware rig tows with a UR5 (ur5:HOST)")
+                      : QStringLiteral("no rig is connected");
+        return false;
+    }
+    if (experiment_running_) {
+        *error = QStringLiteral("an experiment is running: abort it first");
+        return false;
+    }
+    if (taring_) {
+        *error = QStringLiteral("the rig is taring: tow once the tare is done");
+        return false;
+    }
+    if (in_outage_) {
+        *error = QStringLiteral("the rig has lost a device: it is not towed until the device is back");
+        return false;
+    }
+    if (!rig_->tow(tow, error))
+        return false;
+    tow_ = tow;
+    tow_end_t_s_ = last_t_s_ + tow.duration_s;
+    if (!towing_) {
+        towing_ = true;
+        emit towingChanged(true);
+    }
+    return true;
+}
+
+void RigSession::stopTow()
+{
+    if (rig_ && towing_)
+        rig_->stopTow();
+    endTow();
+}
+
+void RigSession::endTow()
+{
+    if (!towing_)
+        return;
+    towing_ = false;
+    emit towingChanged(false);
 }
 
 QString RigSession::rigDescription() const { return rig_ ? rig_->description() : QString(); }
@@ -168,6 +214,8 @@ void RigSession::noteOutage(bool lost, const QString& message, const StreamHealt
         flapping_ = false;
         emit flappingChanged(false);
     }
+    if (lost)
+        stopTow();  // nothing measures the fish while the device is out
     emit healthUpdated();
     emit outageChanged(lost, message);
 }
@@ -176,6 +224,7 @@ void RigSession::stop()
 {
     abortExperiment();
     after_tare_.reset();
+    stopTow();
     if (rig_)
         rig_->centre();
     const bool was = flapping_;
@@ -188,6 +237,7 @@ void RigSession::tare(double seconds)
 {
     if (!thread_ || seconds <= 0.0 || experiment_running_)
         return;
+    stopTow();  // the zero is the fish at rest
     taring_ = true;
     if (flapping_)
         after_tare_ = waveform_;  // the tare stops the tail; it flaps again afterwards
@@ -212,6 +262,7 @@ bool RigSession::startExperiment(ExperimentJob job, QString* error)
         *error = QStringLiteral("the rig has lost a device: wait for it to come back");
         return false;
     }
+    stopTow();  // an experiment tares with the fish at rest, and the tank is too short for it
     QPointer<RigSession> self(this);
     auto done = [self](bool ok, QString message) {
         QMetaObject::invokeMethod(self, [self, ok, message] {
@@ -256,6 +307,10 @@ void RigSession::takeBatch(std::vector<ProcessedSample> batch, const StreamHealt
     health_ = health;
     for (const ProcessedSample& s : batch)
         history_.appendSample(s);
+    if (!batch.empty())
+        last_t_s_ = batch.back().raw.t_s;
+    if (towing_ && last_t_s_ >= tow_end_t_s_)
+        endTow();  // the rig has ended it by itself
     if (recorder_.isOpen()) {
         QString error;
         for (const ProcessedSample& s : batch)

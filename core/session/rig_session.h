@@ -71,6 +71,17 @@ public:
     const TareOffsets& tareOffsets() const { return tare_; }
     void setSimSpeed(double speed);
 
+    // Towing the rig through the tank at a constant speed for a time (a simulated current):
+    // the simulator, or the hardware rig's UR5. Refused without such a rig, outside its limits
+    // (speed, duration, the tank's length), during a tare, an outage or an experiment. STOP, a
+    // tare, an outage, a failure and disconnecting stop it; it ends by itself after its time
+    // (in sample time, so a simulator running faster than real time ends it sooner).
+    bool canTow() const { return rig_ && rig_->canTow(); }
+    bool tow(const TowCommand& tow, QString* error);
+    void stopTow();
+    bool isTowing() const { return towing_; }
+    const TowCommand& towCommand() const { return tow_; }
+
     PlotHistory& history() { return history_; }
     const PlotHistory& history() const { return history_; }
     void clearHistory();
@@ -105,6 +116,7 @@ signals:
     // waits up to two minutes before it fails. During a sweep, which rides outages out, the same
     // (the sweep runs the interrupted test again); other experiments fail at an outage.
     void outageChanged(bool lost, const QString& message);
+    void towingChanged(bool towing);
 
 private:
     void takeBatch(std::vector<ProcessedSample> batch, const StreamHealth& health);
@@ -124,6 +136,11 @@ private:
     bool in_outage_ = false;
     bool taring_ = false;
     bool experiment_running_ = false;
+    bool towing_ = false;
+    TowCommand tow_;
+    double tow_end_t_s_ = 0.0;  // sample time at which the rig ends the tow by itself
+    double last_t_s_ = 0.0;     // of the newest sample
+    void endTow();
     std::optional<TailWaveform> after_tare_;
     PlotHistory history_ = PlotHistory::forSamples();
     SessionRecorder recorder_;
