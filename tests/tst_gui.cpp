@@ -231,6 +231,12 @@ private slots:
             for (int x = 0; x < 800; x += 4)
                 colours.insert(image.pixel(x, y));
         QVERIFY(colours.size() > 20);
+        // A folder that does not exist yet (a fresh account's Pictures) is made.
+        const QString nested = dir_.filePath("Pictures/plots/thrust.png");
+        QVERIFY2(w_->exportActiveImage(nested, QSize(400, 300), &error), qPrintable(error));
+        QCOMPARE(QImage(nested).size(), QSize(400, 300));
+        QVERIFY(!w_->exportActiveImage("/proc/finlab/thrust.png", QSize(400, 300), &error));
+        QVERIFY2(error == "/proc/finlab: cannot create the folder", qPrintable(error));
         QVERIFY2(w_->exportActiveImage(svg, QSize(1000, 600), &error), qPrintable(error));
         QSvgRenderer renderer(svg);
         QVERIFY(renderer.isValid());

@@ -11,10 +11,12 @@
 
 namespace finlab::ui {
 
-ExportDialog::ExportDialog(Kind kind, const QString& suggested_path, QWidget* parent) : QDialog(parent), kind_(kind)
+ExportDialog::ExportDialog(Kind kind, const QString& plot, const QString& suggested_path, QWidget* parent)
+    : QDialog(parent), kind_(kind)
 {
-    setWindowTitle(kind == Kind::Image ? tr("Export plot image") : tr("Export plot data"));
+    setWindowTitle((kind == Kind::Image ? tr("Export plot image") : tr("Export plot data")) + QStringLiteral(": ") + plot);
     path_ = new QLineEdit(suggested_path, this);
+    path_->setMinimumWidth(path_->fontMetrics().averageCharWidth() * 60);  // a whole path in sight
     path_->setToolTip(kind == Kind::Image ? tr("File to write: .png, .svg or .pdf") : tr("CSV file to write"));
     auto* browse = new QPushButton(tr("Browse…"), this);
     browse->setToolTip(tr("Choose the file"));

@@ -13,7 +13,8 @@ class ExportDialog : public QDialog {
     Q_OBJECT
 public:
     enum class Kind { Image, Data };
-    ExportDialog(Kind kind, const QString& suggested_path, QWidget* parent = nullptr);
+    // `plot` is the title of the plot exported, named in the window's title.
+    ExportDialog(Kind kind, const QString& plot, const QString& suggested_path, QWidget* parent = nullptr);
 
     QString path() const;
     QSize imageSize() const;

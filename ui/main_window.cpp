@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QIcon>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -237,27 +238,44 @@ void MainWindow::stopTail()
     showMessage(tr("Stopped: tail centred"));
 }
 
+namespace {
+// The folder of an export is made if it is missing (a fresh account has no Pictures folder yet).
+bool makeFolderOf(const QString& path, QString* error)
+{
+    const QString folder = QFileInfo(path).absolutePath();
+    if (QDir().mkpath(folder))
+        return true;
+    *error = QObject::tr("%1: cannot create the folder").arg(folder);
+    return false;
+}
+}  // namespace
+
 bool MainWindow::exportActiveImage(const QString& path, QSize size, QString* error)
 {
-    return plots_->activeView()->exportImage(path, size, error);
+    return makeFolderOf(path, error) && plots_->activeView()->exportImage(path, size, error);
 }
 
 bool MainWindow::exportActiveData(const QString& path, bool visible_only, QString* error)
 {
-    return plots_->activeView()->exportCsv(path, visible_only, error);
+    return makeFolderOf(path, error) && plots_->activeView()->exportCsv(path, visible_only, error);
 }
 
 namespace {
-QString suggestion(const QSettings* s, const QString& suffix)
+// In the last export's folder (Pictures at first), named after the plot: "Forward and lateral
+// force" -> finlab-forward-and-lateral-force.png.
+QString suggestion(const QSettings* s, const QString& plot_title, const QString& suffix)
 {
     const QString dir = s->value("export/folder", QStandardPaths::writableLocation(QStandardPaths::PicturesLocation)).toString();
-    return QDir(dir).filePath(QStringLiteral("finlab-plot.%1").arg(suffix));
+    QString name = plot_title.toLower();
+    name.replace(QRegularExpression(QStringLiteral("[^\\w]+")), QStringLiteral("-"));
+    name.remove(QRegularExpression(QStringLiteral("^-+|-+$")));
+    return QDir(dir).filePath(QStringLiteral("finlab-%1.%2").arg(name.isEmpty() ? QStringLiteral("plot") : name, suffix));
 }
 }  // namespace
 
 void MainWindow::exportImageDialog()
 {
-    ExportDialog dialog(ExportDialog::Kind::Image, suggestion(settings_, "png"), this);
+    ExportDialog dialog(ExportDialog::Kind::Image, plots_->activeView()->title(), suggestion(settings_, plots_->activeView()->title(), "png"), this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     QString error;
@@ -270,7 +288,7 @@ void MainWindow::exportImageDialog()
 
 void MainWindow::exportDataDialog()
 {
-    ExportDialog dialog(ExportDialog::Kind::Data, suggestion(settings_, "csv"), this);
+    ExportDialog dialog(ExportDialog::Kind::Data, plots_->activeView()->title(), suggestion(settings_, plots_->activeView()->title(), "csv"), this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     QString error;
