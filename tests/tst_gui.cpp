@@ -436,6 +436,36 @@ private slots:
         QVERIFY2(t.meta.value("parameters").contains("\"tow_x_m_s\":0.05"), qPrintable(t.meta.value("parameters")));
     }
 
+    // The tool bar and the menus offer what the panels offer, named as the panels name it.
+    void theToolBarSaysWhatThePanelsSay()
+    {
+        auto* start = child<QAction>(w_.get(), "startAction");
+        auto* record = child<QAction>(w_.get(), "recordAction");
+        auto* tare = child<QAction>(w_.get(), "tareAction");
+        session()->disconnectRig();
+        QTRY_VERIFY(!start->isEnabled() && !record->isEnabled() && !tare->isEnabled());
+        QVERIFY(!child<QPushButton>(w_.get(), "startFlappingButton")->isEnabled());
+        QVERIFY(w_->rigPanel()->connectRig());
+        QTRY_VERIFY(!session()->isTaring());
+        QTRY_VERIFY(start->isEnabled() && record->isEnabled() && tare->isEnabled());
+        QCOMPARE(start->text(), QString("Start flapping"));
+        start->trigger();
+        QVERIFY(session()->isFlapping());
+        QTRY_COMPARE(start->text(), QString("Apply"));
+        QCOMPARE(start->text(), child<QPushButton>(w_.get(), "startFlappingButton")->text());
+        const QString folder = w_->recordingPanel()->baseFolder();
+        w_->recordingPanel()->setBaseFolder(dir_.filePath("toolbar"));
+        record->trigger();
+        QVERIFY(session()->isRecording());
+        QTRY_COMPARE(record->text(), QString("Stop recording"));
+        record->trigger();
+        QVERIFY(!session()->isRecording());
+        QTRY_COMPARE(record->text(), QString("Record"));
+        w_->recordingPanel()->setBaseFolder(folder);
+        session()->stop();
+        QTRY_COMPARE(start->text(), QString("Start flapping"));
+    }
+
     void escStopsAndCentresTheTail()
     {
         QVERIFY(w_->rigPanel()->connectRig());

@@ -232,6 +232,21 @@ void MainWindow::createActions()
 
 void MainWindow::showSessions() { sessions_window_->showFor(recording_panel_->baseFolder()); }
 
+void MainWindow::updateActions()
+{
+    // As the panels' own buttons say and allow: the tool bar and the menus never offer what the
+    // panels refuse.
+    const bool connected = session_->isConnected();
+    const bool busy = session_->isExperimentRunning();
+    const RigSpec& spec = session_->spec();
+    connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
+    tare_->setEnabled(connected && !busy && !session_->isTaring());
+    start_->setEnabled(connected && !busy && (spec.simulated || !spec.servo_port.isEmpty()));
+    start_->setText(session_->isFlapping() ? tr("Apply") : tr("Start flapping"));
+    record_->setEnabled(connected || session_->isRecording());
+    record_->setText(session_->isRecording() ? tr("Stop recording") : tr("Record"));
+}
+
 void MainWindow::stopTail()
 {
     session_->stop();
@@ -313,6 +328,7 @@ void MainWindow::refreshNow()
     status_->update();
     rig_panel_->updateHealth();
     recording_panel_->updateState();
+    updateActions();
 }
 
 void MainWindow::tick()
@@ -324,6 +340,7 @@ void MainWindow::tick()
         status_->update();
         rig_panel_->updateHealth();
         recording_panel_->updateState();
+        updateActions();
     }
 }
 
@@ -420,11 +437,10 @@ void MainWindow::retranslate()
         a->setStatusTip(tip);
     };
     set(stop_, tr("STOP"), tr("Stop flapping and centre the tail (Esc)"));
-    set(connect_, session_->isConnected() ? tr("Disconnect") : tr("Connect"),
-        tr("Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)"));
+    set(connect_, {}, tr("Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)"));
     set(tare_, tr("Tare"), tr("Zero the sensor with the tail held still (Ctrl+T)"));
-    set(start_, tr("Start flapping"), tr("Send a, b, f from the Tail panel (F5)"));
-    set(record_, tr("Record"), tr("Start or stop recording into a session folder (Ctrl+R)"));
+    set(start_, {}, tr("Send a, b, f from the Tail panel (F5)"));
+    set(record_, {}, tr("Start or stop recording into a session folder (Ctrl+R)"));
     set(open_, tr("Open recording…"), tr("Open a recorded CSV and replay it (Ctrl+O)"));
     set(export_image_, tr("Export plot image…"), tr("Save the active plot as PNG, SVG or PDF (Ctrl+E)"));
     set(export_data_, tr("Export plot data…"), tr("Save the data of the active plot as CSV (Ctrl+Shift+E)"));
@@ -438,6 +454,7 @@ void MainWindow::retranslate()
     set(lang_es_, QStringLiteral("Español"), QStringLiteral("Español"));
     toolbar_->setWindowTitle(tr("Stop"));
     stop_button_->setToolTip(stop_->toolTip());
+    updateActions();
     retranslateAnalysis();
 }
 

@@ -73,6 +73,7 @@ private:
     void createDocks();
     void createActions();
     void retranslate();
+    void updateActions();  // enabled and named as the panels' buttons are
     void loadSettings();
     // False when the operator keeps the window open: asked only if closing would lose a rig run.
     bool mayClose();
