@@ -299,6 +299,9 @@ private slots:
         QString error;
         QVERIFY2(CsvTable::read(recorded_csv_, &t, &error), qPrintable(error));
         QCOMPARE(t.rows(), std::size_t(rows));
+        // The count the window reports is the file's, the samples queued at the stop included.
+        QVERIFY2(w_->statusBar()->currentMessage().startsWith(QString("Recorded %1 samples to ").arg(t.rows())),
+                 qPrintable(w_->statusBar()->currentMessage()));
         QCOMPARE(t.columns, sampleCsvColumns());
         QCOMPARE(t.values("t_s").front(), 0.0);
         QVERIFY(std::abs(t.values("t_s")[100] - 1.0) < 1e-9);  // no sample lost: 100 Hz throughout

@@ -104,8 +104,8 @@ bool RecordingPanel::stopRecording()
 {
     QString error;
     const QString csv = session_->recordingCsv();
-    const quint64 rows = session_->recordedRows();
-    if (!session_->stopRecording(notes(), &error)) {
+    quint64 rows = 0;
+    if (!session_->stopRecording(notes(), &error, &rows)) {
         emit message(tr("Recording stopped with an error: %1").arg(error));
         return false;
     }

@@ -352,12 +352,14 @@ bool RigSession::startRecording(const QString& base_dir, const QString& notes, c
     return true;
 }
 
-bool RigSession::stopRecording(const QString& notes, QString* error)
+bool RigSession::stopRecording(const QString& notes, QString* error, quint64* rows)
 {
     if (!recorder_.isOpen())
         return true;
     // Samples already read belong to the recording: take what the thread has queued.
     QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
+    if (rows)
+        *rows = recorder_.rows();
     const bool ok = recorder_.stop(notes, error);
     emit recordingChanged(false);
     return ok;

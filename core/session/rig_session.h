@@ -88,7 +88,8 @@ public:
 
     // Records every sample from now on into a new session folder under base_dir.
     bool startRecording(const QString& base_dir, const QString& notes, const QJsonObject& parameters, QString* error);
-    bool stopRecording(const QString& notes, QString* error);
+    // `rows`, if given, gets how many samples the file holds: every one read until now.
+    bool stopRecording(const QString& notes, QString* error, quint64* rows = nullptr);
     bool isRecording() const { return recorder_.isOpen(); }
     const QString& recordingFolder() const { return recorder_.folder(); }
     QString recordingCsv() const { return recorder_.csvPath(); }
