@@ -254,12 +254,19 @@ private slots:
         writeFile(few, "t_s,a_deg,b_deg,y\n0,1,0,1\n0.01,2,0,2\n0.02,3,0,\n0.03,4,0,5\n");
         writeFile(flat, fl);
         writeFile(text, "t_s,a_deg,y\n0,1,2\n0.01,x,3\n");
+        const QString infinite = dir.filePath("inf.csv"), bom = dir.filePath("bom.csv");
+        writeFile(infinite, "t_s,a_deg,y\n0,1,2\n0.01,2,inf\n");
+        // A byte-order mark before FinLab's metadata lines, as a spreadsheet saves the file.
+        writeFile(bom, "\xEF\xBB\xBF# software: FinLab 0.1.0\n" + g.mid(0, g.indexOf('\n') + 1) + "0,x,0,1\n");
         struct Case { QStringList args; QString says; };
         const QList<Case> cases = {
             {{"fit", "--in", good, "--target", "thrust", "--json", out}, "no column 'thrust'"},
             {{"fit", "--in", good, "--target", "y", "--basket", "a,c", "--json", out}, "--basket: term 'c'"},
             {{"fit", "--in", few, "--target", "y", "--json", out}, "3 usable rows"},
             {{"fit", "--in", text, "--target", "y", "--json", out}, "text.csv:3: column 'a_deg': 'x' is not a number"},
+            {{"fit", "--in", infinite, "--target", "y", "--json", out}, "inf.csv:3: column 'y': 'inf' is not a number"},
+            {{"fit-step", "--in", infinite, "--input", "a_deg", "--output", "y", "--json", out}, "inf.csv:3: column 'y'"},
+            {{"fit", "--in", bom, "--target", "y", "--json", out}, "bom.csv:3: column 'a_deg': 'x' is not a number"},
             {{"fit", "--in", dir.filePath("none.csv"), "--target", "y", "--json", out}, "no such file"},
             {{"fit", "--in", good, "--target", "y"}, "--json"},
             {{"fit", "--in", good, "--target", "y", "--json", out, "--folds", "1"}, "--folds"},

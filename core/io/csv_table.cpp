@@ -3,6 +3,7 @@
 #include <QFile>
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <limits>
 
 namespace finlab {
@@ -18,7 +19,9 @@ bool parseCell(const char* begin, const char* end, double* v)
     }
     if (*begin == '+') ++begin;
     const auto r = std::from_chars(begin, end, *v);
-    return r.ec == std::errc() && r.ptr == end;
+    // An infinity is a broken value, never a measurement, so it is refused as text is (a NaN
+    // reads as an empty cell).
+    return r.ec == std::errc() && r.ptr == end && !std::isinf(*v);
 }
 }  // namespace
 
@@ -38,7 +41,7 @@ bool CsvTable::parse(const QByteArray& bytes, const QString& path, CsvTable* out
     t.path = path;
     int line_no = 0;
     bool have_header = false;
-    qsizetype pos = 0;
+    qsizetype pos = bytes.startsWith("\xEF\xBB\xBF") ? 3 : 0;  // a UTF-8 byte-order mark (spreadsheets write one)
     while (pos < bytes.size()) {
         qsizetype nl = bytes.indexOf('\n', pos);
         const bool unterminated = nl < 0;
