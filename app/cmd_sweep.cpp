@@ -95,6 +95,12 @@ int runSweep(const QStringList& args)
     if (resume) {
         if (!session.resume(dir, &message))
             return fail(cmd, message, QFileInfo::exists(dir) ? kRuntimeFailure : kBadInput);
+        // A finished sweep has nothing to run: no rig, no new samples file.
+        if (QFileInfo::exists(session.filePath("summary.json"))) {
+            out() << "the sweep in " << dir << " is complete (" << session.completed().size()
+                  << " tests): nothing to resume; its results are in " << session.filePath("results.csv") << Qt::endl;
+            return kOk;
+        }
         message = rigOptionsFromJson(session.metadata().value("rig_options").toObject(), p, &rig_options);
         if (!message.isEmpty())
             return fail(cmd, message, kBadInput);

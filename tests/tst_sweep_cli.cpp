@@ -143,6 +143,12 @@ private slots:
         const Run again = runFinlab({"sweep", "--plan", plan, "--out", out});
         QCOMPARE(again.code, 2);
         QVERIFY(again.err.contains("--resume"));
+        // Resuming a finished sweep runs nothing and writes nothing.
+        const QStringList before = QDir(out).entryList(QDir::Files);
+        const Run finished = runFinlab({"sweep", "--out", out, "--resume"});
+        QVERIFY2(finished.code == 0, qPrintable(finished.err));
+        QVERIFY2(finished.out.contains("is complete (90 tests): nothing to resume"), qPrintable(finished.out));
+        QCOMPARE(QDir(out).entryList(QDir::Files), before);
     }
 
     void killedSweepResumesToTheSameResults()

@@ -88,97 +88,97 @@
 <context>
     <name>finlab::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="16"/>
+        <location filename="../ui/export_dialog.cpp" line="17"/>
         <source>Export plot image</source>
         <translation>Export plot image</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="16"/>
+        <location filename="../ui/export_dialog.cpp" line="17"/>
         <source>Export plot data</source>
         <translation>Export plot data</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="18"/>
+        <location filename="../ui/export_dialog.cpp" line="20"/>
         <source>File to write: .png, .svg or .pdf</source>
         <translation>File to write: .png, .svg or .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="18"/>
+        <location filename="../ui/export_dialog.cpp" line="20"/>
         <source>CSV file to write</source>
         <translation>CSV file to write</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="19"/>
+        <location filename="../ui/export_dialog.cpp" line="21"/>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="20"/>
+        <location filename="../ui/export_dialog.cpp" line="22"/>
         <source>Choose the file</source>
         <translation>Choose the file</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="22"/>
+        <location filename="../ui/export_dialog.cpp" line="24"/>
         <source>Images (*.png *.svg *.pdf)</source>
         <translation>Images (*.png *.svg *.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="22"/>
+        <location filename="../ui/export_dialog.cpp" line="24"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV files (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="31"/>
+        <location filename="../ui/export_dialog.cpp" line="33"/>
         <source>File:</source>
         <translation>File:</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="37"/>
+        <location filename="../ui/export_dialog.cpp" line="39"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="41"/>
+        <location filename="../ui/export_dialog.cpp" line="43"/>
         <source>Width of the image (points for PDF)</source>
         <translation>Width of the image (points for PDF)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="42"/>
+        <location filename="../ui/export_dialog.cpp" line="44"/>
         <source>Height of the image (points for PDF)</source>
         <translation>Height of the image (points for PDF)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="43"/>
+        <location filename="../ui/export_dialog.cpp" line="45"/>
         <source>Width:</source>
         <translation>Width:</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="44"/>
+        <location filename="../ui/export_dialog.cpp" line="46"/>
         <source>Height:</source>
         <translation>Height:</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="46"/>
+        <location filename="../ui/export_dialog.cpp" line="48"/>
         <source>Visible range</source>
         <translation>Visible range</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="47"/>
+        <location filename="../ui/export_dialog.cpp" line="49"/>
         <source>Whole history</source>
         <translation>Whole history</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="49"/>
+        <location filename="../ui/export_dialog.cpp" line="51"/>
         <source>Only the rows inside the plot&apos;s time axis</source>
         <translation>Only the rows inside the plot&apos;s time axis</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="50"/>
+        <location filename="../ui/export_dialog.cpp" line="52"/>
         <source>Every row the plot holds</source>
         <translation>Every row the plot holds</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="51"/>
+        <location filename="../ui/export_dialog.cpp" line="53"/>
         <source>Rows:</source>
         <translation>Rows:</translation>
     </message>
@@ -329,265 +329,280 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="92"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="96"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="96"/>
+        <location filename="../ui/main_window.cpp" line="97"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>The rig is back; samples flow again. The tail stays centred until you start it.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="245"/>
+        <source>Apply</source>
+        <translation>Apply</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="247"/>
+        <source>Stop recording</source>
+        <translation>Stop recording</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="253"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="265"/>
-        <location filename="../ui/main_window.cpp" line="278"/>
+        <location filename="../ui/main_window.cpp" line="263"/>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: cannot create the folder</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="298"/>
+        <location filename="../ui/main_window.cpp" line="311"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
-        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="300"/>
+        <location filename="../ui/main_window.cpp" line="313"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
-        <location filename="../ui/main_window.cpp" line="416"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="450"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="317"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="362"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Close FinLab?</source>
         <translation>Close FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="439"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="439"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="245"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="247"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="416"/>
+        <location filename="../ui/main_window.cpp" line="450"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Sessions…</source>
         <translation>Sessions…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="452"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="452"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="421"/>
+        <location filename="../ui/main_window.cpp" line="455"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>

@@ -88,97 +88,97 @@
 <context>
     <name>finlab::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="16"/>
+        <location filename="../ui/export_dialog.cpp" line="17"/>
         <source>Export plot image</source>
         <translation>Exportar imagen del gráfico</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="16"/>
+        <location filename="../ui/export_dialog.cpp" line="17"/>
         <source>Export plot data</source>
         <translation>Exportar datos del gráfico</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="18"/>
+        <location filename="../ui/export_dialog.cpp" line="20"/>
         <source>File to write: .png, .svg or .pdf</source>
         <translation>Archivo a escribir: .png, .svg o .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="18"/>
+        <location filename="../ui/export_dialog.cpp" line="20"/>
         <source>CSV file to write</source>
         <translation>Archivo CSV a escribir</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="19"/>
+        <location filename="../ui/export_dialog.cpp" line="21"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="20"/>
+        <location filename="../ui/export_dialog.cpp" line="22"/>
         <source>Choose the file</source>
         <translation>Elegir el archivo</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="22"/>
+        <location filename="../ui/export_dialog.cpp" line="24"/>
         <source>Images (*.png *.svg *.pdf)</source>
         <translation>Imágenes (*.png *.svg *.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="22"/>
+        <location filename="../ui/export_dialog.cpp" line="24"/>
         <source>CSV files (*.csv)</source>
         <translation>Archivos CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="31"/>
+        <location filename="../ui/export_dialog.cpp" line="33"/>
         <source>File:</source>
         <translation>Archivo:</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="37"/>
+        <location filename="../ui/export_dialog.cpp" line="39"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="41"/>
+        <location filename="../ui/export_dialog.cpp" line="43"/>
         <source>Width of the image (points for PDF)</source>
         <translation>Ancho de la imagen (puntos en PDF)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="42"/>
+        <location filename="../ui/export_dialog.cpp" line="44"/>
         <source>Height of the image (points for PDF)</source>
         <translation>Alto de la imagen (puntos en PDF)</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="43"/>
+        <location filename="../ui/export_dialog.cpp" line="45"/>
         <source>Width:</source>
         <translation>Ancho:</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="44"/>
+        <location filename="../ui/export_dialog.cpp" line="46"/>
         <source>Height:</source>
         <translation>Alto:</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="46"/>
+        <location filename="../ui/export_dialog.cpp" line="48"/>
         <source>Visible range</source>
         <translation>Rango visible</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="47"/>
+        <location filename="../ui/export_dialog.cpp" line="49"/>
         <source>Whole history</source>
         <translation>Todo el historial</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="49"/>
+        <location filename="../ui/export_dialog.cpp" line="51"/>
         <source>Only the rows inside the plot&apos;s time axis</source>
         <translation>Solo las filas dentro del eje de tiempo del gráfico</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="50"/>
+        <location filename="../ui/export_dialog.cpp" line="52"/>
         <source>Every row the plot holds</source>
         <translation>Todas las filas del gráfico</translation>
     </message>
     <message>
-        <location filename="../ui/export_dialog.cpp" line="51"/>
+        <location filename="../ui/export_dialog.cpp" line="53"/>
         <source>Rows:</source>
         <translation>Filas:</translation>
     </message>
@@ -329,265 +329,280 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="92"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="96"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Corte del equipo, cola detenida: %1. Esperando hasta dos minutos a que vuelva.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="96"/>
+        <location filename="../ui/main_window.cpp" line="97"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>El equipo ha vuelto; las muestras llegan de nuevo. La cola sigue centrada hasta que la ponga en marcha.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="245"/>
+        <source>Apply</source>
+        <translation>Aplicar</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="247"/>
+        <source>Stop recording</source>
+        <translation>Detener grabación</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="253"/>
         <source>Stopped: tail centred</source>
         <translation>Detenido: cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="265"/>
-        <location filename="../ui/main_window.cpp" line="278"/>
+        <location filename="../ui/main_window.cpp" line="263"/>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: no se puede crear la carpeta</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="298"/>
+        <location filename="../ui/main_window.cpp" line="311"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
-        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="300"/>
+        <location filename="../ui/main_window.cpp" line="313"/>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
-        <location filename="../ui/main_window.cpp" line="416"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
+        <location filename="../ui/main_window.cpp" line="450"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="317"/>
+        <location filename="../ui/main_window.cpp" line="352"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="362"/>
+        <location filename="../ui/main_window.cpp" line="397"/>
         <source>Close FinLab?</source>
         <translation>¿Cerrar FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="398"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Ejecuciones en el banco del panel de ajuste del controlador que no se pudieron guardar: %1. Al cerrar se pierden. ¿Cerrar de todos modos?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="393"/>
+        <location filename="../ui/main_window.cpp" line="428"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="396"/>
+        <location filename="../ui/main_window.cpp" line="431"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="439"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="439"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="405"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="407"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="245"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="408"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="247"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="412"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="413"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="414"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="415"/>
+        <location filename="../ui/main_window.cpp" line="449"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="416"/>
+        <location filename="../ui/main_window.cpp" line="450"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Sessions…</source>
         <translation>Sesiones…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="417"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Sesiones anteriores: abrir, informe, comparar aletas (Ctrl+Mayús+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="452"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="418"/>
+        <location filename="../ui/main_window.cpp" line="452"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="421"/>
+        <location filename="../ui/main_window.cpp" line="455"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>

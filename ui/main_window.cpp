@@ -260,7 +260,7 @@ bool makeFolderOf(const QString& path, QString* error)
     const QString folder = QFileInfo(path).absolutePath();
     if (QDir().mkpath(folder))
         return true;
-    *error = QObject::tr("%1: cannot create the folder").arg(folder);
+    *error = MainWindow::tr("%1: cannot create the folder").arg(folder);
     return false;
 }
 }  // namespace

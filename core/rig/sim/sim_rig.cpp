@@ -178,7 +178,10 @@ double SimRig::delayed(double delay_s, TankTargets* out) const
 
 std::array<double, 3> SimRig::towForce(double t, double dt)
 {
-    const std::array<double, 3> target = t < tow_end_s_ ? tow_target_ : std::array<double, 3>{};
+    const bool commanded = t < tow_end_s_;
+    if (!commanded && tow_velocity_ == std::array<double, 3>{})
+        return {};  // at rest: the usual case costs one test per sample
+    const std::array<double, 3> target = commanded ? tow_target_ : std::array<double, 3>{};
     std::array<double, 3> change{};
     double norm = 0.0;
     for (int i = 0; i < 3; ++i) {
