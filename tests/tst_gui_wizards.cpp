@@ -688,8 +688,14 @@ private slots:
         params->stepBox(ProfileParamsPage::StepTo)->setValue(50.0);
 
         QSignalSpy ended(wizard.runPage(), &ProfileRunPage::runEnded);
+        QTRY_VERIFY_WITH_TIMEOUT(lastSampleTime(session.history()) > 1.0, 10000);  // the live view's samples
+        const double before_run = lastSampleTime(session.history());
         wizard.next();
         QCOMPARE(wizard.currentId(), int(ProfileWizard::Run));
+        // The run page plots the run, not the live view before it.
+        wizard.runPage()->livePlot()->refresh();
+        QVERIFY2(wizard.runPage()->livePlot()->visibleRange().first >= before_run,
+                 qPrintable(QString("from %1 s, the run from %2 s").arg(wizard.runPage()->livePlot()->visibleRange().first).arg(before_run)));
         QVERIFY(ended.wait(kRunTimeoutMs));
         QCOMPARE(ended.at(0).at(0).toBool(), true);
         wizard.next();

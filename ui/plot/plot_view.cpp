@@ -157,6 +157,24 @@ void PlotView::clearCursors()
     refresh();
 }
 
+double lastSampleTime(const PlotHistory& history)
+{
+    const int t = history.column(QStringLiteral("t_s"));
+    return t >= 0 && history.rows() > 0 ? history.values(t).back() : -std::numeric_limits<double>::infinity();
+}
+
+void PlotView::setEarliestX(double x)
+{
+    earliest_x_ = x;
+    dirty_ = true;
+    refresh();
+}
+
+std::pair<std::size_t, std::size_t> PlotView::shownRows(int x_column) const
+{
+    return history_->range(x_column, std::max(x0_, earliest_x_), x1_);
+}
+
 void PlotView::computeRange()
 {
     if (!history_ || manual_ || paused_)
@@ -169,11 +187,12 @@ void PlotView::computeRange()
     }
     const auto& x = history_->values(xc);
     const double last = x.back();
+    const double front = std::max(x.front(), std::min(earliest_x_, last));
     if (window_s_ <= 0.0) {
-        x0_ = x.front();
+        x0_ = front;
         x1_ = std::max(last, x0_ + 1e-3);
     } else {
-        x1_ = std::max(last, x.front() + window_s_);
+        x1_ = std::max(last, front + window_s_);
         x0_ = x1_ - window_s_;
     }
 }
@@ -206,9 +225,10 @@ void PlotView::refresh()
         const int yc = history_ ? history_->column(specs_[i].column) : -1;
         QList<QList<QPointF>> runs;
         if (xc >= 0 && yc >= 0) {
-            const auto [first, last] = history_->range(xc, x0_, x1_);
-            // One point either side keeps the line running to the plot's edges.
-            const std::size_t from = first > 0 ? first - 1 : first;
+            const auto [first, last] = shownRows(xc);
+            // One point either side keeps the line running to the plot's edges (not before the
+            // earliest row shown).
+            const std::size_t from = first > 0 && history_->values(xc)[first - 1] >= earliest_x_ ? first - 1 : first;
             const std::size_t to = std::min(last + 1, rows);
             runs = decimateInRuns(history_->values(xc), history_->values(yc), from, to, x0_, x1_, pixel_columns, gap_,
                                   &history_->extremes(yc));
@@ -282,7 +302,7 @@ QList<SeriesReadout> PlotView::readout() const
         SeriesReadout r{spec.label, {}, {NAN, NAN}};
         const int yc = history_ ? history_->column(spec.column) : -1;
         if (xc >= 0 && yc >= 0) {
-            const auto [first, last] = history_->range(xc, x0_, x1_);
+            const auto [first, last] = shownRows(xc);
             r.stats = windowStats(history_->values(yc), first, last);
             for (int c = 0; c < 2; ++c)
                 if (cursors_[c])
@@ -339,7 +359,7 @@ bool PlotView::exportCsv(const QString& path, bool visible_only, QString* error)
             columns << history_->column(s.column);
         }
     csv.writeHeader(header);
-    const auto [first, last] = visible_only ? history_->range(xc, x0_, x1_)
+    const auto [first, last] = visible_only ? shownRows(xc)
                                             : std::pair<std::size_t, std::size_t>{0, history_->rows()};
     std::vector<double> row(columns.size());
     for (std::size_t i = first; i < last; ++i) {
@@ -357,6 +377,7 @@ ChartView* PlotView::cloneForExport() const
     copy->setAxisTitles(x_axis_->titleText(), y_axis_->titleText());
     copy->setTitle(title());
     copy->window_s_ = window_s_;
+    copy->earliest_x_ = earliest_x_;
     copy->x0_ = x0_;
     copy->x1_ = x1_;
     copy->manual_ = true;  // the picture shows what is on screen now

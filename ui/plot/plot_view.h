@@ -21,6 +21,9 @@ class QValueAxis;
 
 namespace finlab::ui {
 
+// The time of the newest row of a samples history (its t_s), -infinity when it has none.
+double lastSampleTime(const PlotHistory& history);
+
 struct SeriesSpec {
     QString column;  // column name in the history
     QString label;   // legend text
@@ -44,6 +47,9 @@ public:
 
     // Seconds of the latest data shown; 0 shows the whole history.
     void setWindowSeconds(double seconds);
+    // Rows before x are not drawn, counted or exported (an experiment's plot shows the run, not
+    // the live view before it); -infinity, the default, shows them all.
+    void setEarliestX(double x);
     double windowSeconds() const { return window_s_; }
     void setPaused(bool paused);
     bool isPaused() const { return paused_; }
@@ -102,6 +108,8 @@ private:
     QValueAxis* x_axis_;
     QValueAxis* y_axis_;
     double window_s_ = 10.0;
+    double earliest_x_ = -std::numeric_limits<double>::infinity();
+    std::pair<std::size_t, std::size_t> shownRows(int x_column) const;  // of [x0_, x1_], from earliest_x_
     bool paused_ = false;
     bool manual_ = false;
     double x0_ = 0.0, x1_ = 1.0;

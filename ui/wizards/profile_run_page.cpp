@@ -96,8 +96,9 @@ void ProfileRunPage::initializePage()
     running_ = true;
     abort_->setEnabled(true);
     const PlotHistory& h = rig->history();
-    const int t = h.column(QStringLiteral("t_s"));
-    t_start_ = h.rows() > 0 && t >= 0 ? h.values(t).back() + state.tare_s : state.tare_s;
+    const double before = lastSampleTime(h);
+    t_start_ = (std::isfinite(before) ? before : 0.0) + state.tare_s;
+    live_->setEarliestX(before);  // the run's samples only, not the live view's before it
     status_->setText(tr("Taring, then %1 s of %2 into %3.")
                          .arg(spec.duration_s)
                          .arg(wizard_->kind() == ProfileWizard::Kind::Step ? tr("step test") : tr("modulated sweep"))

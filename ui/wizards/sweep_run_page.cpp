@@ -121,6 +121,7 @@ void SweepRunPage::start()
     pause_->setText(tr("Pause"));
     abort_->setEnabled(true);
     status_->setText(tr("Taring and starting in %1…").arg(state.dir));
+    live_->setEarliestX(lastSampleTime(rig->history()));  // the run's samples only, not the live view's before it
     live_->invalidate();
     timer_->start();
 }
