@@ -12,7 +12,9 @@
 
 #include "fake_ft300.h"
 #include "fake_servo_firmware.h"
+#include "devices/ur5_tow.h"
 #include "io/csv_table.h"
+#include "support/ur5_recorder.h"
 
 using namespace finlab;
 using namespace finlab::testing;
@@ -129,6 +131,34 @@ private slots:
             const double expected = 5.0 + 30.0 * std::sin(2 * std::numbers::pi * (time[i] - time[first]));
             QVERIFY2(std::abs(theta[i] - expected) < 1e-6, qPrintable(QString("row %1: %2 vs %3").arg(i).arg(theta[i]).arg(expected)));
         }
+    }
+
+    // `record --tow` on the hardware rig: the UR5 gets the tow program once the tail flaps (after
+    // the tare), held for the recording's length, and the stop program when the rig closes.
+    void recordTowsTheRigWithTheUr5()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        RecordingServer ur5;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("towed.csv");
+        const QString rig = QString("ft300:%1,servo:%2,ur5:127.0.0.1:%3").arg(fake.portPath(), fw.portPath()).arg(ur5.port());
+        const Run r = runFinlab({"record", "--rig", rig, "--a", "20", "--f", "1", "--duration", "2", "--tare", "0.2", "--tow",
+                                 "0.05", "--out", csv});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains("towed at 0.05 m/s for 2 s (0.100 m)"), qPrintable(r.out));
+        QElapsedTimer wait;
+        wait.start();
+        while (!ur5.closed() && wait.elapsed() < 5000)
+            QThread::msleep(10);
+        QCOMPARE(QString::fromUtf8(ur5.received()), Ur5Tow::towProgram({0.05, 0, 0}, 0.5, 2) + Ur5Tow::stopProgram(0.5));
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(200));
+        QVERIFY2(t.meta.value("parameters").contains("\"tow_x_m_s\":0.05"), qPrintable(t.meta.value("parameters")));
+        QCOMPARE(fw.a(), 0.0);  // the tail centred at the end
     }
 
     void lostSensorEndsTheRecordingKeepingTheRows()

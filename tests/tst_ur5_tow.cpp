@@ -1,68 +1,15 @@
 // The UR5 tow client against a loopback server that records the URScript it receives and
 // streams state bytes back, as the controller's port 30002 does.
 #include <QTcpServer>
-#include <QTcpSocket>
 #include <QtTest>
-#include <atomic>
-#include <future>
-#include <mutex>
-#include <thread>
 
 #include "devices/ur5_tow.h"
+#include "support/ur5_recorder.h"
 
 using namespace finlab;
+using namespace finlab::testing;
 
 namespace {
-// Runs a QTcpServer in its own thread with blocking calls; records everything received.
-class RecordingServer {
-public:
-    RecordingServer()
-    {
-        std::promise<quint16> port;
-        auto got = port.get_future();
-        thread_ = std::thread([this, &port] {
-            QTcpServer server;
-            server.listen(QHostAddress::LocalHost, 0);
-            port.set_value(server.serverPort());
-            if (!server.waitForNewConnection(5000))
-                return;
-            QTcpSocket* s = server.nextPendingConnection();
-            const QByteArray state(1220, '\x10');  // a state packet's worth of bytes
-            while (!quit_ && s->state() == QAbstractSocket::ConnectedState) {
-                s->write(state);
-                s->waitForBytesWritten(100);
-                // waitForBytesWritten() may already have buffered what the client sent, and then
-                // waitForReadyRead() waits for more: read whatever is buffered either way.
-                s->waitForReadyRead(20);
-                if (s->bytesAvailable() > 0) {
-                    std::lock_guard lock(mutex_);
-                    received_ += s->readAll();
-                }
-            }
-            std::lock_guard lock(mutex_);
-            received_ += s->readAll();
-            closed_ = true;
-        });
-        port_ = got.get();
-    }
-    ~RecordingServer()
-    {
-        quit_ = true;
-        thread_.join();
-    }
-    quint16 port() const { return port_; }
-    QByteArray received() const { std::lock_guard lock(mutex_); return received_; }
-    bool closed() const { std::lock_guard lock(mutex_); return closed_; }
-
-private:
-    std::thread thread_;
-    std::atomic<bool> quit_{false};
-    quint16 port_ = 0;
-    mutable std::mutex mutex_;
-    QByteArray received_;
-    bool closed_ = false;
-};
-
 bool eventually(const std::function<bool()>& condition, int timeout_ms = 15000)
 {
     QElapsedTimer t;
