@@ -12,7 +12,9 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QMessageBox>
 #include <QSettings>
+#include <QTimer>
 #include <QSlider>
 #include <QSvgRenderer>
 #include <QTableWidget>
@@ -467,6 +469,43 @@ private slots:
         w_->recordingPanel()->setBaseFolder(folder);
         session()->stop();
         QTRY_COMPARE(start->text(), QString("Start flapping"));
+    }
+
+    // Opening a recording while the rig is live asks first: Cancel keeps the rig and the
+    // recording going; Open stops the recording (every sample kept) and replays.
+    void openingAReplayWhileLiveAsksFirst()
+    {
+        if (!session()->isConnected())
+            QVERIFY(w_->rigPanel()->connectRig());
+        QTRY_VERIFY(!session()->isTaring());
+        const QString folder = w_->recordingPanel()->baseFolder();
+        w_->recordingPanel()->setBaseFolder(dir_.filePath("live"));
+        QVERIFY(w_->recordingPanel()->startRecording());
+        const QString live_csv = session()->recordingCsv();
+        auto answer = [](QMessageBox::StandardButton button, QString* text) {
+            QTimer::singleShot(0, [button, text] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                if (!box) return;
+                *text = box->text();
+                box->button(button)->click();
+            });
+        };
+        QString asked;
+        answer(QMessageBox::Cancel, &asked);
+        QVERIFY(!w_->recordingPanel()->openReplay(recorded_csv_));
+        QVERIFY2(asked.contains("leaves the live rig") && asked.contains("recording in progress is stopped"), qPrintable(asked));
+        QVERIFY(session()->isConnected() && session()->isRecording());
+        answer(QMessageBox::Open, &asked);
+        QVERIFY(w_->recordingPanel()->openReplay(recorded_csv_));
+        QVERIFY(!session()->isConnected() && !session()->isRecording());
+        QCOMPARE(session()->replayPath(), recorded_csv_);
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(live_csv, &t, &e), qPrintable(e));
+        QVERIFY(t.rows() > 0);
+        w_->recordingPanel()->setBaseFolder(folder);
+        w_->activateWindow();  // the window's shortcuts again, now that the question is gone
+        QVERIFY(QTest::qWaitForWindowActive(w_.get()));
     }
 
     void escStopsAndCentresTheTail()

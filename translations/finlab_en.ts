@@ -329,280 +329,280 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="93"/>
+        <location filename="../ui/main_window.cpp" line="89"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Rig error, tail centred: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="96"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="97"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>The rig is back; samples flow again. The tail stays centred until you start it.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Apply</source>
         <translation>Apply</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Stop recording</source>
         <translation>Stop recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="253"/>
+        <location filename="../ui/main_window.cpp" line="249"/>
         <source>Stopped: tail centred</source>
         <translation>Stopped: tail centred</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="263"/>
+        <location filename="../ui/main_window.cpp" line="259"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: cannot create the folder</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="298"/>
-        <location filename="../ui/main_window.cpp" line="311"/>
+        <location filename="../ui/main_window.cpp" line="294"/>
+        <location filename="../ui/main_window.cpp" line="307"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="300"/>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="296"/>
+        <location filename="../ui/main_window.cpp" line="309"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
-        <location filename="../ui/main_window.cpp" line="450"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>About FinLab</source>
         <translation>About FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Close FinLab?</source>
         <translation>Close FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="398"/>
+        <location filename="../ui/main_window.cpp" line="394"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="427"/>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="427"/>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Rig</source>
         <translation>Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Tail</source>
         <translation>Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Force vector</source>
         <translation>Force vector</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Statistics</source>
         <translation>Statistics</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Rig</source>
         <translation>&amp;Rig</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Tail</source>
         <translation>&amp;Tail</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="439"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>STOP</source>
         <translation>STOP</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="439"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Stop flapping and centre the tail (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="436"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>Tare</source>
         <translation>Tare</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Zero the sensor with the tail held still (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Start flapping</source>
         <translation>Start flapping</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442"/>
+        <location filename="../ui/main_window.cpp" line="438"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Send a, b, f from the Tail panel (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="439"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Start or stop recording into a session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Open a recorded CSV and replay it (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Export plot image…</source>
         <translation>Export plot image…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Save the active plot as PNG, SVG or PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Export plot data…</source>
         <translation>Export plot data…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Save the data of the active plot as CSV (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Pause plots</source>
         <translation>Pause plots</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Freeze or resume the plots (Space)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Follow latest</source>
         <translation>Follow latest</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Undo zoom and pan (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Quit</source>
         <translation>Quit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centre the tail, close the rig and quit (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versions of FinLab and its libraries (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Sessions…</source>
         <translation>Sessions…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Past sessions: open, report, compare fins (Ctrl+Shift+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>System language</source>
         <translation>System language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Follow the system&apos;s language</source>
         <translation>Follow the system&apos;s language</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
@@ -708,7 +708,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="326"/>
+        <location filename="../ui/plot/plot_view.cpp" line="346"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -1246,37 +1246,37 @@
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="102"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Taring, then %1 s of %2 into %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
         <source>step test</source>
         <translation>step test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
         <source>modulated sweep</source>
         <translation>modulated sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="161"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>The run failed: %1. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="163"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Aborted during the tare; nothing was recorded. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="165"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="173"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>Recorded %1 samples to %2.</translation>
     </message>
@@ -1297,122 +1297,138 @@
 <context>
     <name>finlab::ui::RecordingPanel</name>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="57"/>
+        <location filename="../ui/recording_panel.cpp" line="59"/>
         <source>Folder for recording sessions</source>
         <translation>Folder for recording sessions</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="68"/>
+        <location filename="../ui/recording_panel.cpp" line="70"/>
+        <location filename="../ui/recording_panel.cpp" line="126"/>
         <source>Open a recording</source>
         <translation>Open a recording</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="69"/>
+        <location filename="../ui/recording_panel.cpp" line="71"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>CSV files (*.csv);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="96"/>
+        <location filename="../ui/recording_panel.cpp" line="98"/>
         <source>Cannot record: %1</source>
         <translation>Cannot record: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="99"/>
+        <location filename="../ui/recording_panel.cpp" line="101"/>
         <source>Recording into %1</source>
         <translation>Recording into %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="109"/>
+        <location filename="../ui/recording_panel.cpp" line="111"/>
         <source>Recording stopped with an error: %1</source>
         <translation>Recording stopped with an error: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="112"/>
+        <location filename="../ui/recording_panel.cpp" line="114"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Recorded %1 samples to %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="120"/>
+        <location filename="../ui/recording_panel.cpp" line="123"/>
+        <source>The recording in progress is stopped, with every sample kept; the tail is centred and the rig disconnected.</source>
+        <translation>The recording in progress is stopped, with every sample kept; the tail is centred and the rig disconnected.</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_panel.cpp" line="125"/>
+        <source>The tail is centred and the rig disconnected.</source>
+        <translation>The tail is centred and the rig disconnected.</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_panel.cpp" line="127"/>
+        <source>Replaying %1 leaves the live rig. %2</source>
+        <translation>Replaying %1 leaves the live rig. %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_panel.cpp" line="136"/>
         <source>Cannot open: %1</source>
         <translation>Cannot open: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="123"/>
+        <location filename="../ui/recording_panel.cpp" line="139"/>
         <source>Replaying %1 (%2 samples)</source>
         <translation>Replaying %1 (%2 samples)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="131"/>
+        <location filename="../ui/recording_panel.cpp" line="147"/>
         <source>Stop recording</source>
         <translation>Stop recording</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="131"/>
+        <location filename="../ui/recording_panel.cpp" line="147"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="137"/>
+        <location filename="../ui/recording_panel.cpp" line="153"/>
         <source>Recording: %1 samples in %2</source>
         <translation>Recording: %1 samples in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="139"/>
+        <location filename="../ui/recording_panel.cpp" line="155"/>
         <source>Replay of %1</source>
         <translation>Replay of %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="141"/>
+        <location filename="../ui/recording_panel.cpp" line="157"/>
         <source>Not recording</source>
         <translation>Not recording</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="153"/>
+        <location filename="../ui/recording_panel.cpp" line="169"/>
         <source>Sessions folder:</source>
         <translation>Sessions folder:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="154"/>
+        <location filename="../ui/recording_panel.cpp" line="170"/>
         <source>Each recording gets its own folder in here, named after its start time</source>
         <translation>Each recording gets its own folder in here, named after its start time</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="155"/>
+        <location filename="../ui/recording_panel.cpp" line="171"/>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="156"/>
+        <location filename="../ui/recording_panel.cpp" line="172"/>
         <source>Choose the folder for recording sessions</source>
         <translation>Choose the folder for recording sessions</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="157"/>
+        <location filename="../ui/recording_panel.cpp" line="173"/>
         <source>Notes:</source>
         <translation>Notes:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="158"/>
+        <location filename="../ui/recording_panel.cpp" line="174"/>
         <source>Free text saved as notes.txt next to the samples (editable while recording)</source>
         <translation>Free text saved as notes.txt next to the samples (editable while recording)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="159"/>
+        <location filename="../ui/recording_panel.cpp" line="175"/>
         <source>Open recording…</source>
         <translation>Open recording…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="160"/>
+        <location filename="../ui/recording_panel.cpp" line="176"/>
         <source>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</source>
         <translation>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="161"/>
+        <location filename="../ui/recording_panel.cpp" line="177"/>
         <source>Start or stop recording every sample into a new session folder (Ctrl+R)</source>
         <translation>Start or stop recording every sample into a new session folder (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="162"/>
+        <location filename="../ui/recording_panel.cpp" line="178"/>
         <source>What is being recorded or replayed</source>
         <translation>What is being recorded or replayed</translation>
     </message>
@@ -3050,7 +3066,7 @@
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="180"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="181"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -3096,48 +3112,48 @@
         <translation>Taring and starting in %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="134"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="135"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="141"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="148"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="149"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="185"/>
         <source>Paused: the tail is centred.</source>
         <translation>Paused: the tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="167"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="168"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="206"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="207"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="209"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="216"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="217"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completed: %1 tests in %2.</translation>
     </message>

@@ -329,280 +329,280 @@
 <context>
     <name>finlab::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="93"/>
+        <location filename="../ui/main_window.cpp" line="89"/>
         <source>Rig error, tail centred: %1</source>
         <translation>Error del banco, cola centrada: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="96"/>
+        <location filename="../ui/main_window.cpp" line="92"/>
         <source>Rig outage, tail stopped: %1. Waiting up to two minutes for it to return.</source>
         <translation>Corte del equipo, cola detenida: %1. Esperando hasta dos minutos a que vuelva.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="97"/>
+        <location filename="../ui/main_window.cpp" line="93"/>
         <source>The rig is back; samples flow again. The tail stays centred until you start it.</source>
         <translation>El equipo ha vuelto; las muestras llegan de nuevo. La cola sigue centrada hasta que la ponga en marcha.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Apply</source>
         <translation>Aplicar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Stop recording</source>
         <translation>Detener grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="253"/>
+        <location filename="../ui/main_window.cpp" line="249"/>
         <source>Stopped: tail centred</source>
         <translation>Detenido: cola centrada</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="263"/>
+        <location filename="../ui/main_window.cpp" line="259"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="298"/>
-        <location filename="../ui/main_window.cpp" line="311"/>
+        <location filename="../ui/main_window.cpp" line="294"/>
+        <location filename="../ui/main_window.cpp" line="307"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="300"/>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="296"/>
+        <location filename="../ui/main_window.cpp" line="309"/>
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="351"/>
-        <location filename="../ui/main_window.cpp" line="450"/>
+        <location filename="../ui/main_window.cpp" line="347"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>About FinLab</source>
         <translation>Acerca de FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
         <source>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identifying and controlling the thrust of a fish-inspired robot&apos;s flapping tail on a force-sensor rig.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;FinLab&lt;/h3&gt;&lt;p&gt;Identificación y control del empuje de la cola oscilante de un robot inspirado en peces, en un banco con sensor de fuerza.&lt;/p&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="397"/>
+        <location filename="../ui/main_window.cpp" line="393"/>
         <source>Close FinLab?</source>
         <translation>¿Cerrar FinLab?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="398"/>
+        <location filename="../ui/main_window.cpp" line="394"/>
         <source>Rig runs of the tuning panel that could not be saved: %1. Closing loses them. Close anyway?</source>
         <translation>Ejecuciones en el banco del panel de ajuste del controlador que no se pudieron guardar: %1. Al cerrar se pierden. ¿Cerrar de todos modos?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="427"/>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>FinLab — %1</source>
         <translation>FinLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="427"/>
+        <location filename="../ui/main_window.cpp" line="423"/>
         <source>FinLab</source>
         <translation>FinLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Rig</source>
         <translation>Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Tail</source>
         <translation>Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Recording</source>
         <translation>Grabación</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Force vector</source>
         <translation>Vector de fuerza</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428"/>
+        <location filename="../ui/main_window.cpp" line="424"/>
         <source>Statistics</source>
         <translation>Estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Rig</source>
         <translation>&amp;Banco</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Tail</source>
         <translation>&amp;Cola</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431"/>
+        <location filename="../ui/main_window.cpp" line="427"/>
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="439"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>STOP</source>
         <translation>PARAR</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="439"/>
+        <location filename="../ui/main_window.cpp" line="435"/>
         <source>Stop flapping and centre the tail (Esc)</source>
         <translation>Parar la oscilación y centrar la cola (Esc)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440"/>
+        <location filename="../ui/main_window.cpp" line="436"/>
         <source>Connect to the rig chosen in the Rig panel, or disconnect (Ctrl+K)</source>
         <translation>Conectar al banco elegido en el panel Banco, o desconectar (Ctrl+K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>Tare</source>
         <translation>Tara</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441"/>
+        <location filename="../ui/main_window.cpp" line="437"/>
         <source>Zero the sensor with the tail held still (Ctrl+T)</source>
         <translation>Poner a cero el sensor con la cola quieta (Ctrl+T)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="245"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>Start flapping</source>
         <translation>Empezar a oscilar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442"/>
+        <location filename="../ui/main_window.cpp" line="438"/>
         <source>Send a, b, f from the Tail panel (F5)</source>
         <translation>Enviar a, b, f del panel Cola (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443"/>
+        <location filename="../ui/main_window.cpp" line="439"/>
         <source>Start or stop recording into a session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación en una carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444"/>
+        <location filename="../ui/main_window.cpp" line="440"/>
         <source>Open a recorded CSV and replay it (Ctrl+O)</source>
         <translation>Abrir un CSV grabado y reproducirlo (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Export plot image…</source>
         <translation>Exportar imagen del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Save the active plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Guardar el gráfico activo como PNG, SVG o PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Export plot data…</source>
         <translation>Exportar datos del gráfico…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Save the data of the active plot as CSV (Ctrl+Shift+E)</source>
         <translation>Guardar los datos del gráfico activo como CSV (Ctrl+Mayús+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Pause plots</source>
         <translation>Pausar gráficos</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447"/>
+        <location filename="../ui/main_window.cpp" line="443"/>
         <source>Freeze or resume the plots (Space)</source>
         <translation>Congelar o reanudar los gráficos (Espacio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Follow latest</source>
         <translation>Seguir lo último</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448"/>
+        <location filename="../ui/main_window.cpp" line="444"/>
         <source>Undo zoom and pan (Home)</source>
         <translation>Deshacer zoom y desplazamiento (Inicio)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Quit</source>
         <translation>Salir</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449"/>
+        <location filename="../ui/main_window.cpp" line="445"/>
         <source>Centre the tail, close the rig and quit (Ctrl+Q)</source>
         <translation>Centrar la cola, cerrar el banco y salir (Ctrl+Q)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Versions of FinLab and its libraries (F1)</source>
         <translation>Versiones de FinLab y sus bibliotecas (F1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Sessions…</source>
         <translation>Sesiones…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451"/>
+        <location filename="../ui/main_window.cpp" line="447"/>
         <source>Past sessions: open, report, compare fins (Ctrl+Shift+O)</source>
         <translation>Sesiones anteriores: abrir, informe, comparar aletas (Ctrl+Mayús+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>System language</source>
         <translation>Idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452"/>
+        <location filename="../ui/main_window.cpp" line="448"/>
         <source>Follow the system&apos;s language</source>
         <translation>Seguir el idioma del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455"/>
+        <location filename="../ui/main_window.cpp" line="451"/>
         <source>Stop</source>
         <translation>Parar</translation>
     </message>
@@ -708,7 +708,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="326"/>
+        <location filename="../ui/plot/plot_view.cpp" line="346"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -1246,37 +1246,37 @@
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="101"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="102"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Tarando; después %1 s de %2 en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
         <source>step test</source>
         <translation>ensayo de escalón</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
         <source>modulated sweep</source>
         <translation>barrido modulado</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="161"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>La ejecución falló: %1. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="163"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Abortado durante la tara; no se ha registrado nada. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="165"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Abortado; la cola está centrada y las %1 muestras tomadas están en %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="173"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>%1 muestras grabadas en %2.</translation>
     </message>
@@ -1297,122 +1297,138 @@
 <context>
     <name>finlab::ui::RecordingPanel</name>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="57"/>
+        <location filename="../ui/recording_panel.cpp" line="59"/>
         <source>Folder for recording sessions</source>
         <translation>Carpeta para las sesiones de grabación</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="68"/>
+        <location filename="../ui/recording_panel.cpp" line="70"/>
+        <location filename="../ui/recording_panel.cpp" line="126"/>
         <source>Open a recording</source>
         <translation>Abrir una grabación</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="69"/>
+        <location filename="../ui/recording_panel.cpp" line="71"/>
         <source>CSV files (*.csv);;All files (*)</source>
         <translation>Archivos CSV (*.csv);;Todos los archivos (*)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="96"/>
+        <location filename="../ui/recording_panel.cpp" line="98"/>
         <source>Cannot record: %1</source>
         <translation>No se puede grabar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="99"/>
+        <location filename="../ui/recording_panel.cpp" line="101"/>
         <source>Recording into %1</source>
         <translation>Grabando en %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="109"/>
+        <location filename="../ui/recording_panel.cpp" line="111"/>
         <source>Recording stopped with an error: %1</source>
         <translation>La grabación se detuvo con un error: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="112"/>
+        <location filename="../ui/recording_panel.cpp" line="114"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Grabadas %1 muestras en %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="120"/>
+        <location filename="../ui/recording_panel.cpp" line="123"/>
+        <source>The recording in progress is stopped, with every sample kept; the tail is centred and the rig disconnected.</source>
+        <translation>La grabación en curso se detiene, conservando todas las muestras; la cola se centra y el banco se desconecta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_panel.cpp" line="125"/>
+        <source>The tail is centred and the rig disconnected.</source>
+        <translation>La cola se centra y el banco se desconecta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_panel.cpp" line="127"/>
+        <source>Replaying %1 leaves the live rig. %2</source>
+        <translation>Reproducir %1 deja el banco en vivo. %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_panel.cpp" line="136"/>
         <source>Cannot open: %1</source>
         <translation>No se puede abrir: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="123"/>
+        <location filename="../ui/recording_panel.cpp" line="139"/>
         <source>Replaying %1 (%2 samples)</source>
         <translation>Reproduciendo %1 (%2 muestras)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="131"/>
+        <location filename="../ui/recording_panel.cpp" line="147"/>
         <source>Stop recording</source>
         <translation>Detener grabación</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="131"/>
+        <location filename="../ui/recording_panel.cpp" line="147"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="137"/>
+        <location filename="../ui/recording_panel.cpp" line="153"/>
         <source>Recording: %1 samples in %2</source>
         <translation>Grabando: %1 muestras en %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="139"/>
+        <location filename="../ui/recording_panel.cpp" line="155"/>
         <source>Replay of %1</source>
         <translation>Reproducción de %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="141"/>
+        <location filename="../ui/recording_panel.cpp" line="157"/>
         <source>Not recording</source>
         <translation>Sin grabar</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="153"/>
+        <location filename="../ui/recording_panel.cpp" line="169"/>
         <source>Sessions folder:</source>
         <translation>Carpeta de sesiones:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="154"/>
+        <location filename="../ui/recording_panel.cpp" line="170"/>
         <source>Each recording gets its own folder in here, named after its start time</source>
         <translation>Cada grabación tiene aquí su propia carpeta, con la hora de inicio como nombre</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="155"/>
+        <location filename="../ui/recording_panel.cpp" line="171"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="156"/>
+        <location filename="../ui/recording_panel.cpp" line="172"/>
         <source>Choose the folder for recording sessions</source>
         <translation>Elegir la carpeta para las sesiones de grabación</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="157"/>
+        <location filename="../ui/recording_panel.cpp" line="173"/>
         <source>Notes:</source>
         <translation>Notas:</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="158"/>
+        <location filename="../ui/recording_panel.cpp" line="174"/>
         <source>Free text saved as notes.txt next to the samples (editable while recording)</source>
         <translation>Texto libre guardado como notes.txt junto a las muestras (editable durante la grabación)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="159"/>
+        <location filename="../ui/recording_panel.cpp" line="175"/>
         <source>Open recording…</source>
         <translation>Abrir grabación…</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="160"/>
+        <location filename="../ui/recording_panel.cpp" line="176"/>
         <source>Open a recorded samples CSV and replay it through the plots (Ctrl+O)</source>
         <translation>Abrir un CSV de muestras grabado y reproducirlo en los gráficos (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="161"/>
+        <location filename="../ui/recording_panel.cpp" line="177"/>
         <source>Start or stop recording every sample into a new session folder (Ctrl+R)</source>
         <translation>Empezar o detener la grabación de cada muestra en una nueva carpeta de sesión (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_panel.cpp" line="162"/>
+        <location filename="../ui/recording_panel.cpp" line="178"/>
         <source>What is being recorded or replayed</source>
         <translation>Lo que se está grabando o reproduciendo</translation>
     </message>
@@ -3050,7 +3066,7 @@
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="180"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="181"/>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
@@ -3096,48 +3112,48 @@
         <translation>Tarando e iniciando en %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="134"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="135"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 de %2 ensayos; tiempo de tanque %3, quedan unos %4.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="140"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="141"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Último: a %1, b %2, f %3 → avance %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="148"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="149"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="185"/>
         <source>Paused: the tail is centred.</source>
         <translation>En pausa: la cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="166"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="167"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Comandado ahora: nada; el banco detuvo la cola y sigue centrada hasta que vuelva el dispositivo.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="168"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Comandado ahora: a = %1 grados, b = %2 grados, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="206"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="207"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>El barrido falló: %1. La cola está centrada; se conservan %2 ensayos en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="209"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrumpido tras %1 ensayos; la cola está centrada. Continúe con Experimentos &gt; Reanudar una sesión… o: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="216"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="217"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completado: %1 ensayos en %2.</translation>
     </message>

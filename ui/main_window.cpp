@@ -81,11 +81,7 @@ MainWindow::MainWindow(RigFactory factory, QSettings* settings, Language* langua
     connect(tail_panel_, &TailPanel::message, this, &MainWindow::showMessage);
     connect(recording_panel_, &RecordingPanel::message, this, &MainWindow::showMessage);
     connect(sessions_window_->browser(), &SessionsBrowser::message, this, &MainWindow::showMessage);
-    connect(sessions_window_->browser(), &SessionsBrowser::openRecordingRequested, this, [this](const QString& csv) {
-        if (session_->isRecording())
-            recording_panel_->stopRecording();
-        recording_panel_->openReplay(csv);
-    });
+    connect(sessions_window_->browser(), &SessionsBrowser::openRecordingRequested, recording_panel_, &RecordingPanel::openReplay);
     connect(plots_, &PlotsPanel::activeViewChanged, stats_, &StatsPanel::show);
     connect(plots_, &PlotsPanel::exportImageRequested, this, &MainWindow::exportImageDialog);
     connect(plots_, &PlotsPanel::exportDataRequested, this, &MainWindow::exportDataDialog);

@@ -3,6 +3,8 @@
 #include <QDir>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -115,6 +117,20 @@ bool RecordingPanel::stopRecording()
 
 bool RecordingPanel::openReplay(const QString& csv_path)
 {
+    // A replay replaces the live rig: never without the operator's word while one is connected.
+    if (session_->isConnected()) {
+        const QString leaves = session_->isRecording()
+                                   ? tr("The recording in progress is stopped, with every sample kept; the tail is centred "
+                                        "and the rig disconnected.")
+                                   : tr("The tail is centred and the rig disconnected.");
+        if (QMessageBox::question(this, tr("Open a recording"),
+                                  tr("Replaying %1 leaves the live rig. %2").arg(QFileInfo(csv_path).fileName(), leaves),
+                                  QMessageBox::Open | QMessageBox::Cancel, QMessageBox::Cancel)
+            != QMessageBox::Open)
+            return false;
+        if (session_->isRecording())
+            stopRecording();
+    }
     QString error;
     if (!session_->openReplay(csv_path, &error)) {
         emit message(tr("Cannot open: %1").arg(error));
