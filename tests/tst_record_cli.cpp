@@ -113,6 +113,8 @@ private slots:
             {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--tow", "0.1,0"}, "--tow: give a speed in m/s"},
             {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out, "--tow", "0.1", "--ride-out", "5"}, "--tow and --ride-out"},
             {{"record", "--rig", "ft300:/dev/null", "--duration", "1", "--out", out, "--tow", "0.1"}, "--tow: this rig has no UR5"},
+            {{"record", "--rig", "ft300:/dev/null,servo:/dev/null", "--a", "60", "--f", "3", "--speed-limit", "1000", "--duration", "1", "--out", out},
+             "--speed-limit: the servo firmware refuses a*f above 84 deg*Hz"},
             {{"nonsense"}, "unknown command"},
         };
         for (const Case& c : cases) {
