@@ -472,6 +472,12 @@ private slots:
             r.u[i] = 0.01 * i;  // a ramp is not a step
         QVERIFY(!fitFopdt({r}, {}, &f, &e));
         QVERIFY2(e.contains("never steps") && e.contains("less than a quarter"), qPrintable(e));
+        // A step the output does not answer: nothing to fit, rather than a gain of zero.
+        StepRecord deaf = stepRecord(0.5, 0.3, 0.1, 20.0, 0.0, 0.01, 1, 1);
+        deaf.source = "deaf.csv";
+        std::fill(deaf.y.begin(), deaf.y.end(), 0.25);
+        QVERIFY(!fitFopdt({deaf}, {}, &f, &e));
+        QCOMPARE(e, QString("deaf.csv: the output does not respond to the steps: it is constant at 0.25"));
     }
 
     void fopdtJsonRoundTripAndKind()

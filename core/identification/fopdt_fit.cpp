@@ -157,6 +157,12 @@ bool fitFopdt(const std::vector<StepRecord>& records, const FopdtFitOptions& opt
                          .arg(r.source).arg(r.t[first.index]).arg(first.index).arg(end - first.index);
             return false;
         }
+        // A flat output has no response to fit: the fit would be a gain of zero "explaining" it.
+        const auto [y_lo, y_hi] = std::minmax_element(r.y.begin(), r.y.end());
+        if (!(*y_hi > *y_lo)) {
+            *error = QStringLiteral("%1: the output does not respond to the steps: it is constant at %2").arg(r.source).arg(*y_lo);
+            return false;
+        }
         res.steps += edges.back().size();
         res.samples += r.t.size();
     }
