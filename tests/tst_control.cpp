@@ -207,6 +207,8 @@ private slots:
             {R"({"kind":"fopdt","K":0.01,"tau_s":null,"L_s":0.2})", "\"tau_s\""},
             {R"({"kind":"fopdt","K":0.01,"tau_s":0.3})", "\"L_s\""},
             {R"({"kind":"fopdt","K":0.01,"tau_s":-0.3,"L_s":0.2})", "tau_s = -0.3"},
+            {R"({"kind":"fopdt","K":0.01,"tau_s":1e300,"L_s":0.2})", "tau_s = 1e+300 s must be greater than 0 and at most 3600 s"},
+            {R"({"kind":"fopdt","K":0.01,"tau_s":0.3,"L_s":7200})", "L_s = 7200 s must be between 0 and 3600 s"},
             {"not json", "not a JSON object"},
         };
         for (const auto& b : bad) {

@@ -11,10 +11,13 @@ QString FopdtPlant::check() const
 {
     if (!std::isfinite(K) || K == 0.0)
         return QStringLiteral("K = %1 must be a finite, non-zero gain").arg(K);
-    if (!std::isfinite(tau_s) || tau_s <= 0.0)
-        return QStringLiteral("tau_s = %1 s must be greater than 0").arg(tau_s);
-    if (!std::isfinite(L_s) || L_s < 0.0)
-        return QStringLiteral("L_s = %1 s must not be negative").arg(L_s);
+    // A fin's thrust answers within seconds: a time constant or a delay of hours is a wrong unit
+    // or a broken fit, and its gains would be meaningless numbers (or overflow).
+    constexpr double kLongest_s = 3600.0;
+    if (!std::isfinite(tau_s) || tau_s <= 0.0 || tau_s > kLongest_s)
+        return QStringLiteral("tau_s = %1 s must be greater than 0 and at most %2 s").arg(tau_s).arg(kLongest_s);
+    if (!std::isfinite(L_s) || L_s < 0.0 || L_s > kLongest_s)
+        return QStringLiteral("L_s = %1 s must be between 0 and %2 s").arg(L_s).arg(kLongest_s);
     return {};
 }
 
