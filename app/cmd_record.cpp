@@ -152,7 +152,7 @@ int runRecord(const QStringList& args)
     if (!message.isEmpty())
         return fail(cmd, message, kBadInput);
 
-    const bool drives_tail = rig_options.spec.simulated || !rig_options.spec.servo_port.isEmpty();
+    const bool drives_tail = rig_options.spec.drivesTail();
     TailWaveform w;
     double duration = 0.0, tare_s = 2.0, ride_out_s = 0.0;
     if (!numberOption(p, "a", &w.a_deg, &message) || !numberOption(p, "b", &w.b_deg, &message)

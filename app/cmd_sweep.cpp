@@ -128,7 +128,7 @@ int runSweep(const QStringList& args)
         }
     }
 
-    if (!rig_options.spec.simulated && rig_options.spec.servo_port.isEmpty())
+    if (!rig_options.spec.drivesTail())
         return fail(cmd, "--rig: a sweep drives the tail: add servo:PORT", kBadInput);
     std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
     if (!rig)

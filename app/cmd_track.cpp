@@ -138,7 +138,7 @@ int runTrack(const QStringList& args)
             return fail(cmd, "--reference goes below 0 N: the loop pushes forward", kBadInput);
         return runTrackAuto(req, p.value("out"));
     }
-    if (!rig_options.spec.simulated && rig_options.spec.servo_port.isEmpty())
+    if (!rig_options.spec.drivesTail())
         return fail(cmd, "--rig: tracking drives the tail: add servo:PORT", kBadInput);
     if (!parseControllerSpec(p.value("controller"), &req.controller, &message))
         return fail(cmd, message, kBadInput);

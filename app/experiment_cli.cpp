@@ -103,7 +103,7 @@ bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check
             return QStringLiteral("--out: give the output folder");
         if (s->tare_s < 0.0 || s->tare_s > kMaxTareSeconds)
             return QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds);
-        if (!s->rig_options.spec.simulated && s->rig_options.spec.servo_port.isEmpty())
+        if (!s->rig_options.spec.drivesTail())
             return QStringLiteral("--rig: a %1 drives the tail: add servo:PORT").arg(s->command == "step" ? "step test" : "modulated sweep");
         return sessionFolderInUse(p.value("out"));
     };

@@ -47,7 +47,7 @@ QString RigOptions::readFrom(const QCommandLineParser& p)
     // here): on the hardware rig a looser host limit would pass the host's checks and tare, then
     // fail at the first flap.
     const double firmware_limit = RigLimits{}.speed_limit_deg_hz;
-    if (!spec.simulated && !spec.servo_port.isEmpty() && speed_limit > firmware_limit)
+    if (!spec.simulated && spec.drivesTail() && speed_limit > firmware_limit)
         return QStringLiteral("--speed-limit: the servo firmware refuses a*f above %1 deg*Hz; give at most that").arg(firmware_limit);
     return {};
 }

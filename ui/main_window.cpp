@@ -237,7 +237,7 @@ void MainWindow::updateActions()
     const RigSpec& spec = session_->spec();
     connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
     tare_->setEnabled(connected && !busy && !session_->isTaring());
-    start_->setEnabled(connected && !busy && (spec.simulated || !spec.servo_port.isEmpty()));
+    start_->setEnabled(connected && !busy && spec.drivesTail());
     start_->setText(session_->isFlapping() ? tr("Apply") : tr("Start flapping"));
     record_->setEnabled(connected || session_->isRecording());
     record_->setText(session_->isRecording() ? tr("Stop recording") : tr("Record"));

@@ -145,7 +145,7 @@ void TailPanel::stop()
 void TailPanel::updateState()
 {
     const bool connected = session_->isConnected();
-    const bool drives_tail = connected && (session_->spec().simulated || !session_->spec().servo_port.isEmpty());
+    const bool drives_tail = connected && session_->spec().drivesTail();
     start_->setEnabled(drives_tail);
     stop_->setEnabled(connected);
     start_->setText(session_->isFlapping() ? tr("Apply") : tr("Start flapping"));

@@ -15,6 +15,8 @@ struct RigSpec {
     // Empty on success; otherwise a message naming the part that is wrong.
     static QString parse(const QString& text, RigSpec* out);
     QString toString() const;
+    // The simulator's tail, or the hardware rig's when it has a servo link (a sensor alone records).
+    bool drivesTail() const { return simulated || !servo_port.isEmpty(); }
 };
 
 }  // namespace finlab

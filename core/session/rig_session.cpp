@@ -30,6 +30,7 @@ bool RigSession::connectRig(const RigSpec& spec, const SimRigConfig& sim, QStrin
     rig_ = std::move(rig);
     mapping_.bar_length_m = sim.sensor.bar_length_m;
     tare_ = TareOffsets{};
+    last_t_s_ = 0.0;  // a new rig's clock starts again
     replay_path_.clear();
     clearHistory();
     QPointer<RigSession> self(this);
