@@ -339,11 +339,15 @@ private slots:
         QCOMPARE(w_->statsPanel()->table()->horizontalHeaderItem(1)->text(), QString("Media"));
         QCOMPARE(thrust()->title(), QString("Fuerza de avance y lateral"));
         QCOMPARE(w_->stopButton()->text(), QString("PARAR"));
+        // Qt's own buttons (wizards, dialogs) speak it too.
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QString("Cancelar"));
+        QCOMPARE(QCoreApplication::translate("QWizard", "&Next"), QString("Siguie&nte"));
         QCOMPARE(settings_->value("language").toString(), QString("es"));
         w_->setLanguage("en");
         QCOMPARE(child<QPushButton>(w_.get(), "connectButton")->text(), QString("Connect"));
         QCOMPARE(thrust()->title(), QString("Forward and lateral force"));
         QCOMPARE(w_->stopButton()->text(), QString("STOP"));
+        QCOMPARE(QCoreApplication::translate("QWizard", "&Next"), QString("&Next"));
     }
 
     // A lab laptop's 1280 x 800 screen holds the whole window, in either language, connected

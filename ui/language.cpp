@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QEvent>
+#include <QLibraryInfo>
 #include <QLocale>
 
 namespace finlab::ui {
@@ -12,6 +13,8 @@ Language::~Language()
 {
     if (installed_)
         QCoreApplication::removeTranslator(&translator_);
+    if (qt_installed_)
+        QCoreApplication::removeTranslator(&qt_translator_);
 }
 
 QString Language::apply(const QString& choice)
@@ -25,9 +28,17 @@ QString Language::apply(const QString& choice)
         QCoreApplication::removeTranslator(&translator_);
         installed_ = false;
     }
+    if (qt_installed_) {
+        QCoreApplication::removeTranslator(&qt_translator_);
+        qt_installed_ = false;
+    }
     if (code != QLatin1String("en") && translator_.load(QStringLiteral(":/i18n/finlab_%1.qm").arg(code))) {
         QCoreApplication::installTranslator(&translator_);
         installed_ = true;
+        if (qt_translator_.load(QStringLiteral("qtbase_%1").arg(code), QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+            QCoreApplication::installTranslator(&qt_translator_);
+            qt_installed_ = true;
+        }
     } else {
         code = "en";  // the source strings; removing the translator has told the widgets
     }

@@ -1,7 +1,9 @@
 #pragma once
 // The user interface language: English (the source strings) or Spanish, from the system locale
 // or as chosen in the settings. The translations are embedded (qt_add_translations); switching
-// installs the translator, and every panel retranslates itself on QEvent::LanguageChange.
+// installs the translator, and every panel retranslates itself on QEvent::LanguageChange. Qt's
+// own strings (wizard and dialog buttons, file dialogs) come from Qt's translations
+// (qt6-translations-l10n), installed beside ours.
 #include <QObject>
 #include <QTranslator>
 
@@ -20,7 +22,9 @@ public:
 
 private:
     QTranslator translator_;
+    QTranslator qt_translator_;  // qtbase_CODE.qm from Qt's translations folder
     bool installed_ = false;
+    bool qt_installed_ = false;
     QString current_ = "en";
 };
 
