@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 
 DEB_PACKAGES := build-essential cmake ninja-build pkg-config \
   qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools \
-  qt6-l10n-tools qt6-translations-l10n libgl-dev libeigen3-dev libmodbus-dev \
+  qt6-l10n-tools qt6-translations-l10n libqt6opengl6-dev libgl-dev libeigen3-dev libmodbus-dev \
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev \
   clang libclang-rt-14-dev xvfb xauth imagemagick \
   ghostscript
