@@ -97,7 +97,9 @@ private:
         double dt;  // next point's t - t (set when it arrives)
         double phase;
         double inv_step;  // 1 / (next point's phase - phase); 0 if it does not advance
-        Lanes x, integral;  // integral of x dt since the oldest point ever kept
+        // Twice the integral of x dt since the oldest point ever kept: the trapezoids' halves
+        // are taken once, with the reciprocal of the width (see insert).
+        Lanes x, integral;
     };
     void makeRoom();
     void insert(double t, double phase, Lanes x);  // there is room for one more point
@@ -183,7 +185,7 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
     newest->t = t;
     newest->phase = phase;
     newest->x = x;
-    newest->integral = prev->integral + (prev->x + x) * (0.5 * dt);
+    newest->integral = prev->integral + (prev->x + x) * dt;
 
     // Left edge: in phase while the tail flaps (the phase advanced since the last sample), in
     // time otherwise: once the tail stops, the window becomes the last fallback_s of samples
@@ -215,10 +217,13 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
         return;
     }
     using Pair = typename CycleLanes<2>::type;
-    const Pair inv = Pair{1.0, 1.0} / Pair{step, width};
+    // 0.5 / width: the integrals are doubled. Scaling by 2 and by 0.5 is exact in binary
+    // floating point, so the means are those of halving every trapezoid, to the bit, with two
+    // multiplications fewer per sample.
+    const Pair inv = Pair{1.0, 0.5} / Pair{step, width};
     prev->inv_step = inv[0];
     const Lanes x_edge = h->x + u * (h[1].x - h->x);
-    const Lanes integral_edge = h->integral + (h->x + x_edge) * (0.5 * dt_edge);
+    const Lanes integral_edge = h->integral + (h->x + x_edge) * dt_edge;
     mean_ = (newest->integral - integral_edge) * inv[1];
     valid_ = true;
 }
@@ -243,8 +248,8 @@ inline void CycleMeans<N>::addStill(double t, const Point* prev, const Point* ne
         return;
     }
     const Lanes x_edge = h->x + u * (h[1].x - h->x);
-    const Lanes integral_edge = h->integral + (h->x + x_edge) * (0.5 * dt_edge);
-    mean_ = (newest->integral - integral_edge) * (1.0 / width);
+    const Lanes integral_edge = h->integral + (h->x + x_edge) * dt_edge;
+    mean_ = (newest->integral - integral_edge) * (0.5 / width);
     valid_ = true;
 }
 
