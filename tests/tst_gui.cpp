@@ -604,6 +604,24 @@ private slots:
         QCOMPARE(colours.size(), 10);
     }
 
+    // A run page's plot starts at the run (setEarliestX), to the bit: with a 60 s window and a
+    // run from 964.35 s, (964.35 + 60) - 60 rounds to just below 964.35.
+    void aPlotStartsNoEarlierThanItsEarliestX()
+    {
+        PlotHistory history(QStringList{"t_s", "y"});
+        for (int i = 0; i <= 100; ++i)
+            history.append({900.0 + i * 0.65, 0.0});
+        QVERIFY((964.35 + 60.0) - 60.0 < 964.35);
+        PlotView plot;
+        plot.setSource(&history, "t_s", {{"y", "y"}});
+        plot.setWindowSeconds(60.0);
+        plot.setEarliestX(964.35);
+        plot.refresh();
+        // Exact comparisons: QCOMPARE's fuzzy one for doubles would pass the rounded start.
+        QVERIFY2(plot.visibleRange().first == 964.35, qPrintable(QString::number(plot.visibleRange().first, 'g', 17)));
+        QVERIFY(plot.visibleRange().second == 964.35 + 60.0);
+    }
+
     // The live plots do not draw a line across a hole in the samples (a tare, an outage): each
     // run of samples is its own line of the series' colour, one legend entry per series; the
     // points drawn are the same as without the break, and a plot not asked to break joins them.

@@ -193,7 +193,8 @@ void PlotView::computeRange()
         x1_ = std::max(last, x0_ + 1e-3);
     } else {
         x1_ = std::max(last, front + window_s_);
-        x0_ = x1_ - window_s_;
+        // (front + window) - window can round below front: the axis never starts before it.
+        x0_ = std::max(front, x1_ - window_s_);
     }
 }
 
