@@ -35,6 +35,12 @@ int runModulate(const QStringList& args)
         return fail(cmd, "--profile: give amplitude or amplitude-offset", kBadInput);
     ModulationProfile profile = kind == ModulationProfile::Kind::Amplitude ? ModulationProfile::amplitude()
                                                                            : ModulationProfile::amplitudeOffset();
+    // The amplitude profile holds b at 0: an offset option would be silently ignored.
+    for (const char* offset_option : {"b-amp", "b-mod"})
+        if (kind == ModulationProfile::Kind::Amplitude && p.isSet(offset_option))
+            return fail(cmd, QStringLiteral("--%1: only with --profile amplitude-offset (the amplitude profile holds b at 0)")
+                                 .arg(QLatin1String(offset_option)),
+                        kBadInput);
     if (!numberOption(p, "duration", &profile.duration_s, &message) || !numberOption(p, "f", &profile.f_hz, &message)
         || !numberOption(p, "a-base", &profile.a_base_deg, &message)
         || !numberOption(p, "a-swing", &profile.a_swing_deg, &message)

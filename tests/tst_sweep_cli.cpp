@@ -281,6 +281,13 @@ private slots:
         const Run bad = runFinlab({"modulate", "--profile", "amplitude", "--a-swing", "50", "--out", dir.filePath("x")});
         QCOMPARE(bad.code, 2);
         QVERIFY2(bad.err.contains("a = 70"), qPrintable(bad.err));
+        // An offset option with the amplitude profile (which holds b at 0) is refused, not ignored.
+        for (const char* option : {"--b-amp", "--b-mod"}) {
+            const Run offset = runFinlab({"modulate", "--profile", "amplitude", option, "0.01", "--out", dir.filePath("y")});
+            QCOMPARE(offset.code, 2);
+            QVERIFY2(offset.err.contains(QString(option) + ": only with --profile amplitude-offset"), qPrintable(offset.err));
+            QVERIFY(!QFileInfo::exists(dir.filePath("y")));
+        }
     }
 
     void stepRecordsMagnitudeAndAngle()
