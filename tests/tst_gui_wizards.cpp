@@ -285,6 +285,11 @@ private slots:
         QCOMPARE(page->table()->rowCount(), 12);
         const int fwd = csv.column("forward_N");
         QVERIFY(fwd >= 0);
+        // Headers an operator reads, one per results column, the CSV's name in the tooltip.
+        QCOMPARE(SweepResultsPage::columnHeaders().size(), resultCsvColumns().size());
+        QCOMPARE(page->table()->horizontalHeaderItem(fwd)->text(), QString("Forward (N)"));
+        QVERIFY(page->table()->horizontalHeaderItem(fwd)->toolTip().contains("\"forward_N\""));
+        QCOMPARE(page->table()->horizontalHeaderItem(csv.column("lateral_sd_N"))->text(), QString("Side SD (N)"));
         for (int row = 0; row < 12; ++row) {
             QCOMPARE(page->table()->item(row, fwd)->data(Qt::UserRole).toDouble(), results[row].forward_N);
             QCOMPARE(csv.values("forward_N")[row], results[row].forward_N);
@@ -862,7 +867,14 @@ private slots:
             QVERIFY(w.grab().save(out + "/" + name));
         };
         RigSession session(simFactory());
-        QVERIFY(connect(session));
+        // Twenty times real time, not virtual time: under a real display the window draws more
+        // slowly than a virtual-time rig queues batches for it, and the queue grew to the
+        // machine's memory within minutes.
+        SimRigConfig sim = sim_;
+        sim.speed = 20.0;
+        QString error;
+        QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.5), qPrintable(error));
+        QVERIFY(QTest::qWaitFor([&] { return !session.isTaring(); }, 10000));
         {
             const QString dir = tmp_.filePath("shot_sweep");
             SweepWizard wizard(&session, dir);

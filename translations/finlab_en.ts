@@ -944,39 +944,89 @@
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
-        <source>Frequency f (--f):</source>
-        <translation>Frequency f (--f):</translation>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Frequency f:</source>
+        <translation>Frequency f:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
-        <source>Smallest amplitude (--a-base):</source>
-        <translation>Smallest amplitude (--a-base):</translation>
+        <source>Smallest amplitude:</source>
+        <translation>Smallest amplitude:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
+        <source>Amplitude swing:</source>
+        <translation>Amplitude swing:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
-        <source>Amplitude swing (--a-swing):</source>
-        <translation>Amplitude swing (--a-swing):</translation>
+        <source>Amplitude modulation:</source>
+        <translation>Amplitude modulation:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
-        <source>Amplitude modulation (--a-mod):</source>
-        <translation>Amplitude modulation (--a-mod):</translation>
+        <source>Offset amplitude:</source>
+        <translation>Offset amplitude:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
+        <source>Offset modulation:</source>
+        <translation>Offset modulation:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
-        <source>Offset amplitude (--b-amp):</source>
-        <translation>Offset amplitude (--b-amp):</translation>
+        <source>Duration:</source>
+        <translation>Duration:</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
-        <source>Offset modulation (--b-mod):</source>
-        <translation>Offset modulation (--b-mod):</translation>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="79"/>
+        <source>Kind:</source>
+        <translation>Kind:</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="59"/>
-        <source>Duration (--duration):</source>
-        <translation>Duration (--duration):</translation>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>Before the step:</source>
+        <translation>Before the step:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>After the step:</source>
+        <translation>After the step:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>Amplitude a:</source>
+        <translation>Amplitude a:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Offset b:</source>
+        <translation>Offset b:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Seconds before:</source>
+        <translation>Seconds before:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
+        <source>Seconds after:</source>
+        <translation>Seconds after:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="86"/>
+        <source>Repeats:</source>
+        <translation>Repeats:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="101"/>
+        <source>Tare first:</source>
+        <translation>Tare first:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="108"/>
+        <source>Folder:</source>
+        <translation>Folder:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="65"/>
@@ -994,59 +1044,9 @@
         <translation>Offset steps (b)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="79"/>
-        <source>Kind (--kind):</source>
-        <translation>Kind (--kind):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
-        <source>Before the step (--from):</source>
-        <translation>Before the step (--from):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
-        <source>After the step (--to):</source>
-        <translation>After the step (--to):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
-        <source>Amplitude a (--a):</source>
-        <translation>Amplitude a (--a):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
-        <source>Offset b (--b):</source>
-        <translation>Offset b (--b):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
-        <source>Seconds before (--pre):</source>
-        <translation>Seconds before (--pre):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="83"/>
-        <source>Seconds after (--post):</source>
-        <translation>Seconds after (--post):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="86"/>
-        <source>Repeats (--repeats):</source>
-        <translation>Repeats (--repeats):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="101"/>
-        <source>Tare first (--tare):</source>
-        <translation>Tare first (--tare):</translation>
-    </message>
-    <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="103"/>
         <source>Browse…</source>
         <translation>Browse…</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="108"/>
-        <source>Folder (--out):</source>
-        <translation>Folder (--out):</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="116"/>
@@ -1054,32 +1054,37 @@
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="140"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="126"/>
+        <source>On the command line: finlab %1 --%2</source>
+        <translation>On the command line: finlab %1 --%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="154"/>
         <source>Output folder</source>
         <translation>Output folder</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="154"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="168"/>
         <source>No rig is connected: connect one in the Rig panel first.</source>
         <translation>No rig is connected: connect one in the Rig panel first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="156"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="170"/>
         <source>Another experiment is running: wait for it to end or abort it first.</source>
         <translation>Another experiment is running: wait for it to end or abort it first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="187"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="201"/>
         <source>Refused: %1</source>
         <translation>Refused: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="204"/>
         <source>Folder: give the output folder.</source>
         <translation>Folder: give the output folder.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="192"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="206"/>
         <source>Folder: %1 already holds a recording; choose another folder.</source>
         <translation>Folder: %1 already holds a recording; choose another folder.</translation>
     </message>
@@ -2992,56 +2997,113 @@
         <translation>%1 deg</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="112"/>
+        <source>Column &quot;%1&quot; of results.csv</source>
+        <translation>Column &quot;%1&quot; of results.csv</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <source>Test</source>
+        <translation>Test</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <source>b (deg)</source>
+        <translation>b (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Forward (N)</source>
+        <translation>Forward (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Side (N)</source>
+        <translation>Side (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Forward SD (N)</source>
+        <translation>Forward SD (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Side SD (N)</source>
+        <translation>Side SD (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Magnitude (N)</source>
+        <translation>Magnitude (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Angle (deg)</source>
+        <translation>Angle (deg)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Cycles</source>
+        <translation>Cycles</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Samples</source>
+        <translation>Samples</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>Mean forward force, b = %1 deg</source>
         <translation>Mean forward force, b = %1 deg</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>a (deg)</source>
         <translation>a (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Mean side force, b = %1 deg</source>
         <translation>Mean side force, b = %1 deg</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="184"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="189"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="203"/>
         <source>Export results CSV</source>
         <translation>Export results CSV</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="186"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="200"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="209"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="212"/>
         <source>Export heatmaps</source>
         <translation>Export heatmaps</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="209"/>
         <source>Images (*.png *.svg)</source>
         <translation>Images (*.png *.svg)</translation>
     </message>

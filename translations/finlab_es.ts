@@ -944,39 +944,89 @@
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
-        <source>Frequency f (--f):</source>
-        <translation>Frecuencia f (--f):</translation>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Frequency f:</source>
+        <translation>Frecuencia f:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
-        <source>Smallest amplitude (--a-base):</source>
-        <translation>Amplitud mínima (--a-base):</translation>
+        <source>Smallest amplitude:</source>
+        <translation>Amplitud mínima:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="56"/>
+        <source>Amplitude swing:</source>
+        <translation>Excursión de la amplitud:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
-        <source>Amplitude swing (--a-swing):</source>
-        <translation>Excursión de la amplitud (--a-swing):</translation>
+        <source>Amplitude modulation:</source>
+        <translation>Modulación de la amplitud:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
-        <source>Amplitude modulation (--a-mod):</source>
-        <translation>Modulación de la amplitud (--a-mod):</translation>
+        <source>Offset amplitude:</source>
+        <translation>Amplitud del desplazamiento:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="57"/>
+        <source>Offset modulation:</source>
+        <translation>Modulación del desplazamiento:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
-        <source>Offset amplitude (--b-amp):</source>
-        <translation>Amplitud del desplazamiento (--b-amp):</translation>
+        <source>Duration:</source>
+        <translation>Duración:</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="58"/>
-        <source>Offset modulation (--b-mod):</source>
-        <translation>Modulación del desplazamiento (--b-mod):</translation>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="79"/>
+        <source>Kind:</source>
+        <translation>Tipo:</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="59"/>
-        <source>Duration (--duration):</source>
-        <translation>Duración (--duration):</translation>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>Before the step:</source>
+        <translation>Antes del escalón:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>After the step:</source>
+        <translation>Después del escalón:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
+        <source>Amplitude a:</source>
+        <translation>Amplitud a:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Offset b:</source>
+        <translation>Desplazamiento b:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
+        <source>Seconds before:</source>
+        <translation>Segundos antes:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
+        <source>Seconds after:</source>
+        <translation>Segundos después:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="86"/>
+        <source>Repeats:</source>
+        <translation>Repeticiones:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="101"/>
+        <source>Tare first:</source>
+        <translation>Tara previa:</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="108"/>
+        <source>Folder:</source>
+        <translation>Carpeta:</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="65"/>
@@ -994,59 +1044,9 @@
         <translation>Escalones de desplazamiento (b)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="79"/>
-        <source>Kind (--kind):</source>
-        <translation>Tipo (--kind):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
-        <source>Before the step (--from):</source>
-        <translation>Antes del escalón (--from):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="80"/>
-        <source>After the step (--to):</source>
-        <translation>Después del escalón (--to):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
-        <source>Amplitude a (--a):</source>
-        <translation>Amplitud a (--a):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="81"/>
-        <source>Offset b (--b):</source>
-        <translation>Desplazamiento b (--b):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="82"/>
-        <source>Seconds before (--pre):</source>
-        <translation>Segundos antes (--pre):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="83"/>
-        <source>Seconds after (--post):</source>
-        <translation>Segundos después (--post):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="86"/>
-        <source>Repeats (--repeats):</source>
-        <translation>Repeticiones (--repeats):</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="101"/>
-        <source>Tare first (--tare):</source>
-        <translation>Tara previa (--tare):</translation>
-    </message>
-    <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="103"/>
         <source>Browse…</source>
         <translation>Examinar…</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="108"/>
-        <source>Folder (--out):</source>
-        <translation>Carpeta (--out):</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_params_page.cpp" line="116"/>
@@ -1054,32 +1054,37 @@
         <translation>Ejecutar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="140"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="126"/>
+        <source>On the command line: finlab %1 --%2</source>
+        <translation>En la línea de órdenes: finlab %1 --%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="154"/>
         <source>Output folder</source>
         <translation>Carpeta de salida</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="154"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="168"/>
         <source>No rig is connected: connect one in the Rig panel first.</source>
         <translation>No hay ningún banco conectado: conecte uno primero en el panel Banco.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="156"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="170"/>
         <source>Another experiment is running: wait for it to end or abort it first.</source>
         <translation>Hay otro experimento en marcha: espere a que termine o abórtelo primero.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="187"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="201"/>
         <source>Refused: %1</source>
         <translation>Rechazado: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="190"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="204"/>
         <source>Folder: give the output folder.</source>
         <translation>Carpeta: indique la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="192"/>
+        <location filename="../ui/wizards/profile_params_page.cpp" line="206"/>
         <source>Folder: %1 already holds a recording; choose another folder.</source>
         <translation>Carpeta: %1 ya contiene una grabación; elija otra carpeta.</translation>
     </message>
@@ -2992,56 +2997,113 @@
         <translation>%1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="112"/>
+        <source>Column &quot;%1&quot; of results.csv</source>
+        <translation>Columna «%1» de results.csv</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <source>Test</source>
+        <translation>Ensayo</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <source>b (deg)</source>
+        <translation>b (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Forward (N)</source>
+        <translation>Avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Side (N)</source>
+        <translation>Lateral (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Forward SD (N)</source>
+        <translation>Desv. típ. avance (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <source>Side SD (N)</source>
+        <translation>Desv. típ. lateral (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Magnitude (N)</source>
+        <translation>Magnitud (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Angle (deg)</source>
+        <translation>Ángulo (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Cycles</source>
+        <translation>Ciclos</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>Mean forward force, b = %1 deg</source>
         <translation>Fuerza de avance media, b = %1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>a (deg)</source>
         <translation>a (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>forward (N)</source>
         <translation>avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Mean side force, b = %1 deg</source>
         <translation>Fuerza lateral media, b = %1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="139"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="184"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="189"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="203"/>
         <source>Export results CSV</source>
         <translation>Exportar resultados CSV</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="186"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="200"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="209"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="212"/>
         <source>Export heatmaps</source>
         <translation>Exportar mapas de calor</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="195"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="209"/>
         <source>Images (*.png *.svg)</source>
         <translation>Imágenes (*.png *.svg)</translation>
     </message>

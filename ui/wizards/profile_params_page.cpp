@@ -52,13 +52,13 @@ ProfileParamsPage::ProfileParamsPage(ProfileWizard* wizard, const QString& defau
         mod_[ModBAmp] = numberBox(0.0, 90.0, 1, deg);
         mod_[ModBMod] = numberBox(0.0, 10.0, 4, hz);
         mod_[ModDuration] = numberBox(0.0, 100000.0, 1, s);
-        form->addRow(tr("Profile:"), mod_kind_);
-        const QString labels[] = {tr("Frequency f (--f):"),       tr("Smallest amplitude (--a-base):"),
-                                  tr("Amplitude swing (--a-swing):"), tr("Amplitude modulation (--a-mod):"),
-                                  tr("Offset amplitude (--b-amp):"),  tr("Offset modulation (--b-mod):"),
-                                  tr("Duration (--duration):")};
+        addField(form, tr("Profile:"), mod_kind_, "profile");
+        const QString labels[] = {tr("Frequency f:"),       tr("Smallest amplitude:"), tr("Amplitude swing:"),
+                                  tr("Amplitude modulation:"), tr("Offset amplitude:"),   tr("Offset modulation:"),
+                                  tr("Duration:")};
+        const char* options[] = {"f", "a-base", "a-swing", "a-mod", "b-amp", "b-mod", "duration"};
         for (int i = 0; i < ModFields; ++i)
-            form->addRow(labels[i], mod_[i]);
+            addField(form, labels[i], mod_[i], options[i]);
         connect(mod_kind_, &QComboBox::activated, this, &ProfileParamsPage::resetModulation);
         resetModulation();
     } else {
@@ -76,14 +76,14 @@ ProfileParamsPage::ProfileParamsPage(ProfileWizard* wizard, const QString& defau
         step_[StepPost] = numberBox(0.0, 100000.0, 1, s);
         repeats_ = new QSpinBox;
         repeats_->setRange(0, 10000);
-        form->addRow(tr("Kind (--kind):"), step_kind_);
-        const QString labels[] = {tr("Before the step (--from):"), tr("After the step (--to):"),
-                                  tr("Amplitude a (--a):"),        tr("Offset b (--b):"),
-                                  tr("Frequency f (--f):"),        tr("Seconds before (--pre):"),
-                                  tr("Seconds after (--post):")};
+        addField(form, tr("Kind:"), step_kind_, "kind");
+        const QString labels[] = {tr("Before the step:"), tr("After the step:"), tr("Amplitude a:"),
+                                  tr("Offset b:"),        tr("Frequency f:"),    tr("Seconds before:"),
+                                  tr("Seconds after:")};
+        const char* options[] = {"from", "to", "a", "b", "f", "pre", "post"};
         for (int i = 0; i < StepFields; ++i)
-            form->addRow(labels[i], step_[i]);
-        form->addRow(tr("Repeats (--repeats):"), repeats_);
+            addField(form, labels[i], step_[i], options[i]);
+        addField(form, tr("Repeats:"), repeats_, "repeats");
         const StepProfile& p = wizard->state().step;
         step_[StepFrom]->setValue(p.from);
         step_[StepTo]->setValue(p.to);
@@ -98,14 +98,14 @@ ProfileParamsPage::ProfileParamsPage(ProfileWizard* wizard, const QString& defau
     }
     tare_ = numberBox(0.0, 60.0, 1, s);
     tare_->setValue(2.0);
-    form->addRow(tr("Tare first (--tare):"), tare_);
+    addField(form, tr("Tare first:"), tare_, "tare");
     folder_ = new QLineEdit(default_dir);
     auto* browse = new QPushButton(tr("Browse…"));
     connect(browse, &QPushButton::clicked, this, &ProfileParamsPage::browse);
     auto* row = new QHBoxLayout;
     row->addWidget(folder_, 1);
     row->addWidget(browse);
-    form->addRow(tr("Folder (--out):"), row);
+    addField(form, tr("Folder:"), folder_, "out", row);
     error_ = new QLabel;
     error_->setWordWrap(true);
     error_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold"));
@@ -114,6 +114,20 @@ ProfileParamsPage::ProfileParamsPage(ProfileWizard* wizard, const QString& defau
     layout->addStretch(1);
     setCommitPage(true);
     setButtonText(QWizard::CommitButton, tr("Run"));
+}
+
+void ProfileParamsPage::addField(QFormLayout* form, const QString& label, QWidget* field, const char* option,
+                                 QLayout* row)
+{
+    // The label is the operator's word; the tooltip names the headless command's option, so a
+    // run set up here can be repeated from a script.
+    const QString command = wizard_->kind() == ProfileWizard::Kind::Step ? QStringLiteral("step")
+                                                                          : QStringLiteral("modulate");
+    field->setToolTip(tr("On the command line: finlab %1 --%2").arg(command, QLatin1String(option)));
+    if (row)
+        form->addRow(label, row);
+    else
+        form->addRow(label, field);
 }
 
 void ProfileParamsPage::resetModulation()

@@ -5,8 +5,10 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QGroupBox;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QSpinBox;
 
@@ -35,6 +37,8 @@ public:
     enum StepField { StepFrom, StepTo, StepA, StepB, StepF, StepPre, StepPost, StepFields };
 
 private:
+    void addField(QFormLayout* form, const QString& label, QWidget* field, const char* option,
+                  QLayout* row = nullptr);
     void resetModulation();
     void updateStepFields();
     void browse();

@@ -103,9 +103,15 @@ void SweepResultsPage::initializePage()
     offset_->setCurrentIndex(std::max(0, at));
 
     const QStringList columns = resultCsvColumns();
+    const QStringList headers = columnHeaders();
     table_->clear();
     table_->setColumnCount(static_cast<int>(columns.size()));
-    table_->setHorizontalHeaderLabels(columns);
+    for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
+        // The header an operator reads; the tooltip names the column of the results CSV.
+        auto* header = new QTableWidgetItem(c < headers.size() ? headers[c] : columns[c]);
+        header->setToolTip(tr("Column \"%1\" of results.csv").arg(columns[c]));
+        table_->setHorizontalHeaderItem(c, header);
+    }
     table_->setRowCount(static_cast<int>(state.results.size()));
     for (int row = 0; row < static_cast<int>(state.results.size()); ++row) {
         const std::vector<double> values = resultCsvRow(state.results[row]);
@@ -121,6 +127,14 @@ void SweepResultsPage::initializePage()
     }
     if (offset_->count() > 0)
         showOffset(offset_->currentData().toDouble());
+}
+
+QStringList SweepResultsPage::columnHeaders()
+{
+    // In the order of resultCsvColumns(). "Test" is the index the session's files use (from 0).
+    return {tr("Test"),          tr("a (deg)"),     tr("b (deg)"),     tr("f (Hz)"),
+            tr("Forward (N)"),   tr("Side (N)"),    tr("Forward SD (N)"), tr("Side SD (N)"),
+            tr("Magnitude (N)"), tr("Angle (deg)"), tr("Cycles"),      tr("Samples")};
 }
 
 void SweepResultsPage::showOffset(double b_deg)

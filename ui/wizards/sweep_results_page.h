@@ -30,6 +30,8 @@ public:
     HeatmapView* lateralMap() const { return lateral_; }
     QTableWidget* table() const { return table_; }
     QLabel* summaryLabel() const { return summary_; }
+    // The table's column headers, one per column of the results CSV, in the same order.
+    static QStringList columnHeaders();
 
 private:
     void exportCsvDialog();
