@@ -60,6 +60,12 @@ bool parseOrExit(QCommandLineParser& parser, const QStringList& args, const QStr
                               kBadInput);
             return false;
         }
+    // An empty value (--out "") names no file and no number; only a plot's title may be blank.
+    for (const QString& name : given)
+        if (name != QLatin1String("title") && parser.values(name).contains(QString())) {
+            *exit_code = fail(command, QStringLiteral("--%1: the value is empty").arg(name), kBadInput);
+            return false;
+        }
     return true;
 }
 

@@ -18,8 +18,8 @@ QTextStream& err();
 int fail(const QString& command, const QString& message, int code);
 
 // Parses args (args[0] is "finlab COMMAND"); on an unknown option, an option given twice (other
-// than those in `repeatable`) or --help prints and returns false with *exit_code set (0 for
-// --help, 2 for bad usage).
+// than those in `repeatable`), an empty value (other than --title) or --help prints and returns
+// false with *exit_code set (0 for --help, 2 for bad usage).
 bool parseOrExit(QCommandLineParser& parser, const QStringList& args, const QString& command,
                  const QString& description, int* exit_code, const QStringList& repeatable = {});
 

@@ -378,6 +378,10 @@ private slots:
              "--rig: a step test drives the tail: add servo:PORT"},
             {{"sweep", "--rig", "ft300:/dev/null", "--plan", "adaptive", "--out", out}, "--rig: a sweep drives the tail"},
             {{"fit", "--in", "a.csv", "--in", "b.csv", "--target", "forward_N", "--json", "o.json"}, "--in is given 2 times"},
+            // An empty value names nothing (before: Qt's own line on stderr, then exit 1).
+            {{"record", "--a", "30", "--f", "1", "--duration", "1", "--out", ""}, "--out: the value is empty"},
+            {{"record", "--a", "", "--f", "1", "--duration", "1", "--out", out}, "--a: the value is empty"},
+            {{"sweep", "--plan=", "--out", out}, "--plan: the value is empty"},
         };
         for (const Case& c : cases) {
             const Run r = runFinlab(c.args);
