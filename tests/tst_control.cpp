@@ -244,6 +244,25 @@ private slots:
         QVERIFY(r.figures.stable);
     }
 
+    // A dead time that is nearly zero passes the model's check; the rules would divide by it.
+    void aVanishingDeadTimeGivesNoGains()
+    {
+        FopdtPlant tiny = kPaper;
+        tiny.L_s = 1e-300;
+        for (TuningRule rule : {TuningRule::Simc, TuningRule::Amigo, TuningRule::ZieglerNicholsStep}) {
+            TuningResult r;
+            QString e;
+            QVERIFY(!tune(tiny, rule, ControllerType::PI, {}, &r, &e));
+            QVERIFY2(e.contains("rule gives no usable gains for L = 1e-300 s"), qPrintable(e));
+        }
+        // A short but real dead time still tunes.
+        tiny.L_s = 0.01;
+        TuningResult r;
+        QString e;
+        QVERIFY2(tune(tiny, TuningRule::Simc, ControllerType::PI, {}, &r, &e), qPrintable(e));
+        QVERIFY(std::isfinite(r.gains.Ki) && r.gains.Ki > 0.0);
+    }
+
     void amigoAndUltimatePoint()
     {
         TuningResult r;

@@ -228,6 +228,16 @@ bool tune(const FopdtPlant& m, TuningRule rule, ControllerType type, const Tunin
         return true;
     }
     }
+    // A dead time of 1e-300 s passes the model's check but makes the rules divide by nearly
+    // zero: an infinite gain is no controller to show or to run.
+    if (const QString bad = r.gains.check(); !bad.isEmpty()) {
+        *error = QStringLiteral("the %1 rule gives no usable gains for L = %2 s (%3): a model's dead time is at least "
+                                "a sample period, or 0")
+                     .arg(tuningRuleName(rule))
+                     .arg(L)
+                     .arg(bad);
+        return false;
+    }
     r.Tf_s = r.gains.Kd > 0.0 ? r.gains.Kd / (r.gains.Kp * o.N) : 0.0;
     r.figures = analyseLoop(m, r.gains, r.Tf_s);
     *out = r;
