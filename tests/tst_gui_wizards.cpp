@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -335,7 +336,13 @@ private slots:
         const QString dir = tmp_.filePath("refused");
         SweepWizard wizard(&session, dir);
         wizard.show();
+        // The adaptive design's fields apply to the adaptive strategy only, from the start.
+        QCOMPARE(wizard.planPage()->strategyBox()->currentData().toString(), QString("grid"));
+        QVERIFY(!wizard.planPage()->adaptiveGroup()->isEnabled());
+        wizard.planPage()->strategyBox()->setCurrentIndex(1);
+        QVERIFY(wizard.planPage()->adaptiveGroup()->isEnabled());
         enterSmallPlan(wizard.planPage());
+        QVERIFY(!wizard.planPage()->adaptiveGroup()->isEnabled());
         wizard.planPage()->rangeBox(0, 1)->setValue(70.0);  // a up to 70 deg: beyond a <= 60
         wizard.next();
         QCOMPARE(wizard.currentId(), int(SweepWizard::Plan));

@@ -89,8 +89,8 @@ SweepPlanPage::SweepPlanPage(SweepWizard* wizard, const QString& default_dir) : 
 
     coarse_f_ = numberBox(0.0, 20.0, 2, 0.1, tr(" Hz"));
     refine_f_ = numberBox(0.0, 20.0, 2, 0.1, tr(" Hz"));
-    auto* adaptive = new QGroupBox(tr("Adaptive design"));
-    auto* af = new QFormLayout(adaptive);
+    adaptive_ = new QGroupBox(tr("Adaptive design"));
+    auto* af = new QFormLayout(adaptive_);
     af->addRow(tr("Coarse frequency step:"), coarse_f_);
     af->addRow(tr("Refine around the best f by ±:"), refine_f_);
 
@@ -121,14 +121,13 @@ SweepPlanPage::SweepPlanPage(SweepWizard* wizard, const QString& default_dir) : 
     layout->addWidget(ranges, 1, 0);
     layout->addWidget(timing, 1, 1);
     layout->addWidget(limits, 2, 0);
-    layout->addWidget(adaptive, 2, 1);
+    layout->addWidget(adaptive_, 2, 1);
     layout->addWidget(output, 3, 0, 1, 2);
     layout->addWidget(error_, 4, 0, 1, 2);
     layout->setRowStretch(5, 1);
 
     connect(preset_, &QComboBox::activated, this, &SweepPlanPage::applyPreset);
-    connect(strategy_, &QComboBox::currentIndexChanged, this,
-            [this, adaptive] { adaptive->setEnabled(!resumed_ && strategy_->currentData() == "adaptive"); });
+    connect(strategy_, &QComboBox::currentIndexChanged, this, &SweepPlanPage::updateAdaptiveGroup);
     // A changed field makes the plan a custom one.
     auto custom = [this] {
         if (!resumed_)
@@ -199,6 +198,12 @@ void SweepPlanPage::showPlan(const SweepPlan& plan, const QString& dir, double t
     }
     const int preset = preset_->findData(plan.name);
     preset_->setCurrentIndex(preset >= 0 ? preset : 0);
+    updateAdaptiveGroup();  // the index may not have changed, and then no signal told it
+}
+
+void SweepPlanPage::updateAdaptiveGroup()
+{
+    adaptive_->setEnabled(!resumed_ && strategy_->currentData() == QLatin1String("adaptive"));
 }
 
 void SweepPlanPage::applyPreset(int index)

@@ -9,6 +9,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
@@ -38,6 +39,7 @@ public:
     QDoubleSpinBox* tareBox() const { return tare_; }
     QLineEdit* folderEdit() const { return folder_; }
     QLabel* errorLabel() const { return error_; }
+    QGroupBox* adaptiveGroup() const { return adaptive_; }  // enabled for the adaptive strategy only
 
     void initializePage() override;
     bool validatePage() override;
@@ -45,6 +47,7 @@ public:
 private:
     void applyPreset(int index);
     void browse();
+    void updateAdaptiveGroup();
 
     SweepWizard* wizard_;
     QComboBox* preset_;
@@ -60,6 +63,7 @@ private:
     QDoubleSpinBox* limit_f_;
     QDoubleSpinBox* coarse_f_;
     QDoubleSpinBox* refine_f_;
+    QGroupBox* adaptive_;
     QDoubleSpinBox* tare_;
     QCheckBox* samples_;
     QLineEdit* folder_;
