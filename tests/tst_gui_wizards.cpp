@@ -426,6 +426,12 @@ private slots:
                      qPrintable(QStringLiteral("test %1: %2 vs %3").arg(i).arg(resumed[i].forward_N).arg(before[i].forward_N)));
         QCOMPARE(wizard.state().summary.best.index, analyseSweep(whole).best.index);
 
+        // Now complete: nothing is left to resume, and the wizard says so rather than offer a run.
+        QVERIFY(SweepWizard::sessionIsComplete(dir));
+        SweepWizard again(&session, dir);
+        QVERIFY(!again.openForResume(dir, &error));
+        QVERIFY2(error.contains("is complete (12 tests): nothing is left to resume"), qPrintable(error));
+
         // A session from another rig (seed) is refused with the reason.
         session.disconnectRig();
         SimRigConfig other = sim_;

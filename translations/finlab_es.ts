@@ -75,12 +75,18 @@
         <translation>Reanudar una sesión de barrido</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="64"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="61"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="71"/>
         <source>Resume a session</source>
         <translation>Reanudar una sesión</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="77"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="62"/>
+        <source>The sweep in %1 is complete: nothing is left to run. Its results open instead.</source>
+        <translation>El barrido en %1 está completo: no queda nada por ejecutar. Se abren sus resultados.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="84"/>
         <source>Sweep results</source>
         <translation>Resultados del barrido</translation>
     </message>
@@ -708,7 +714,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="346"/>
+        <location filename="../ui/plot/plot_view.cpp" line="347"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -2816,42 +2822,42 @@
         <translation>Estrategia:</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="192"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="191"/>
         <source>Resuming the session in %1 (tests done: %2). The plan is the session&apos;s own.</source>
         <translation>Reanudando la sesión en %1 (ensayos hechos: %2). El plan es el de la sesión.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="212"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="217"/>
         <source>The preset %1 does not fit this rig: %2</source>
         <translation>El plan predefinido %1 no cabe en este banco: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="221"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="226"/>
         <source>Session folder</source>
         <translation>Carpeta de la sesión</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="258"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="263"/>
         <source>No rig is connected: connect one in the Rig panel first.</source>
         <translation>No hay ningún banco conectado: conecte uno primero en el panel Banco.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="260"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="265"/>
         <source>Another experiment is running: wait for it to end or abort it first.</source>
         <translation>Hay otro experimento en marcha: espere a que termine o abórtelo primero.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="266"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="271"/>
         <source>The plan is refused: %1</source>
         <translation>El plan se rechaza: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="269"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="274"/>
         <source>Folder: give the session folder.</source>
         <translation>Carpeta: indique la carpeta de la sesión.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="271"/>
+        <location filename="../ui/wizards/sweep_plan_page.cpp" line="276"/>
         <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
         <translation>Carpeta: %1 ya contiene una sesión (continúela con Experimentos &gt; Reanudar una sesión…).</translation>
     </message>
@@ -3223,32 +3229,37 @@
 <context>
     <name>finlab::ui::SweepWizard</name>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="22"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="23"/>
         <source>Sweep</source>
         <translation>Barrido</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="42"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="43"/>
         <source>Connect the rig the session was recorded on first.</source>
         <translation>Conecte primero el banco en el que se grabó la sesión.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="59"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="60"/>
         <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
         <translation>%1/metadata.json: la sesión se inició con %2 = %3, el banco conectado tiene %4; conecte el mismo banco para reanudarla.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="82"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="66"/>
+        <source>The sweep in %1 is complete (%2 tests): nothing is left to resume.</source>
+        <translation>El barrido en %1 está completo (%2 ensayos): no queda nada por reanudar.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="92"/>
         <source>%1: not a sweep session (%2)</source>
         <translation>%1: no es una sesión de barrido (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="90"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="100"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="97"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="107"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: la sesión aún no tiene ningún ensayo completado</translation>
     </message>

@@ -56,6 +56,13 @@ void ExperimentsMenu::openResume()
                                                           sessions_folder_());
     if (dir.isEmpty())
         return;
+    if (SweepWizard::sessionIsComplete(dir)) {
+        // Nothing to run: what the operator is after is most likely its results.
+        QMessageBox::information(parentWidget(), tr("Resume a session"),
+                                 tr("The sweep in %1 is complete: nothing is left to run. Its results open instead.").arg(dir));
+        openSweepResults(dir);
+        return;
+    }
     auto* wizard = new SweepWizard(session_, dir, parentWidget());
     wizard->setAttribute(Qt::WA_DeleteOnClose);
     QString error;

@@ -1,6 +1,7 @@
 #include "wizards/sweep_wizard.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -61,6 +62,10 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
                          .arg(dir, QString::fromLatin1(key), text(stored.value(key)), text(now.value(key)));
             return false;
         }
+    if (sessionIsComplete(dir)) {
+        *error = tr("The sweep in %1 is complete (%2 tests): nothing is left to resume.").arg(dir).arg(probe.completed().size());
+        return false;
+    }
     SweepPlan plan;
     if (!SweepPlan::fromJson(probe.metadata().value("plan").toObject(), session_->limits(), &plan, &message)) {
         *error = dir + "/metadata.json: plan: " + message;
@@ -73,6 +78,11 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
     state_.done = probe.completed();
     plan_page_->showPlan(plan, dir, state_.tare_s);
     return true;
+}
+
+bool SweepWizard::sessionIsComplete(const QString& dir)
+{
+    return QFileInfo::exists(QDir(dir).filePath(QStringLiteral("summary.json")));
 }
 
 bool SweepWizard::openResults(const QString& dir, QString* error)
