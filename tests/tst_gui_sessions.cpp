@@ -250,6 +250,18 @@ private slots:
         }
     }
 
+    // What the browser reports (a report written, notes saved) is said in the Sessions window
+    // itself, where the operator pressed the button.
+    void theSessionsWindowSaysWhatTheBrowserDid()
+    {
+        QSettings settings(tmp_.filePath("status.ini"), QSettings::IniFormat);
+        SessionsWindow win(&settings);
+        win.showFor(root_);
+        QVERIFY(win.statusBar()->isVisible());
+        emit win.browser()->message(QStringLiteral("Report written to /tmp/r.pdf (pages: 3)"));
+        QCOMPARE(win.statusBar()->currentMessage(), QString("Report written to /tmp/r.pdf (pages: 3)"));
+    }
+
     void finComparisonShowsWhatAnalyseSweepGives()
     {
         QSettings settings(tmp_.filePath("fins.ini"), QSettings::IniFormat);

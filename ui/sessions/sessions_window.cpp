@@ -3,6 +3,7 @@
 #include <QEvent>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QToolButton>
@@ -26,6 +27,12 @@ SessionsWindow::SessionsWindow(QSettings* settings, QWidget* parent) : QDialog(p
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addWidget(tabs_);
+    // What the browser reports (a report written, a folder added) is said here, in the window
+    // the operator is looking at, not only in the main window's status bar behind it.
+    status_ = new QStatusBar(this);
+    status_->setSizeGripEnabled(false);
+    layout->addWidget(status_);
+    connect(browser_, &SessionsBrowser::message, this, [this](const QString& text) { status_->showMessage(text, 15000); });
     connect(browser_, &SessionsBrowser::compareFinsRequested, this, &SessionsWindow::compareFins);
     connect(browser_, &SessionsBrowser::folderAdded, this, [this](const QString& folder) {
         QStringList added = settings_->value("sessions/folders").toStringList();

@@ -5,6 +5,7 @@
 #include <QDialog>
 
 class QSettings;
+class QStatusBar;
 class QTabWidget;
 
 namespace finlab::ui {
@@ -20,6 +21,7 @@ public:
 
     SessionsBrowser* browser() const { return browser_; }
     FinComparisonView* finComparison() const { return fins_; }
+    QStatusBar* statusBar() const { return status_; }
     // Lists the sessions of `recording_folder` and of the added folders, and shows the window.
     void showFor(const QString& recording_folder);
     // Compares the given sweep sessions and shows the fin table.
@@ -35,6 +37,7 @@ private:
     QTabWidget* tabs_;
     SessionsBrowser* browser_;
     FinComparisonView* fins_;
+    QStatusBar* status_;
 };
 
 }  // namespace finlab::ui
