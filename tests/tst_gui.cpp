@@ -178,7 +178,9 @@ private slots:
         QTableWidget* table = w_->statsPanel()->table();
         QCOMPARE(table->item(0, 0)->text(), QString("forward"));
         QCOMPARE(table->item(0, 5)->text(), QString::number(v1, 'f', 4));
-        QCOMPARE(table->item(0, 6)->text(), QString::number(v2 - v1, 'f', 4));
+        QCOMPARE(table->item(0, 6)->text(), QString::number(v2, 'f', 4));
+        QCOMPARE(table->item(0, 7)->text(), QString::number(v2 - v1, 'f', 4));
+        QCOMPARE(table->horizontalHeaderItem(6)->text(), QString("Cursor 2"));
         // Statistics of the visible window, as RunningStats computes them.
         const auto [first, last] = h.range(h.column("t_s"), x0, x1);
         const RunningStats s = windowStats(f, first, last);

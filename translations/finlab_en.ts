@@ -2200,23 +2200,23 @@
 <context>
     <name>finlab::ui::SessionsWindow</name>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="54"/>
-        <location filename="../ui/sessions/sessions_window.cpp" line="72"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="61"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="79"/>
         <source>Fin comparison</source>
         <translation>Fin comparison</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="70"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="77"/>
         <source>FinLab — Sessions</source>
         <translation>FinLab — Sessions</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="71"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="78"/>
         <source>Sessions</source>
         <translation>Sessions</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="74"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="81"/>
         <source>Show more tabs</source>
         <translation>Show more tabs</translation>
     </message>
@@ -2427,62 +2427,67 @@
         <translation>The polar view has no cursors; pick a time plot for statistics</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="70"/>
+        <location filename="../ui/stats_panel.cpp" line="71"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
         <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="72"/>
+        <location filename="../ui/stats_panel.cpp" line="73"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
         <translation>Click a plot for cursor 1, shift+click for cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Series</source>
         <translation>Series</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Mean</source>
         <translation>Mean</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>SD</source>
         <translation>SD</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Min</source>
         <translation>Min</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Max</source>
         <translation>Max</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Cursor 1</source>
         <translation>Cursor 1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <source>Cursor 2</source>
+        <translation>Cursor 2</translation>
+    </message>
+    <message>
+        <location filename="../ui/stats_panel.cpp" line="88"/>
         <source>Δ 2−1</source>
         <translation>Δ 2−1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="89"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
         <translation>Statistics of the data visible in the active plot, and the values at the cursors</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="88"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Time between the two cursors</source>
         <translation>Time between the two cursors</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="89"/>
+        <location filename="../ui/stats_panel.cpp" line="91"/>
         <source>The active plot</source>
         <translation>The active plot</translation>
     </message>

@@ -2200,23 +2200,23 @@
 <context>
     <name>finlab::ui::SessionsWindow</name>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="54"/>
-        <location filename="../ui/sessions/sessions_window.cpp" line="72"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="61"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="79"/>
         <source>Fin comparison</source>
         <translation>Comparación de aletas</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="70"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="77"/>
         <source>FinLab — Sessions</source>
         <translation>FinLab — Sesiones</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="71"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="78"/>
         <source>Sessions</source>
         <translation>Sesiones</translation>
     </message>
     <message>
-        <location filename="../ui/sessions/sessions_window.cpp" line="74"/>
+        <location filename="../ui/sessions/sessions_window.cpp" line="81"/>
         <source>Show more tabs</source>
         <translation>Mostrar más pestañas</translation>
     </message>
@@ -2427,62 +2427,67 @@
         <translation>La vista polar no tiene cursores; elija un gráfico temporal para las estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="70"/>
+        <location filename="../ui/stats_panel.cpp" line="71"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
         <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="72"/>
+        <location filename="../ui/stats_panel.cpp" line="73"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
         <translation>Clic en un gráfico para el cursor 1, mayús+clic para el cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>SD</source>
         <translation>DE</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Min</source>
         <translation>Mín</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Max</source>
         <translation>Máx</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
         <source>Cursor 1</source>
         <translation>Cursor 1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="86"/>
+        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <source>Cursor 2</source>
+        <translation>Cursor 2</translation>
+    </message>
+    <message>
+        <location filename="../ui/stats_panel.cpp" line="88"/>
         <source>Δ 2−1</source>
         <translation>Δ 2−1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="89"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
         <translation>Estadísticas de los datos visibles en el gráfico activo y los valores en los cursores</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="88"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Time between the two cursors</source>
         <translation>Tiempo entre los dos cursores</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="89"/>
+        <location filename="../ui/stats_panel.cpp" line="91"/>
         <source>The active plot</source>
         <translation>El gráfico activo</translation>
     </message>

@@ -21,7 +21,7 @@ StatsPanel::StatsPanel(QWidget* parent) : QWidget(parent)
     // Wrapped, so that a longer readout (cursors set, another language) never widens the window.
     title_->setWordWrap(true);
     delta_->setWordWrap(true);
-    table_ = new QTableWidget(0, 7, this);
+    table_ = new QTableWidget(0, 8, this);
     table_->setObjectName("statsTable");
     table_->verticalHeader()->setVisible(false);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -57,7 +57,8 @@ void StatsPanel::show(ChartView* view)
         const SeriesReadout& s = rows[r];
         const double delta = s.at_cursor[1] - s.at_cursor[0];
         const QStringList cells{s.label, number(s.stats.mean()), number(s.stats.count() > 1 ? s.stats.sd() : NAN),
-                                number(s.stats.min()), number(s.stats.max()), number(s.at_cursor[0]), number(delta)};
+                                number(s.stats.min()), number(s.stats.max()), number(s.at_cursor[0]),
+                                number(s.at_cursor[1]),   number(delta)};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = table_->item(r, c);
             if (!item)
@@ -83,7 +84,8 @@ void StatsPanel::changeEvent(QEvent* e)
 
 void StatsPanel::retranslate()
 {
-    table_->setHorizontalHeaderLabels({tr("Series"), tr("Mean"), tr("SD"), tr("Min"), tr("Max"), tr("Cursor 1"), tr("Δ 2−1")});
+    table_->setHorizontalHeaderLabels({tr("Series"), tr("Mean"), tr("SD"), tr("Min"), tr("Max"), tr("Cursor 1"), tr("Cursor 2"),
+                                    tr("Δ 2−1")});
     table_->setToolTip(tr("Statistics of the data visible in the active plot, and the values at the cursors"));
     delta_->setToolTip(tr("Time between the two cursors"));
     title_->setToolTip(tr("The active plot"));
