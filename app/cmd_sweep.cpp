@@ -93,14 +93,18 @@ int runSweep(const QStringList& args)
     SweepSession session;
     SweepPlan plan;
     if (resume) {
-        if (!session.resume(dir, &message))
-            return fail(cmd, message, QFileInfo::exists(dir) ? kRuntimeFailure : kBadInput);
-        // A finished sweep has nothing to run: no rig, no new samples file.
-        if (QFileInfo::exists(session.filePath("summary.json"))) {
-            out() << "the sweep in " << dir << " is complete (" << session.completed().size()
-                  << " tests): nothing to resume; its results are in " << session.filePath("results.csv") << Qt::endl;
+        // A finished sweep has nothing to run: no rig, and nothing written (resume() would record
+        // the resume in metadata.json and rewrite results.csv).
+        if (SweepSession::isComplete(dir)) {
+            std::vector<TestResult> done;
+            if (!SweepSession::readJournal(QDir(dir).filePath("journal.jsonl"), &done, &message))
+                return fail(cmd, message, kRuntimeFailure);
+            out() << "the sweep in " << dir << " is complete (" << done.size()
+                  << " tests): nothing to resume; its results are in " << QDir(dir).filePath("results.csv") << Qt::endl;
             return kOk;
         }
+        if (!session.resume(dir, &message))
+            return fail(cmd, message, QFileInfo::exists(dir) ? kRuntimeFailure : kBadInput);
         message = rigOptionsFromJson(session.metadata().value("rig_options").toObject(), p, &rig_options);
         if (!message.isEmpty())
             return fail(cmd, message, kBadInput);

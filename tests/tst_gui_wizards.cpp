@@ -396,9 +396,22 @@ private slots:
         const std::size_t kept = readResults(dir).size();
         QVERIFY2(kept >= 4 && kept < 12, qPrintable(QString::number(kept)));
 
+        QString error;
+        {
+            // A session from another rig (seed) is refused with the reason.
+            session.disconnectRig();
+            SimRigConfig other = sim_;
+            other.seed = 2;
+            QVERIFY(session.connectRig(RigSpec{}, other, &error, 0.0));
+            SweepWizard refused(&session, dir);
+            QVERIFY(!refused.openForResume(dir, &error));
+            QVERIFY2(error.contains("seed"), qPrintable(error));
+            session.disconnectRig();
+            QVERIFY(connect(session));
+        }
+
         // Resume it from the folder, as Experiments > Resume a session… does.
         SweepWizard wizard(&session, dir);
-        QString error;
         QVERIFY2(wizard.openForResume(dir, &error), qPrintable(error));
         wizard.show();
         QCOMPARE(wizard.state().done.size(), kept);
@@ -426,20 +439,19 @@ private slots:
                      qPrintable(QStringLiteral("test %1: %2 vs %3").arg(i).arg(resumed[i].forward_N).arg(before[i].forward_N)));
         QCOMPARE(wizard.state().summary.best.index, analyseSweep(whole).best.index);
 
-        // Now complete: nothing is left to resume, and the wizard says so rather than offer a run.
-        QVERIFY(SweepWizard::sessionIsComplete(dir));
+        // Now complete: nothing is left to resume; the wizard refuses (the menu opens the results
+        // instead) and leaves the folder as it was.
+        QVERIFY(SweepSession::isComplete(dir));
+        QFile meta(dir + "/metadata.json");
+        QVERIFY(meta.open(QIODevice::ReadOnly));
+        const QByteArray meta_before = meta.readAll();
+        meta.close();
         SweepWizard again(&session, dir);
         QVERIFY(!again.openForResume(dir, &error));
         QVERIFY2(error.contains("is complete (12 tests): nothing is left to resume"), qPrintable(error));
+        QVERIFY(meta.open(QIODevice::ReadOnly));
+        QCOMPARE(meta.readAll(), meta_before);
 
-        // A session from another rig (seed) is refused with the reason.
-        session.disconnectRig();
-        SimRigConfig other = sim_;
-        other.seed = 2;
-        QVERIFY(session.connectRig(RigSpec{}, other, &error, 0.0));
-        SweepWizard refused(&session, dir);
-        QVERIFY(!refused.openForResume(dir, &error));
-        QVERIFY2(error.contains("seed"), qPrintable(error));
         session.disconnectRig();
     }
 

@@ -143,12 +143,23 @@ private slots:
         const Run again = runFinlab({"sweep", "--plan", plan, "--out", out});
         QCOMPARE(again.code, 2);
         QVERIFY(again.err.contains("--resume"));
-        // Resuming a finished sweep runs nothing and writes nothing.
+        // Resuming a finished sweep runs nothing and writes nothing: no new file, and every file
+        // byte for byte as it was (before: metadata.json gained a resume time).
         const QStringList before = QDir(out).entryList(QDir::Files);
+        auto contents = [&] {
+            QList<QByteArray> all;
+            for (const QString& name : before) {
+                QFile f(QDir(out).filePath(name));
+                all.append(f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("unreadable"));
+            }
+            return all;
+        };
+        const QList<QByteArray> bytes_before = contents();
         const Run finished = runFinlab({"sweep", "--out", out, "--resume"});
         QVERIFY2(finished.code == 0, qPrintable(finished.err));
         QVERIFY2(finished.out.contains("is complete (90 tests): nothing to resume"), qPrintable(finished.out));
         QCOMPARE(QDir(out).entryList(QDir::Files), before);
+        QVERIFY(contents() == bytes_before);
     }
 
     void killedSweepResumesToTheSameResults()

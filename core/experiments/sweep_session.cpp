@@ -2,6 +2,7 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
@@ -140,6 +141,11 @@ bool SweepSession::append(const TestResult& r, QString* error)
     completed_.push_back(r);
     results_.writeRow(resultCsvRow(r));
     return results_.flush(error);
+}
+
+bool SweepSession::isComplete(const QString& dir)
+{
+    return QFileInfo::exists(QDir(dir).filePath(QStringLiteral("summary.json")));
 }
 
 bool SweepSession::writeSummary(const SweepSummary& summary, QString* error)

@@ -41,6 +41,10 @@ public:
     static bool readJournal(const QString& path, std::vector<TestResult>* completed, QString* error,
                             qsizetype* whole_bytes = nullptr);
 
+    // The sweep in `dir` ran to its end: its summary.json, written after the last test, exists.
+    // Read from the folder alone, before anything opens it (resume() rewrites metadata.json).
+    static bool isComplete(const QString& dir);
+
     // Atomic JSON write (QSaveFile).
     static bool writeJson(const QString& path, const QJsonObject& o, QString* error);
 

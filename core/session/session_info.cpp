@@ -121,8 +121,7 @@ bool readSweep(const QDir& d, const QJsonObject& meta, SessionInfo* info, QStrin
     QString ignored;
     if (SweepPlan::fromJson(info->parameters, RigLimits{}, &plan, &ignored) && plan.strategy == SweepPlan::Strategy::Grid)
         info->planned_tests = static_cast<qint64>(plan.gridPoints().size());
-    // summary.json is written only when the last test is done.
-    info->status = QFile::exists(d.filePath("summary.json")) ? SessionStatus::Complete : SessionStatus::Interrupted;
+    info->status = SweepSession::isComplete(d.path()) ? SessionStatus::Complete : SessionStatus::Interrupted;
     return true;
 }
 

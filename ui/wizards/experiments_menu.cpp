@@ -4,6 +4,7 @@
 #include <QFileDialog>
 #include <QMessageBox>
 
+#include "experiments/sweep_session.h"
 #include "session/rig_session.h"
 #include "session/session_folder.h"
 #include "wizards/profile_wizard.h"
@@ -56,7 +57,7 @@ void ExperimentsMenu::openResume()
                                                           sessions_folder_());
     if (dir.isEmpty())
         return;
-    if (SweepWizard::sessionIsComplete(dir)) {
+    if (SweepSession::isComplete(dir)) {
         // Nothing to run: what the operator is after is most likely its results.
         QMessageBox::information(parentWidget(), tr("Resume a session"),
                                  tr("The sweep in %1 is complete: nothing is left to run. Its results open instead.").arg(dir));

@@ -1,7 +1,6 @@
 #include "wizards/sweep_wizard.h"
 
 #include <QDir>
-#include <QFileInfo>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -43,6 +42,15 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
         *error = tr("Connect the rig the session was recorded on first.");
         return false;
     }
+    // Before opening it: resume() records the resume in metadata.json, and a complete session
+    // is not to be touched.
+    if (SweepSession::isComplete(dir)) {
+        std::vector<TestResult> done;
+        QString ignored;
+        SweepSession::readJournal(QDir(dir).filePath(QStringLiteral("journal.jsonl")), &done, &ignored);
+        *error = tr("The sweep in %1 is complete (%2 tests): nothing is left to resume.").arg(dir).arg(done.size());
+        return false;
+    }
     // Read without keeping it open: the run page opens it again when the run starts.
     SweepSession probe;
     QString message;
@@ -62,10 +70,6 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
                          .arg(dir, QString::fromLatin1(key), text(stored.value(key)), text(now.value(key)));
             return false;
         }
-    if (sessionIsComplete(dir)) {
-        *error = tr("The sweep in %1 is complete (%2 tests): nothing is left to resume.").arg(dir).arg(probe.completed().size());
-        return false;
-    }
     SweepPlan plan;
     if (!SweepPlan::fromJson(probe.metadata().value("plan").toObject(), session_->limits(), &plan, &message)) {
         *error = dir + "/metadata.json: plan: " + message;
@@ -78,11 +82,6 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
     state_.done = probe.completed();
     plan_page_->showPlan(plan, dir, state_.tare_s);
     return true;
-}
-
-bool SweepWizard::sessionIsComplete(const QString& dir)
-{
-    return QFileInfo::exists(QDir(dir).filePath(QStringLiteral("summary.json")));
 }
 
 bool SweepWizard::openResults(const QString& dir, QString* error)

@@ -43,11 +43,8 @@ public:
 
     // Continue the interrupted session in `dir`: the plan comes from its metadata.json and the
     // connected rig must be the one it was started on. False with *error otherwise, and for a
-    // complete session (nothing is left to run).
+    // complete session (SweepSession::isComplete: nothing is left to run), which is not touched.
     bool openForResume(const QString& dir, QString* error);
-    // The sweep in `dir` ran to its end (its summary.json is written), as `finlab sweep --resume`
-    // decides it.
-    static bool sessionIsComplete(const QString& dir);
     // Shows the results of the session in `dir` (complete, or what an interrupted one holds) on
     // the results page, without a rig. False with *error when the folder is not a sweep session.
     bool openResults(const QString& dir, QString* error);
