@@ -107,6 +107,8 @@ int runTune(const QStringList& args)
     if (smith_imc) {
         r.gains = smithGains(model, type, o.lambda_s);
         r.ultimate = ultimatePoint(model);
+        if (const QString bad = tunedGainsProblem(QStringLiteral("smith-imc"), model, r.gains); !bad.isEmpty())
+            return fail(cmd, QStringLiteral("%1 (model %2)").arg(bad, p.value("model")), kBadInput);
     } else if (!tune(model, rule, type, o, &r, &message)) {
         return fail(cmd, QStringLiteral("%1 (model %2)").arg(message, p.value("model")), kBadInput);
     }

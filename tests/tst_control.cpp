@@ -253,8 +253,16 @@ private slots:
             TuningResult r;
             QString e;
             QVERIFY(!tune(tiny, rule, ControllerType::PI, {}, &r, &e));
-            QVERIFY2(e.contains("rule gives no usable gains for L = 1e-300 s"), qPrintable(e));
+            QVERIFY2(e.contains("rule gives no usable gains for K = 0.00912, tau = 0.34 s, L = 1e-300 s (Ki = inf"),
+                     qPrintable(e));
         }
+        // The Smith predictor's gains go through the same check: with K = 1e-310 they overflow.
+        FopdtPlant faint = kPaper;
+        faint.K = 1e-310;
+        QVERIFY2(tunedGainsProblem("smith-imc", faint, smithGains(faint, ControllerType::PI, -1.0))
+                     .contains("the smith-imc rule gives no usable gains for K = 1e-310"),
+                 qPrintable(tunedGainsProblem("smith-imc", faint, smithGains(faint, ControllerType::PI, -1.0))));
+        QVERIFY(tunedGainsProblem("smith-imc", kPaper, smithGains(kPaper, ControllerType::PI, -1.0)).isEmpty());
         // A short but real dead time still tunes.
         tiny.L_s = 0.01;
         TuningResult r;

@@ -142,6 +142,20 @@ QString controllerTypeName(ControllerType t)
     return {};
 }
 
+QString tunedGainsProblem(const QString& rule_name, const FopdtPlant& m, const PidGains& gains)
+{
+    // A K or an L of 1e-300 passes the model's check, but an infinite gain is no controller.
+    const QString bad = gains.check();
+    if (bad.isEmpty())
+        return {};
+    return QStringLiteral("the %1 rule gives no usable gains for K = %2, tau = %3 s, L = %4 s (%5)")
+        .arg(rule_name)
+        .arg(m.K)
+        .arg(m.tau_s)
+        .arg(m.L_s)
+        .arg(bad);
+}
+
 bool tune(const FopdtPlant& m, TuningRule rule, ControllerType type, const TuningOptions& o, TuningResult* out,
           QString* error)
 {
@@ -228,14 +242,8 @@ bool tune(const FopdtPlant& m, TuningRule rule, ControllerType type, const Tunin
         return true;
     }
     }
-    // A dead time of 1e-300 s passes the model's check but makes the rules divide by nearly
-    // zero: an infinite gain is no controller to show or to run.
-    if (const QString bad = r.gains.check(); !bad.isEmpty()) {
-        *error = QStringLiteral("the %1 rule gives no usable gains for L = %2 s (%3): a model's dead time is at least "
-                                "a sample period, or 0")
-                     .arg(tuningRuleName(rule))
-                     .arg(L)
-                     .arg(bad);
+    if (const QString bad = tunedGainsProblem(tuningRuleName(rule), m, r.gains); !bad.isEmpty()) {
+        *error = bad;
         return false;
     }
     r.Tf_s = r.gains.Kd > 0.0 ? r.gains.Kd / (r.gains.Kp * o.N) : 0.0;

@@ -48,8 +48,12 @@ QString tuningRuleName(TuningRule r);
 bool parseControllerType(const QString& name, ControllerType* out);
 QString controllerTypeName(ControllerType t);
 
-// False with *error (one sentence) when the rule has no such controller type or the model or
-// options cannot be used.
+// Empty when the gains a rule gave for `m` can be shown and run; otherwise the sentence naming
+// the rule, the model and the gain (a nearly-zero K or L makes the rules divide by nearly zero).
+QString tunedGainsProblem(const QString& rule_name, const FopdtPlant& m, const PidGains& gains);
+
+// False with *error (one sentence) when the rule has no such controller type, the model or
+// options cannot be used, or the gains come out unusable (tunedGainsProblem).
 bool tune(const FopdtPlant& m, TuningRule rule, ControllerType type, const TuningOptions& options,
           TuningResult* out, QString* error);
 

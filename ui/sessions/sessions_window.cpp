@@ -27,7 +27,7 @@ SessionsWindow::SessionsWindow(QSettings* settings, QWidget* parent) : QDialog(p
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addWidget(tabs_);
-    // What the browser reports (a report written, a folder added) is said here, in the window
+    // What the browser reports (a report written, notes saved) is said here, in the window
     // the operator is looking at, not only in the main window's status bar behind it.
     status_ = new QStatusBar(this);
     status_->setSizeGripEnabled(false);

@@ -285,7 +285,14 @@ void TuningPanel::applyRule()
             const QSignalBlocker quiet(smith_);
             smith_->setChecked(true);
         }
-        gains_ = smithGains(plant_, type, -1.0);  // λ = L, as finlab track's smith-* controllers
+        const PidGains smith = smithGains(plant_, type, -1.0);  // λ = L, as finlab track's smith-* controllers
+        if (const QString bad = tunedGainsProblem(kSmithRule, plant_, smith); !bad.isEmpty()) {
+            status_->setText(bad);
+            analysis_valid_ = false;
+            for (QLabel* l : figure_values_) l->clear();
+            return;
+        }
+        gains_ = smith;
         Tf_s_ = 0.0;
     } else if (has_model_) {
         TuningRule rule;

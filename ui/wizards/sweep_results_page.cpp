@@ -104,6 +104,7 @@ void SweepResultsPage::initializePage()
 
     const QStringList columns = resultCsvColumns();
     const QStringList headers = columnHeaders();
+    Q_ASSERT(headers.size() == columns.size());  // columnHeaders() follows resultCsvColumns()
     table_->clear();
     table_->setColumnCount(static_cast<int>(columns.size()));
     for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
