@@ -113,14 +113,15 @@ void ProfileRunPage::tick()
     live_->refresh();
     const PlotHistory& h = wizard_->rigSession()->history();
     const int t = h.column(QStringLiteral("t_s"));
-    if (rebasing_ && h.rows() > 0 && t >= 0 && h.values(t).back() > rebase_after_t_) {
+    const double newest = lastSampleTime(h);  // -infinity while the history is empty
+    if (rebasing_ && newest > rebase_after_t_) {
         const std::size_t first_back = h.range(t, rebase_after_t_, std::numeric_limits<double>::infinity()).first;
         const std::size_t row = h.values(t)[first_back] > rebase_after_t_ ? first_back : first_back + 1;
         t_start_ = h.values(t)[std::min(row, h.rows() - 1)] + wizard_->state().tare_s;
         rebasing_ = false;
     }
-    if (running_ && h.rows() > 0 && t >= 0) {
-        const double fraction = (h.values(t).back() - t_start_) / std::max(1e-9, wizard_->durationS());
+    if (running_ && std::isfinite(newest)) {
+        const double fraction = (newest - t_start_) / std::max(1e-9, wizard_->durationS());
         progress_->setValue(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000));
     }
 }
@@ -134,9 +135,7 @@ void ProfileRunPage::showOutage(bool lost, const QString& why)
     status_->setText(outageBackText(OutagePhase::Tare));
     // The run starts a tare after the first samples that came back, which reach the history after
     // this notice: tick() finds them past the last row before the outage.
-    const PlotHistory& h = wizard_->rigSession()->history();
-    const int t = h.column(QStringLiteral("t_s"));
-    rebase_after_t_ = h.rows() > 0 && t >= 0 ? h.values(t).back() : -std::numeric_limits<double>::infinity();
+    rebase_after_t_ = lastSampleTime(wizard_->rigSession()->history());
     rebasing_ = true;
 }
 
