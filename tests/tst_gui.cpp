@@ -20,6 +20,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QValueAxis>
 #include <QtTest>
 #include <cmath>
 
@@ -28,6 +29,7 @@
 #include "language.h"
 #include "main_window.h"
 #include "plot/data_chart_view.h"
+#include "plot/nice_axis.h"
 #include "plot/plot_history.h"
 #include "plot/plot_view.h"
 #include "plot/window_stats.h"
@@ -622,6 +624,59 @@ private slots:
         // Exact comparisons: QCOMPARE's fuzzy one for doubles would pass the rounded start.
         QVERIFY2(plot.visibleRange().first == 964.35, qPrintable(QString::number(plot.visibleRange().first, 'g', 17)));
         QVERIFY(plot.visibleRange().second == 964.35 + 60.0);
+    }
+
+    // A zero tick reads "0.00", never "-0.00": Qt Charts places tick i of [-0.1, 0.5] at
+    // min + i·(max - min)/6, a rounding error below zero for i = 1, so the axis' lower end is
+    // moved up by a few units in the last place. Checked with the formula Qt uses, on ranges
+    // that give such a tick, for the charts of reports and the tuning panel and the live plots.
+    void aZeroTickIsNotNegative()
+    {
+        auto negativeZeroTicks = [](const QValueAxis* axis) {
+            int count = 0;
+            const double spacing = (axis->max() - axis->min()) / (axis->tickCount() - 1);
+            for (int i = 0; i < axis->tickCount(); ++i) {
+                const double v = fixedTickValue(axis->min(), axis->max(), axis->tickCount(), i);
+                count += std::signbit(v) && v > -1e-9 * spacing;
+            }
+            return count;
+        };
+        int plain_nice_numbers_wrong = 0;
+        for (double low : {-0.02, -0.04, -0.07, -0.11, -0.3, -0.9, -1.7, -0.013}) {
+            for (double high : {0.45, 0.27, 0.33, 1.3, 0.77, 2.9}) {
+                QValueAxis plain, ours;
+                plain.setRange(low, high);
+                ours.setRange(low, high);
+                plain.applyNiceNumbers();
+                applyNiceTicks(&ours);
+                plain_nice_numbers_wrong += negativeZeroTicks(&plain) > 0;
+                QCOMPARE(negativeZeroTicks(&ours), 0);
+                // The same round range and ticks, the lower end a few units in the last place up.
+                QCOMPARE(ours.tickCount(), plain.tickCount());
+                QVERIFY(ours.max() == plain.max());
+                QVERIFY(ours.min() >= plain.min() && ours.min() - plain.min() < 1e-15);
+            }
+        }
+        QVERIFY2(plain_nice_numbers_wrong > 0, "no range here gives Qt's -0 tick: the test would not see the fault");
+
+        ChartData data;  // this one is [-0.2, 1] in 7 ticks, the second of them -2.8e-17 in Qt
+        data.series.push_back({"force", {0, 1, 2}, {-0.02, 0.0, 0.77}, {}});
+        DataChartView chart;
+        chart.setData(data);
+        const auto* chart_y = qobject_cast<QValueAxis*>(chart.chart()->axes(Qt::Vertical).value(0));
+        QVERIFY(chart_y && chart_y->min() < 0.0);
+        QCOMPARE(negativeZeroTicks(chart_y), 0);
+
+        PlotHistory history(QStringList{"t_s", "y"});
+        for (int i = 0; i < 100; ++i)
+            history.append({i * 0.01, i == 0 ? -0.09 : 0.4 * i / 99.0});
+        PlotView plot;
+        plot.setSource(&history, "t_s", {{"y", "y"}});
+        plot.setWindowSeconds(0.0);
+        plot.refresh();
+        const auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
+        QVERIFY(y && y->min() < 0.0);
+        QCOMPARE(negativeZeroTicks(y), 0);
     }
 
     // The live plots do not draw a line across a hole in the samples (a tare, an outage): each

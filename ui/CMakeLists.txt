@@ -2,7 +2,7 @@
 add_library(finlab_ui STATIC
   main_window.cpp dock_scroll_area.h screen_fit.h rig_panel.cpp tail_panel.cpp tow_controls.cpp recording_panel.cpp plots_panel.cpp stats_panel.cpp
   session_status_bar.cpp export_dialog.cpp language.cpp
-  plot/chart_view.cpp plot/plot_view.cpp plot/polar_view.cpp
+  plot/chart_view.cpp plot/nice_axis.cpp plot/plot_view.cpp plot/polar_view.cpp
   main_window_analysis.cpp models/model_view.cpp models/static_model_page.cpp models/step_model_page.cpp
   tuning/tuning_panel.cpp tuning/run_comparison.cpp tuning/rig_run_box.cpp
   plot/data_chart_view.cpp

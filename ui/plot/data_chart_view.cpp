@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "io/csv_writer.h"
+#include "plot/nice_axis.h"
 
 namespace finlab::ui {
 
@@ -37,7 +38,7 @@ void DataChartView::setData(const ChartData& data)
                 y_min = std::min(y_min, v), y_max = std::max(y_max, v);
     const double pad = 0.08 * std::max(1e-9, y_max - y_min);
     y_axis->setRange(y_min < 0.0 ? y_min - pad : 0.0, y_max + pad);
-    y_axis->applyNiceNumbers();
+    applyNiceTicks(y_axis);
     c->addAxis(y_axis, Qt::AlignLeft);
 
     if (data.kind == ChartData::Kind::Bars) {

@@ -12,6 +12,7 @@
 
 #include "io/csv_writer.h"
 #include "plot/decimation.h"
+#include "plot/nice_axis.h"
 #include "plot/plot_history.h"
 #include "plot/window_stats.h"
 
@@ -249,7 +250,7 @@ void PlotView::refresh()
     }
     const double pad = std::max((y1 - y0) * 0.05, 1e-3);
     y_axis_->setRange(y0 - pad, y1 + pad);
-    y_axis_->applyNiceNumbers();  // round tick labels; widens the range a little
+    applyNiceTicks(y_axis_);  // round tick labels; widens the range a little
     updateCursorLines(y_axis_->min(), y_axis_->max());
     emit viewChanged();
 }

@@ -1,0 +1,19 @@
+#pragma once
+// A value axis on round numbers whose zero tick reads "0", never "-0.00".
+#include <QString>
+
+class QValueAxis;
+
+namespace finlab::ui {
+
+// QValueAxis::applyNiceNumbers(), then the range's lower end moved up by a few units in the last
+// place when a tick would otherwise fall a rounding error below zero: Qt Charts places tick i at
+// min + i·(max − min)/(ticks − 1), which for a range like [−0.1, 0.5] gives −1.4e-17 for the
+// zero tick, and printf formats that as "-0.00". The move is far below a pixel.
+void applyNiceTicks(QValueAxis* axis);
+
+// The value of tick `i` exactly as Qt Charts computes it for fixed ticks (for the above and for
+// tests).
+double fixedTickValue(double min, double max, int ticks, int i);
+
+}  // namespace finlab::ui
