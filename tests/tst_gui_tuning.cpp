@@ -3,6 +3,7 @@
 // edit moves the margins and the simulated response; a run on the simulated rig in virtual time
 // gives the metrics the core computes from its samples, and the tail is centred after.
 #include <QApplication>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QJsonDocument>
@@ -66,6 +67,42 @@ private slots:
         QString error;
         QVERIFY(saveJsonFile(model_path_, QJsonObject{{"kind", "fopdt"}, {"K", 0.00912}, {"tau_s", 0.34}, {"L_s", 0.28}},
                              &error));
+    }
+
+    // The boxes show words; the command line's names are the items' data and tooltips, and
+    // what setRule and rule() take and give.
+    void theBoxesShowTitlesAndTheCommandsNames()
+    {
+        RigSession session(simFactory());
+        TuningPanel panel(&session);
+        auto* rules = panel.findChild<QComboBox*>("tuningRule");
+        auto* types = panel.findChild<QComboBox*>("controllerType");
+        QVERIFY(rules && types);
+        QHash<QString, QString> shown;
+        for (int i = 0; i < rules->count(); ++i)
+            if (const QString rule = rules->itemData(i).toString(); !rule.isEmpty()) {
+                shown.insert(rule, rules->itemText(i));
+                QVERIFY2(rules->itemText(i) != rule, qPrintable(rule));
+                const QString tip = rules->itemData(i, Qt::ToolTipRole).toString();
+                QVERIFY2(tip.contains(rule) || tip.contains("--smith") || tip.contains("--gains"), qPrintable(tip));
+            }
+        QCOMPARE(shown.size(), tuningRuleNames().size() + 8);  // smith-imc, six presets, by hand
+        QCOMPARE(shown["simc"], QString("SIMC (Skogestad)"));
+        QCOMPARE(shown["zn-ultimate"], QString("Ziegler–Nichols, ultimate cycle"));
+        QCOMPARE(shown["paper-p100"], QString("The paper's P, Kp 100"));
+        QCOMPARE(shown["paper-ff-pi"], QString("The paper's FF-PI, Kp 9, Ki 0.05"));
+        QCOMPARE(shown["manual"], QString("By hand"));
+        QCOMPARE(rules->itemData(rules->findData("cc"), Qt::ToolTipRole).toString(),
+                 QString("On the command line: finlab tune --rule cc"));
+        QVERIFY(panel.setRule("amigo"));
+        QCOMPARE(panel.rule(), QString("amigo"));
+        QCOMPARE(rules->currentText(), QString("AMIGO"));
+        QVERIFY(!panel.setRule("AMIGO"));  // a title is not a rule's name
+        QVERIFY(!panel.setRule(""));
+        panel.setControllerType("pid");
+        QCOMPARE(types->currentText(), QString("PID"));
+        QCOMPARE(panel.controllerType(), QString("pid"));
+        QCOMPARE(RunComparison::controllerTitle("smith-ff-pi"), QString("Smith-FF-PI"));
     }
 
     void everyRuleShowsFinlabTunesFigures()
@@ -406,7 +443,8 @@ private slots:
         QCOMPARE(plain.info.controller, QString("pi"));
         QVERIFY(!plain.config.smith.has_value());
         QCOMPARE(plain.config.pid.gains.Kp, smith.config.pid.gains.Kp);
-        QCOMPARE(c->table()->item(0, RunComparison::Controller)->text(), QString("smith-pi"));
+        QCOMPARE(c->table()->item(0, RunComparison::Controller)->text(), QString("Smith-PI"));
+        QVERIFY(c->table()->item(0, RunComparison::Controller)->toolTip().endsWith("finlab track --controller smith-pi"));
         // The largest difference between the recorded commands and a replay of the run, which
         // follows TrackingRunner: every sample a control step; without an estimate the command
         // is held; the controller starts from rest at the first estimate.

@@ -45,48 +45,48 @@
 <context>
     <name>finlab::ui::ExperimentsMenu</name>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="34"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="35"/>
         <source>E&amp;xperiments</source>
         <translation>E&amp;xperimentos</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="35"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="36"/>
         <source>&amp;Sweep…</source>
         <translation>&amp;Barrido…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="36"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="37"/>
         <source>&amp;Resume a session…</source>
         <translation>&amp;Reanudar una sesión…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="37"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="38"/>
         <source>&amp;Modulated sweep…</source>
         <translation>Barrido &amp;modulado…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="38"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="39"/>
         <source>S&amp;tep test…</source>
         <translation>Ensayo de &amp;escalón…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="55"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="56"/>
         <source>Resume a sweep session</source>
         <translation>Reanudar una sesión de barrido</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="61"/>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="71"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="62"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="72"/>
         <source>Resume a session</source>
         <translation>Reanudar una sesión</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="62"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="63"/>
         <source>The sweep in %1 is complete: nothing is left to run. Its results open instead.</source>
         <translation>El barrido en %1 está completo: no queda nada por ejecutar. Se abren sus resultados.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/experiments_menu.cpp" line="84"/>
+        <location filename="../ui/wizards/experiments_menu.cpp" line="85"/>
         <source>Sweep results</source>
         <translation>Resultados del barrido</translation>
     </message>
@@ -714,7 +714,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="347"/>
+        <location filename="../ui/plot/plot_view.cpp" line="348"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -813,8 +813,29 @@
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="185"/>
-        <source>t [s]</source>
-        <translation>t [s]</translation>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="187"/>
+        <location filename="../ui/plots_panel.cpp" line="191"/>
+        <source>force (N)</source>
+        <translation>fuerza (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="189"/>
+        <source>torque (N·m)</source>
+        <translation>par (N·m)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="193"/>
+        <source>θ (deg)</source>
+        <translation>θ (grados)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plots_panel.cpp" line="196"/>
+        <source>Cycle-mean force (N), 0° = forward</source>
+        <translation>Fuerza media por ciclo (N), 0° = adelante</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="186"/>
@@ -822,20 +843,9 @@
         <translation>Fuerzas en bruto</translation>
     </message>
     <message>
-        <location filename="../ui/plots_panel.cpp" line="187"/>
-        <location filename="../ui/plots_panel.cpp" line="191"/>
-        <source>force [N]</source>
-        <translation>fuerza [N]</translation>
-    </message>
-    <message>
         <location filename="../ui/plots_panel.cpp" line="188"/>
         <source>Raw torques</source>
         <translation>Momentos en bruto</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="189"/>
-        <source>torque [N·m]</source>
-        <translation>momento [N·m]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="190"/>
@@ -846,11 +856,6 @@
         <location filename="../ui/plots_panel.cpp" line="192"/>
         <source>Commanded tail angle</source>
         <translation>Ángulo de cola ordenado</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="193"/>
-        <source>θ [deg]</source>
-        <translation>θ [grados]</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="194"/>
@@ -876,11 +881,6 @@
         <location filename="../ui/plots_panel.cpp" line="195"/>
         <source>θ commanded</source>
         <translation>θ ordenado</translation>
-    </message>
-    <message>
-        <location filename="../ui/plots_panel.cpp" line="196"/>
-        <source>Cycle-mean force [N], 0° = forward</source>
-        <translation>Fuerza media por ciclo [N], 0° = avance</translation>
     </message>
     <message>
         <location filename="../ui/plots_panel.cpp" line="197"/>
@@ -1165,33 +1165,33 @@
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
-        <source>step</source>
-        <translation>escalón</translation>
+        <source>Step</source>
+        <translation>Escalón</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
-        <source>at t (s)</source>
-        <translation>en t (s)</translation>
+        <source>At t (s)</source>
+        <translation>En t (s)</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
-        <source>magnitude before (N)</source>
-        <translation>magnitud antes (N)</translation>
+        <source>Magnitude before (N)</source>
+        <translation>Magnitud antes (N)</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="89"/>
-        <source>magnitude after (N)</source>
-        <translation>magnitud después (N)</translation>
+        <source>Magnitude after (N)</source>
+        <translation>Magnitud después (N)</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="90"/>
-        <source>angle before (deg)</source>
-        <translation>ángulo antes (grados)</translation>
+        <source>Angle before (deg)</source>
+        <translation>Ángulo antes (grados)</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="90"/>
-        <source>angle after (deg)</source>
-        <translation>ángulo después (grados)</translation>
+        <source>Angle after (deg)</source>
+        <translation>Ángulo después (grados)</translation>
     </message>
     <message>
         <location filename="../ui/wizards/profile_result_page.cpp" line="103"/>
@@ -1272,22 +1272,22 @@
         <translation>barrido modulado</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="161"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>La ejecución falló: %1. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="163"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Abortado durante la tara; no se ha registrado nada. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="165"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Abortado; la cola está centrada y las %1 muestras tomadas están en %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="173"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>%1 muestras grabadas en %2.</translation>
     </message>
@@ -1734,143 +1734,148 @@
         <translation>%1 no está guardada: %2. Use Guardar ejecución… para escribirla en otro lugar.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="106"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="115"/>
         <source>%1 (stopped)</source>
         <translation>%1 (detenida)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="125"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="134"/>
         <source>Not saved</source>
         <translation>Sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="125"/>
-        <location filename="../ui/tuning/run_comparison.cpp" line="194"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="134"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="205"/>
         <source>Saved in %1</source>
         <translation>Guardada en %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="157"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="136"/>
+        <source>On the command line: finlab track --controller %1</source>
+        <translation>En la línea de órdenes: finlab track --controller %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="168"/>
         <source>reference (%1)</source>
         <translation>referencia (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="161"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
         <source>forward cycle mean (N)</source>
         <translation>media por ciclo de avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="185"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="196"/>
         <source>There is no run %1</source>
         <translation>No hay ninguna ejecución %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="206"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="217"/>
         <source>Save %1 into a folder</source>
         <translation>Guardar %1 en una carpeta</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="211"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="222"/>
         <source>Replace the run?</source>
         <translation>¿Reemplazar la ejecución?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="212"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="223"/>
         <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
         <translation>%1 ya contiene una ejecución de seguimiento. ¿Reemplazar su track.csv y su metrics.json?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="217"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="228"/>
         <source>Saved %1 to %2</source>
         <translation>%1 guardada en %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
-        <source>run</source>
-        <translation>ejecución</translation>
+        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <source>Run</source>
+        <translation>Ensayo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
-        <source>controller</source>
-        <translation>controlador</translation>
+        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <source>Controller</source>
+        <translation>Controlador</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <source>Reference</source>
+        <translation>Referencia</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <source>Max |e| after 1st cycle (N)</source>
+        <translation>|e| máx. tras el 1.er ciclo (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <source>RMSE after 1st cycle (N)</source>
+        <translation>RMSE tras el 1.er ciclo (N)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <source>Saturated (s)</source>
+        <translation>Saturado (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="239"/>
-        <source>reference</source>
-        <translation>referencia</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="240"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="240"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="240"/>
-        <source>max |e| after 1st cycle</source>
-        <translation>máx |e| tras el 1.er ciclo</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="241"/>
-        <source>RMSE after 1st cycle</source>
-        <translation>RMSE tras el 1.er ciclo</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="241"/>
-        <source>saturated (s)</source>
-        <translation>saturado (s)</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="242"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="253"/>
         <source>Remove run</source>
         <translation>Quitar ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="243"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="254"/>
         <source>Remove the selected run from the comparison; its session folder stays</source>
         <translation>Quitar de la comparación la ejecución seleccionada; su carpeta de sesión se conserva</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="244"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="255"/>
         <source>Save run…</source>
         <translation>Guardar ejecución…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="245"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="256"/>
         <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
         <translation>Escribe la ejecución seleccionada en una carpeta como lo hace finlab track --out (track.csv, metrics.json); el explorador de sesiones y finlab report la abren</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="247"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>La referencia y la fuerza de avance media por ciclo medida de cada ejecución marcada</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="248"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Ejecuciones en el banco: referencia y fuerza medida</translation>
     </message>
@@ -2369,14 +2374,9 @@
         <translation>Escribe el JSON de la comparación (como finlab fit --compare --json) en la carpeta de la sesión</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="312"/>
-        <source>basket</source>
-        <translation>cesta</translation>
-    </message>
-    <message>
-        <location filename="../ui/models/static_model_page.cpp" line="312"/>
-        <source>rank</source>
-        <translation>rango</translation>
+        <location filename="../ui/models/static_model_page.cpp" line="313"/>
+        <source>Scaled</source>
+        <translation>Escalado</translation>
     </message>
     <message>
         <location filename="../ui/models/static_model_page.cpp" line="312"/>
@@ -2404,14 +2404,19 @@
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../ui/models/static_model_page.cpp" line="313"/>
-        <source>cond(X)</source>
-        <translation>cond(X)</translation>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
+        <source>Basket</source>
+        <translation>Cesta</translation>
+    </message>
+    <message>
+        <location filename="../ui/models/static_model_page.cpp" line="312"/>
+        <source>Rank</source>
+        <translation>Rango</translation>
     </message>
     <message>
         <location filename="../ui/models/static_model_page.cpp" line="313"/>
-        <source>scaled</source>
-        <translation>escalado</translation>
+        <source>cond(X)</source>
+        <translation>cond(X)</translation>
     </message>
     <message>
         <location filename="../ui/models/static_model_page.cpp" line="313"/>
@@ -3008,113 +3013,113 @@
         <translation>%1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="112"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="113"/>
         <source>Column &quot;%1&quot; of results.csv</source>
         <translation>Columna «%1» de results.csv</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
         <source>Test</source>
         <translation>Ensayo</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
         <source>b (deg)</source>
         <translation>b (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
         <source>Forward (N)</source>
         <translation>Avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
         <source>Side (N)</source>
         <translation>Lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
         <source>Forward SD (N)</source>
         <translation>Desv. típ. avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
         <source>Side SD (N)</source>
         <translation>Desv. típ. lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
         <source>Magnitude (N)</source>
         <translation>Magnitud (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
         <source>Angle (deg)</source>
         <translation>Ángulo (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
         <source>Cycles</source>
         <translation>Ciclos</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
         <source>Samples</source>
         <translation>Muestras</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Mean forward force, b = %1 deg</source>
         <translation>Fuerza de avance media, b = %1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
         <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="135"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
         <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>a (deg)</source>
         <translation>a (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>forward (N)</source>
         <translation>avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Mean side force, b = %1 deg</source>
         <translation>Fuerza lateral media, b = %1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="198"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="203"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="199"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="204"/>
         <source>Export results CSV</source>
         <translation>Exportar resultados CSV</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="200"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="201"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="209"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="212"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="210"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="213"/>
         <source>Export heatmaps</source>
         <translation>Exportar mapas de calor</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="209"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="210"/>
         <source>Images (*.png *.svg)</source>
         <translation>Imágenes (*.png *.svg)</translation>
     </message>
@@ -3234,37 +3239,37 @@
 <context>
     <name>finlab::ui::SweepWizard</name>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="23"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="22"/>
         <source>Sweep</source>
         <translation>Barrido</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="43"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="42"/>
         <source>Connect the rig the session was recorded on first.</source>
         <translation>Conecte primero el banco en el que se grabó la sesión.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="60"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="68"/>
         <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
         <translation>%1/metadata.json: la sesión se inició con %2 = %3, el banco conectado tiene %4; conecte el mismo banco para reanudarla.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="66"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="51"/>
         <source>The sweep in %1 is complete (%2 tests): nothing is left to resume.</source>
         <translation>El barrido en %1 está completo (%2 ensayos): no queda nada por reanudar.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="92"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="91"/>
         <source>%1: not a sweep session (%2)</source>
         <translation>%1: no es una sesión de barrido (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="100"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="99"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="107"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="106"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: la sesión aún no tiene ningún ensayo completado</translation>
     </message>
@@ -3303,18 +3308,18 @@
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="163"/>
-        <source>a [deg]</source>
-        <translation>a [grados]</translation>
+        <source>a (deg)</source>
+        <translation>a (grados)</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="164"/>
-        <source>b [deg]</source>
-        <translation>b [grados]</translation>
+        <source>b (deg)</source>
+        <translation>b (grados)</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="165"/>
-        <source>f [Hz]</source>
-        <translation>f [Hz]</translation>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
     </message>
     <message>
         <location filename="../ui/tail_panel.cpp" line="166"/>
@@ -3414,293 +3419,365 @@
 <context>
     <name>finlab::ui::TuningPanel</name>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="190"/>
-        <source>%1 / %2</source>
-        <translation>%1 / %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="191"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="198"/>
         <source>K %1 N/deg, τ %2 s, L %3 s</source>
         <translation>K %1 N/grado, τ %2 s, L %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="338"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
         <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
         <translation>Cargue un modelo FOPDT (un JSON de fit-step, o «Ajustar un controlador con este modelo…» en la vista de modelos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
         <source> rad/s</source>
         <translation> rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="359"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
         <source> deg/N</source>
         <translation> grados/N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="360"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="362"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="363"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="382"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="383"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="364"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
         <source> N</source>
         <translation> N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="368"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="369"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="388"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="389"/>
         <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
         <translation>INESTABLE: el lazo no tiene margen de fase positivo o su margen de ganancia es menor que 1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="398"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="399"/>
         <source>reference</source>
         <translation>referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="398"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="399"/>
         <source>force on the model</source>
         <translation>fuerza sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="400"/>
         <source>Simulated step to %1 N</source>
         <translation>Escalón simulado a %1 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="381"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="401"/>
         <source>Simulated half-sine %1 → %2 N, period %3 s</source>
         <translation>Semiseno simulado %1 → %2 N, periodo %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="404"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="404"/>
         <source>force (N)</source>
         <translation>fuerza (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="415"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="435"/>
         <source>Load a FOPDT model first</source>
         <translation>Cargue primero un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="422"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="442"/>
         <source>%1 by hand</source>
         <translation>%1 a mano</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="437"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>La prealimentación necesita un modelo estático: cargue un JSON de finlab fit</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
         <source>Open a FOPDT model</source>
         <translation>Abrir un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="452"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
         <source>Model JSON (*.json)</source>
         <translation>JSON de modelo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="460"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
         <source>Open a static model</source>
         <translation>Abrir un modelo estático</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="475"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
+        <source>SIMC (Skogestad)</source>
+        <translation>SIMC (Skogestad)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <source>IMC</source>
+        <translation>IMC</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
+        <source>AMIGO</source>
+        <translation>AMIGO</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
+        <source>Ziegler–Nichols, step response</source>
+        <translation>Ziegler–Nichols, respuesta al escalón</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="500"/>
+        <source>Ziegler–Nichols, ultimate cycle</source>
+        <translation>Ziegler–Nichols, ciclo último</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <source>Cohen–Coon</source>
+        <translation>Cohen–Coon</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
+        <source>IMC with the Smith predictor</source>
+        <translation>IMC con el predictor de Smith</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="504"/>
+        <source>By hand</source>
+        <translation>A mano</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="512"/>
+        <source>The paper&apos;s %1, Kp %2</source>
+        <translation>%1 del artículo, Kp %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="513"/>
+        <source>The paper&apos;s %1, Kp %2, Ki %3</source>
+        <translation>%1 del artículo, Kp %2, Ki %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="521"/>
+        <source>The gains as typed: finlab track --gains KP,KI,KD</source>
+        <translation>Las ganancias escritas: finlab track --gains KP,KI,KD</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="523"/>
+        <source>On the command line: finlab tune --smith</source>
+        <translation>En la línea de órdenes: finlab tune --smith</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="525"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <source>On the command line: finlab track --controller %1</source>
+        <translation>En la línea de órdenes: finlab track --controller %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
+        <source>On the command line: finlab tune --rule %1</source>
+        <translation>En la línea de órdenes: finlab tune --rule %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Modelo K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="477"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
         <source>No model</source>
         <translation>Sin modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="478"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
         <source>Load FOPDT model…</source>
         <translation>Cargar modelo FOPDT…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="479"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controlador (forma paralela, segundos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
         <source>Type</source>
         <translation>Tipo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="481"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="537"/>
         <source>Tuning</source>
         <translation>Ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (grados/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (grados/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (grados s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="482"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="484"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Prealimentación (inversa del modelo estático)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="485"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
         <source>Dead-time compensation (Smith predictor)</source>
         <translation>Compensación del tiempo muerto (predictor de Smith)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
         <source>Load static model…</source>
         <translation>Cargar modelo estático…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="488"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>En el banco la prealimentación invierte un modelo de finlab fit; sobre el modelo simulado es r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="489"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
         <source>Loop on the model</source>
         <translation>Lazo sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
+        <source>The tuning rules of finlab tune, IMC on the delay-free model with the Smith predictor, the paper&apos;s gains, or by hand (edit the gains)</source>
+        <translation>Las reglas de sintonía de finlab tune, IMC sobre el modelo sin retardo con el predictor de Smith, las ganancias del artículo, o a mano (editar las ganancias)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
         <source>Phase margin</source>
         <translation>Margen de fase</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="197"/>
+        <source>from %1 to %2</source>
+        <translation>de %1 a %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
         <source>Gain margin</source>
         <translation>Margen de ganancia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
         <source>Crossover</source>
         <translation>Cruce</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="490"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
         <source>Ultimate gain</source>
         <translation>Ganancia última</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
         <source>Ultimate period</source>
         <translation>Periodo último</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
         <source>Step overshoot</source>
         <translation>Sobreimpulso al escalón</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="491"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
         <source>Step rise (10–90 %)</source>
         <translation>Subida al escalón (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
         <source>Step settling (2 %)</source>
         <translation>Establecimiento al escalón (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="492"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
         <source>Half-sine RMSE</source>
         <translation>RMSE del semiseno</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Leer un modelo FOPDT: el JSON de finlab fit-step o de la vista de modelos</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="495"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI o PID, forma paralela: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
-        <source>The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith predictor), the paper&apos;s gains, or manual (edit the gains)</source>
-        <translation>Las reglas de ajuste de finlab tune, smith-imc (IMC sobre el modelo sin retardo, con el predictor de Smith), las ganancias del artículo, o manual (editar las ganancias)</translation>
-    </message>
-    <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Sumar a la orden la inversa del modelo estático (los controladores ff- de finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="567"/>
         <source>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</source>
         <translation>Dar al controlador la fuerza que el modelo predice una vez pasado su tiempo muerto (los controladores smith- de finlab track); los márgenes son los del lazo con el predictor</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="569"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Leer un modelo estático (JSON de finlab fit) para la prealimentación en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="570"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Ganancia proporcional, grados de amplitud por N de error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="571"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Ganancia integral, grados por N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="504"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="572"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Ganancia derivativa, grados·s por N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="505"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="573"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Constante de tiempo del filtro derivativo (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="506"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="574"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Respuesta al escalón en lazo cerrado simulada sobre el modelo, con el retardo exacto</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="507"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="575"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Respuesta en lazo cerrado a la referencia semiseno simulada sobre el modelo</translation>
     </message>

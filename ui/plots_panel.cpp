@@ -182,18 +182,18 @@ void PlotsPanel::retranslate()
     export_data_->setToolTip(tr("Save the data behind the active plot (visible range or all) as CSV"));
     hint_->setText(tr("wheel: zoom · drag: pan · click / shift+click: cursors"));
     hint_->setToolTip(hint_->text());
-    const QString t = tr("t [s]");
+    const QString t = tr("t (s)");
     plots_[0]->setTitle(tr("Raw forces"));
-    plots_[0]->setAxisTitles(t, tr("force [N]"));
+    plots_[0]->setAxisTitles(t, tr("force (N)"));
     plots_[1]->setTitle(tr("Raw torques"));
-    plots_[1]->setAxisTitles(t, tr("torque [N·m]"));
+    plots_[1]->setAxisTitles(t, tr("torque (N·m)"));
     plots_[2]->setTitle(tr("Forward and lateral force"));
-    plots_[2]->setAxisTitles(t, tr("force [N]"));
+    plots_[2]->setAxisTitles(t, tr("force (N)"));
     plots_[3]->setTitle(tr("Commanded tail angle"));
-    plots_[3]->setAxisTitles(t, tr("θ [deg]"));
+    plots_[3]->setAxisTitles(t, tr("θ (deg)"));
     plots_[2]->setSeriesLabels({tr("forward"), tr("lateral"), tr("forward (cycle)"), tr("lateral (cycle)")});
     plots_[3]->setSeriesLabels({tr("θ commanded")});
-    polar_->setTitle(tr("Cycle-mean force [N], 0° = forward"));
+    polar_->setTitle(tr("Cycle-mean force (N), 0° = forward"));
     polar_->setLabels(tr("latest cycle"), tr("cycle means in the window"), QString());
     for (ChartView* v : allViews())
         v->setToolTip(tr("Click to make this the active plot (statistics, export)"));

@@ -160,9 +160,9 @@ void TailPanel::changeEvent(QEvent* e)
 
 void TailPanel::retranslate()
 {
-    a_.label->setText(tr("a [deg]"));
-    b_.label->setText(tr("b [deg]"));
-    f_.label->setText(tr("f [Hz]"));
+    a_.label->setText(tr("a (deg)"));
+    b_.label->setText(tr("b (deg)"));
+    f_.label->setText(tr("f (Hz)"));
     a_.spin->setToolTip(tr("Amplitude of the tail's oscillation"));
     a_.slider->setToolTip(a_.spin->toolTip());
     b_.spin->setToolTip(tr("Offset of the oscillation: steers the robot left or right"));

@@ -309,8 +309,8 @@ void StaticModelPage::retranslate()
     data_plot_->setToolTip(tr("The target column and the selected basket's model on the same rows"));
     residual_plot_->setToolTip(tr("Data minus model for the selected basket"));
     save_button_->setToolTip(tr("Writes the comparison JSON (as finlab fit --compare --json) into the session folder"));
-    table_->setHorizontalHeaderLabels({tr("basket"), tr("rank"), tr("MAE %"), tr("CV MAE %"), tr("±"), tr("R²"), tr("AIC"),
-                                       tr("cond(X)"), tr("scaled"), tr("cond(XᵀX)"), tr("scaled"), QString()});
+    table_->setHorizontalHeaderLabels({tr("Basket"), tr("Rank"), tr("MAE %"), tr("CV MAE %"), tr("±"), tr("R²"), tr("AIC"),
+                                       tr("cond(X)"), tr("Scaled"), tr("cond(XᵀX)"), tr("Scaled"), QString()});
     if (!comparison_.fits.empty())
         fillTable();
 }

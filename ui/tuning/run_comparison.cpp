@@ -97,6 +97,15 @@ void RunComparison::addRun(TrackingRunRecord run)
     updateButtons();
 }
 
+QString RunComparison::controllerTitle(const QString& controller)
+{
+    // "smith-ff-pi" -> "Smith-FF-PI", as the paper writes FF-PI.
+    QStringList parts = controller.split(QLatin1Char('-'));
+    for (QString& part : parts)
+        part = part == QLatin1String("smith") ? QStringLiteral("Smith") : part.toUpper();
+    return parts.join(QLatin1Char('-'));
+}
+
 void RunComparison::fillRow(int row)
 {
     const TrackingRunRecord& r = runs_[row];
@@ -106,7 +115,7 @@ void RunComparison::fillRow(int row)
     const QString name = r.result.completed ? r.name : tr("%1 (stopped)").arg(r.name);
     const std::pair<QString, double> cells[ColumnCount] = {
         {name, NAN},
-        {r.info.controller, NAN},
+        {controllerTitle(r.info.controller), NAN},
         {QString::number(gains.Kp, 'g', 4), gains.Kp},
         {QString::number(gains.Ki, 'g', 4), gains.Ki},
         {QString::number(gains.Kd, 'g', 4), gains.Kd},
@@ -123,7 +132,9 @@ void RunComparison::fillRow(int row)
             item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
             item->setCheckState(Qt::Checked);
             item->setToolTip(r.saved_dir.isEmpty() ? tr("Not saved") : tr("Saved in %1").arg(QDir::toNativeSeparators(r.saved_dir)));
-        } else if (c != Controller && c != Reference) {
+        } else if (c == Controller) {
+            item->setToolTip(tr("On the command line: finlab track --controller %1").arg(r.info.controller));
+        } else if (c != Reference) {
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         }
         table_->setItem(row, c, item);
@@ -236,9 +247,9 @@ void RunComparison::changeEvent(QEvent* e)
 
 void RunComparison::retranslate()
 {
-    table_->setHorizontalHeaderLabels({tr("run"), tr("controller"), tr("Kp"), tr("Ki"), tr("Kd"), tr("reference"),
-                                       tr("RMSE (N)"), tr("IAE (N s)"), tr("max |e| after 1st cycle"),
-                                       tr("RMSE after 1st cycle"), tr("saturated (s)")});
+    table_->setHorizontalHeaderLabels({tr("Run"), tr("Controller"), tr("Kp"), tr("Ki"), tr("Kd"), tr("Reference"),
+                                       tr("RMSE (N)"), tr("IAE (N s)"), tr("Max |e| after 1st cycle (N)"),
+                                       tr("RMSE after 1st cycle (N)"), tr("Saturated (s)")});
     remove_->setText(tr("Remove run"));
     remove_->setToolTip(tr("Remove the selected run from the comparison; its session folder stays"));
     save_->setText(tr("Save run…"));

@@ -42,6 +42,8 @@ public:
     QString statusText() const;
     QTableWidget* table() const { return table_; }
     PlotView* overlayPlot() const { return plot_; }
+    // The Controller column's words for a `finlab track --controller` name: "ff-pi" -> "FF-PI".
+    static QString controllerTitle(const QString& controller);
 
 protected:
     void changeEvent(QEvent* e) override;

@@ -9,6 +9,7 @@
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QHash>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -32,6 +33,7 @@ const QStringList kFigureKeys{"pm", "gm", "ms", "wc", "ku", "pu", "overshoot", "
 const QStringList kPaperPresets{"paper-p100", "paper-p109", "paper-p120", "paper-pi", "paper-ff-p", "paper-ff-pi"};
 // IMC on the delay-free model with the Smith predictor ticked: `finlab tune --smith`.
 const QString kSmithRule = QStringLiteral("smith-imc");
+const QString kManual = QStringLiteral("manual");
 
 // As `finlab tune` prints its figures.
 QString num(double v, int precision = 4)
@@ -78,16 +80,20 @@ void TuningPanel::buildControls()
     rule_label_ = new QLabel(controller_group_);
     type_box_ = new QComboBox(controller_group_);
     type_box_->setObjectName("controllerType");
-    type_box_->addItems({"p", "pi", "pid"});
+    // Each item holds the command line's name as its data and shows a title (retranslate).
+    for (const char* type : {"p", "pi", "pid"})
+        type_box_->addItem(QString(), QString::fromLatin1(type));
     type_box_->setCurrentIndex(1);
     rule_box_ = new QComboBox(controller_group_);
     rule_box_->setObjectName("tuningRule");
-    rule_box_->addItems(tuningRuleNames());
-    rule_box_->addItem(kSmithRule);
+    for (const QString& rule : tuningRuleNames())
+        rule_box_->addItem(QString(), rule);
+    rule_box_->addItem(QString(), kSmithRule);
     rule_box_->insertSeparator(rule_box_->count());
-    rule_box_->addItems(kPaperPresets);
+    for (const QString& preset : kPaperPresets)
+        rule_box_->addItem(QString(), preset);
     rule_box_->insertSeparator(rule_box_->count());
-    rule_box_->addItem(QStringLiteral("manual"));
+    rule_box_->addItem(QString(), kManual);
     feedforward_ = new QCheckBox(controller_group_);
     feedforward_->setObjectName("feedforward");
     smith_ = new QCheckBox(controller_group_);
@@ -171,9 +177,9 @@ void TuningPanel::buildControls()
     connect(smith_, &QCheckBox::toggled, this, [this](bool on) {
         // Without the predictor, smith-imc's gains are no longer what the rule means: they stay,
         // as gains set by hand.
-        if (!on && rule_box_->currentText() == kSmithRule) {
+        if (!on && rule() == kSmithRule) {
             const QSignalBlocker quiet(rule_box_);
-            rule_box_->setCurrentText(QStringLiteral("manual"));
+            rule_box_->setCurrentIndex(rule_box_->findData(kManual));
         }
         updateAnalysis();
     });
@@ -187,7 +193,8 @@ void TuningPanel::setModel(const FopdtModel& model)
 {
     plant_ = FopdtPlant{model.K, model.tau_s, model.L_s, model.fit_percent};
     has_model_ = true;
-    model_source_ = model.output.isEmpty() ? QString() : tr("%1 / %2").arg(model.output, model.input);
+    // The step record's columns, input to output.
+    model_source_ = model.output.isEmpty() ? QString() : tr("from %1 to %2").arg(model.input, model.output);
     model_label_->setText(tr("K %1 N/deg, τ %2 s, L %3 s").arg(num(plant_.K), num(plant_.tau_s), num(plant_.L_s))
                           + (model_source_.isEmpty() ? QString() : QStringLiteral("\n") + model_source_));
     applyRule();
@@ -223,7 +230,7 @@ bool TuningPanel::loadStaticModel(const QString& path, QString* error)
 
 bool TuningPanel::setRule(const QString& name)
 {
-    const int i = rule_box_->findText(name);
+    const int i = name.isEmpty() ? -1 : rule_box_->findData(name);
     if (i < 0)
         return false;
     rule_box_->setCurrentIndex(i);
@@ -231,9 +238,15 @@ bool TuningPanel::setRule(const QString& name)
     return true;
 }
 
-QString TuningPanel::rule() const { return rule_box_->currentText(); }
+QString TuningPanel::rule() const { return rule_box_->currentData().toString(); }
 
-void TuningPanel::setControllerType(const QString& type) { type_box_->setCurrentText(type); }
+void TuningPanel::setControllerType(const QString& type)
+{
+    if (const int i = type_box_->findData(type); i >= 0)
+        type_box_->setCurrentIndex(i);
+}
+
+QString TuningPanel::controllerType() const { return type_box_->currentData().toString(); }
 
 void TuningPanel::setFeedforward(bool on) { feedforward_->setChecked(on); }
 
@@ -244,7 +257,7 @@ bool TuningPanel::smithPredictor() const { return smith_->isChecked(); }
 void TuningPanel::setGains(const PidGains& g)
 {
     rule_box_->blockSignals(true);
-    rule_box_->setCurrentText(QStringLiteral("manual"));
+    rule_box_->setCurrentIndex(rule_box_->findData(kManual));
     rule_box_->blockSignals(false);
     gains_ = g;
     Tf_s_ = 0.0;
@@ -254,8 +267,8 @@ void TuningPanel::setGains(const PidGains& g)
 
 void TuningPanel::applyRule()
 {
-    const QString name = rule_box_->currentText();
-    if (name == QLatin1String("manual")) {
+    const QString name = rule();
+    if (name == kManual) {
         gainsEdited();
         return;
     }
@@ -280,7 +293,7 @@ void TuningPanel::applyRule()
         if (!has_model_)
             return;
         ControllerType type;
-        parseControllerType(type_box_->currentText(), &type);
+        parseControllerType(controllerType(), &type);
         {
             const QSignalBlocker quiet(smith_);
             smith_->setChecked(true);
@@ -298,7 +311,7 @@ void TuningPanel::applyRule()
         TuningRule rule;
         ControllerType type;
         parseTuningRule(name, &rule);
-        parseControllerType(type_box_->currentText(), &type);
+        parseControllerType(controllerType(), &type);
         TuningResult r;
         QString e;
         if (!tune(plant_, rule, type, {}, &r, &e)) {
@@ -328,9 +341,9 @@ void TuningPanel::showGains()
 void TuningPanel::gainsEdited()
 {
     // A hand edit leaves the rule: the gains are the spin boxes' from here.
-    if (rule_box_->currentText() != QLatin1String("manual")) {
+    if (rule() != kManual) {
         rule_box_->blockSignals(true);
-        rule_box_->setCurrentText(QStringLiteral("manual"));
+        rule_box_->setCurrentIndex(rule_box_->findData(kManual));
         rule_box_->blockSignals(false);
     }
     gains_ = {kp_->value(), ki_->value(), kd_->value()};
@@ -405,7 +418,7 @@ QString TuningPanel::statusText() const { return status_->text(); }
 QString TuningPanel::controllerName() const
 {
     return (smith_->isChecked() ? QStringLiteral("smith-") : QString())
-           + (feedforward_->isChecked() ? QStringLiteral("ff-") : QString()) + type_box_->currentText();
+           + (feedforward_->isChecked() ? QStringLiteral("ff-") : QString()) + controllerType();
 }
 
 bool TuningPanel::runOnRig(const QString& reference, double duration_s, double b_deg, double f_hz, QString* error)
@@ -424,14 +437,14 @@ bool TuningPanel::currentController(const RigLimits& limits, RigRunController* o
     }
     RigRunController c;
     c.controller = controllerName();
-    const QString rule_name = rule_box_->currentText();
+    const QString rule_name = rule();
     c.name = kPaperPresets.contains(rule_name)      ? rule_name
-             : rule_name == QLatin1String("manual") ? tr("%1 by hand").arg(c.controller)
+             : rule_name == kManual                  ? tr("%1 by hand").arg(c.controller)
              : rule_name == kSmithRule              ? QStringLiteral("%1 imc").arg(c.controller)  // "smith-pi imc"
                                                     : QStringLiteral("%1 %2").arg(c.controller, rule_name);
     // In the saved run's files, as `finlab track` words its own.
     c.gains_source = kPaperPresets.contains(rule_name)      ? QStringLiteral("paper")
-                     : rule_name == QLatin1String("manual") ? QStringLiteral("set by hand")
+                     : rule_name == kManual                  ? QStringLiteral("set by hand")
                      : rule_name == kSmithRule              ? QStringLiteral("imc on the delay-free FOPDT")
                                                             : rule_name + QStringLiteral(" on the FOPDT");
     c.gains = gains_;
@@ -477,6 +490,42 @@ void TuningPanel::changeEvent(QEvent* e)
         retranslate();
 }
 
+QString TuningPanel::ruleTitle(const QString& rule)
+{
+    const QHash<QString, QString> titles{
+        {"simc", tr("SIMC (Skogestad)")},
+        {"imc", tr("IMC")},
+        {"amigo", tr("AMIGO")},
+        {"zn", tr("Ziegler–Nichols, step response")},
+        {"zn-ultimate", tr("Ziegler–Nichols, ultimate cycle")},
+        {"cc", tr("Cohen–Coon")},
+        {"pm", tr("Phase margin")},
+        {kSmithRule, tr("IMC with the Smith predictor")},
+        {kManual, tr("By hand")},
+    };
+    if (const auto it = titles.find(rule); it != titles.end())
+        return it.value();
+    ControllerSpec spec;
+    QString error;
+    if (kPaperPresets.contains(rule) && parseControllerSpec(rule, &spec, &error) && spec.preset) {
+        const QString type = (spec.feedforward ? QStringLiteral("FF-") : QString()) + controllerTypeName(spec.type).toUpper();
+        return spec.type == ControllerType::P ? tr("The paper's %1, Kp %2").arg(type).arg(spec.preset->Kp)
+                                              : tr("The paper's %1, Kp %2, Ki %3").arg(type).arg(spec.preset->Kp).arg(spec.preset->Ki);
+    }
+    return rule;
+}
+
+QString TuningPanel::ruleCommand(const QString& rule)
+{
+    if (rule == kManual)
+        return tr("The gains as typed: finlab track --gains KP,KI,KD");
+    if (rule == kSmithRule)
+        return tr("On the command line: finlab tune --smith");
+    if (kPaperPresets.contains(rule))
+        return tr("On the command line: finlab track --controller %1").arg(rule);
+    return tr("On the command line: finlab tune --rule %1").arg(rule);
+}
+
 void TuningPanel::retranslate()
 {
     model_group_->setTitle(tr("Model K e^(−Ls) / (τs + 1)"));
@@ -499,9 +548,21 @@ void TuningPanel::retranslate()
                                tr("Step settling (2 %)"), tr("Half-sine RMSE")};
     for (int i = 0; i < 10; ++i) figure_names_[i]->setText(names[i]);
     load_model_->setToolTip(tr("Read a FOPDT model: the JSON of finlab fit-step or of the model view"));
+    for (int i = 0; i < type_box_->count(); ++i) {
+        const QString type = type_box_->itemData(i).toString();
+        type_box_->setItemText(i, type.toUpper());
+        type_box_->setItemData(i, tr("On the command line: finlab track --controller %1").arg(type), Qt::ToolTipRole);
+    }
+    for (int i = 0; i < rule_box_->count(); ++i) {
+        const QString rule = rule_box_->itemData(i).toString();
+        if (rule.isEmpty())
+            continue;  // a separator
+        rule_box_->setItemText(i, ruleTitle(rule));
+        rule_box_->setItemData(i, ruleCommand(rule), Qt::ToolTipRole);
+    }
     type_box_->setToolTip(tr("P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt"));
-    rule_box_->setToolTip(tr("The tuning rules of finlab tune, smith-imc (IMC on the delay-free model, with the Smith "
-                             "predictor), the paper's gains, or manual (edit the gains)"));
+    rule_box_->setToolTip(tr("The tuning rules of finlab tune, IMC on the delay-free model with the Smith predictor, "
+                             "the paper's gains, or by hand (edit the gains)"));
     feedforward_->setToolTip(tr("Add the static model's inverse to the command (the ff- controllers of finlab track)"));
     smith_->setToolTip(tr("Feed the controller the force the model predicts once its dead time has passed (the smith- "
                           "controllers of finlab track); the margins are those of the loop with the predictor"));

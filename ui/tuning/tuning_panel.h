@@ -55,6 +55,10 @@ public:
     QString rule() const;
     // "p", "pi" or "pid".
     void setControllerType(const QString& type);
+    QString controllerType() const;
+    // What the rule box shows for a rule's command-line name, and the command it stands for.
+    static QString ruleTitle(const QString& rule);
+    static QString ruleCommand(const QString& rule);
     void setFeedforward(bool on);
     // A Smith predictor on the model: in the margins, the simulated responses and the run on the rig.
     void setSmithPredictor(bool on);

@@ -86,8 +86,8 @@ void ProfileResultPage::initializePage()
                                             state.step.kind == StepProfile::Kind::Offset ? QStringLiteral("b_deg")
                                                                                          : QStringLiteral("a_deg"));
         levels_->setColumnCount(6);
-        levels_->setHorizontalHeaderLabels({tr("step"), tr("at t (s)"), tr("magnitude before (N)"), tr("magnitude after (N)"),
-                                            tr("angle before (deg)"), tr("angle after (deg)")});
+        levels_->setHorizontalHeaderLabels({tr("Step"), tr("At t (s)"), tr("Magnitude before (N)"), tr("Magnitude after (N)"),
+                                            tr("Angle before (deg)"), tr("Angle after (deg)")});
         levels_->setRowCount(static_cast<int>(state.levels.size()));
         for (int k = 0; k < static_cast<int>(state.levels.size()); ++k) {
             const StepLevels& l = state.levels[k];
