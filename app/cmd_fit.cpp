@@ -5,7 +5,7 @@
 
 #include "command_line.h"
 #include "commands.h"
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include "identification/static_fit.h"
 #include "identification/static_fit_input.h"
 

@@ -6,7 +6,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "identification/fopdt_fit.h"
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include "identification/step_records.h"
 #include "io/csv_writer.h"
 

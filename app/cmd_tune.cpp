@@ -10,6 +10,7 @@
 #include "control/tuning.h"
 #include "control/tuning_responses.h"
 #include "io/csv_writer.h"
+#include "io/json_file.h"
 
 namespace finlab::cli {
 
@@ -156,7 +157,7 @@ int runTune(const QStringList& args)
     json.insert("simulation", QJsonObject{{"dt_s", 1e-3}, {"duration_s", duration}, {"a_max_deg", a_max},
                                           {"dead_time", "exact (transport delay, linear interpolation)"}});
 
-    if (p.isSet("json") && !writeJsonFile(p.value("json"), json, &message))
+    if (p.isSet("json") && !saveJsonFile(p.value("json"), json, &message))
         return fail(cmd, message, kRuntimeFailure);
     if (p.isSet("responses")) {
         CsvWriter csv;

@@ -12,6 +12,7 @@
 #include "experiments/profile_runner.h"
 #include "identification/fopdt_fit.h"
 #include "identification/static_fit.h"
+#include "io/json_file.h"
 #include "rig/acquisition.h"
 #include "rig/pipeline.h"
 #include "track_session.h"
@@ -85,7 +86,7 @@ int runTrackAuto(const TrackRequest& base, const QString& dir)
     if (!fitStaticModel(data, fit_options, &static_fit, &message))
         return fail(cmd, "static fit: " + message, kRuntimeFailure);
     const QString static_path = QDir(auto_dir).filePath("static.json");
-    if (!writeJsonFile(static_path, static_fit.toJson(), &message))
+    if (!saveJsonFile(static_path, static_fit.toJson(), &message))
         return fail(cmd, message, kRuntimeFailure);
 
     // 2. FOPDT from amplitude steps 25 -> 50 deg around the tracking range (item 10's test, moved
@@ -108,7 +109,7 @@ int runTrackAuto(const TrackRequest& base, const QString& dir)
         return fail(cmd, "FOPDT fit: " + message, kRuntimeFailure);
     QJsonObject fopdt_json = fopdt_fit.model.toJson();
     const QString fopdt_path = QDir(auto_dir).filePath("fopdt.json");
-    if (!writeJsonFile(fopdt_path, fopdt_json, &message))
+    if (!saveJsonFile(fopdt_path, fopdt_json, &message))
         return fail(cmd, message, kRuntimeFailure);
     const FopdtPlant plant{fopdt_fit.model.K, fopdt_fit.model.tau_s, fopdt_fit.model.L_s, fopdt_fit.model.fit_percent};
     out() << "identified: static " << termNames(static_fit.model.terms).join(", ") << " (MAE "
@@ -127,7 +128,7 @@ int runTrackAuto(const TrackRequest& base, const QString& dir)
     if (!fitStaticModel(data, paper_options, &paper_fit, &message))
         return fail(cmd, "static fit {a, b}: " + message, kRuntimeFailure);
     const QString paper_static_path = QDir(auto_dir).filePath("static_paper_basket.json");
-    if (!writeJsonFile(paper_static_path, paper_fit.toJson(), &message))
+    if (!saveJsonFile(paper_static_path, paper_fit.toJson(), &message))
         return fail(cmd, message, kRuntimeFailure);
     auto paper_feedforward = std::make_shared<StaticModelFeedforward>(paper_fit.model, base.config.limits, paper_static_path);
 
@@ -213,7 +214,7 @@ int runTrackAuto(const TrackRequest& base, const QString& dir)
         {"paper_ff_pi_on_cubic_model", QJsonObject{{"rmse_N", jsonNumber(paper_cubic_outcome.metrics.rmse_N)}}},
         {"rmse_ratio", jsonNumber(ratio)},
         {"candidates", tried}};
-    if (!writeJsonFile(QDir(dir).filePath("comparison.json"), comparison, &message))
+    if (!saveJsonFile(QDir(dir).filePath("comparison.json"), comparison, &message))
         return fail(cmd, message, kRuntimeFailure);
     out() << "auto: " << best_req.gains_source << " (Kp " << g.Kp << ", Ki " << g.Ki << ", Kd " << g.Kd
           << ", preview " << best_req.config.preview_s << " s, lag " << best_req.config.ff_lag_s << " s): rmse "

@@ -7,6 +7,7 @@
 #include "command_rig.h"
 #include "control/tracking_files.h"
 #include "io/csv_writer.h"
+#include "io/json_file.h"
 
 namespace finlab::cli {
 
@@ -110,7 +111,7 @@ int runTrackSession(const TrackRequest& req, const QString& dir, TrackOutcome* o
     const TrackingMetrics m = run.metrics;
     outcome->metrics = m;
 
-    if (!writeJsonFile(QDir(dir).filePath("metrics.json"), trackingMetricsJson(info, c, m, run.completed), &message))
+    if (!saveJsonFile(QDir(dir).filePath("metrics.json"), trackingMetricsJson(info, c, m, run.completed), &message))
         return fail(cmd, message, kRuntimeFailure);
     if (!csv_ok)
         return fail(cmd, csv_error, kRuntimeFailure);

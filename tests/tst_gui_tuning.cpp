@@ -21,7 +21,7 @@
 #include "control/smith_predictor.h"
 #include "control/tracking_files.h"
 #include "control/tuning.h"
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include "io/csv_table.h"
 #include "plot/plot_view.h"
 #include "rig/sim/sim_rig.h"

@@ -1,7 +1,5 @@
 #include "control/controller_spec.h"
 
-#include <QJsonDocument>
-#include <QSaveFile>
 #include <cmath>
 
 namespace finlab {
@@ -114,21 +112,6 @@ QJsonObject metricsJson(const TrackingMetrics& m)
             {"rmse_after_first_cycle_N", jsonNumber(m.rmse_after_first_cycle_N)},
             {"saturated_s", m.saturated_s},
             {"samples", static_cast<qint64>(m.samples)}};
-}
-
-bool writeJsonFile(const QString& path, const QJsonObject& o, QString* error)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
-        return false;
-    }
-    f.write(QJsonDocument(o).toJson(QJsonDocument::Indented));
-    if (!f.commit()) {
-        *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
-        return false;
-    }
-    return true;
 }
 
 }  // namespace finlab

@@ -37,7 +37,5 @@ QJsonValue jsonNumber(double v);
 QJsonObject gainsJson(const PidGains& g);
 QJsonObject figuresJson(const LoopFigures& f);
 QJsonObject metricsJson(const TrackingMetrics& m);
-// Whole-file write through QSaveFile, so a crash never leaves half a file.
-bool writeJsonFile(const QString& path, const QJsonObject& o, QString* error);
 
 }  // namespace finlab

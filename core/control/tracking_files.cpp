@@ -5,6 +5,7 @@
 
 #include "control/controller_spec.h"
 #include "io/csv_writer.h"
+#include "io/json_file.h"
 
 namespace finlab {
 
@@ -80,7 +81,7 @@ bool saveTrackingRun(const QString& dir, const TrackingRunInfo& info, const Trac
     }
     if (!csv.close(error))
         return false;
-    return writeJsonFile(QDir(dir).filePath("metrics.json"), trackingMetricsJson(info, c, run.metrics, run.completed),
+    return saveJsonFile(QDir(dir).filePath("metrics.json"), trackingMetricsJson(info, c, run.metrics, run.completed),
                          error);
 }
 

@@ -1,6 +1,6 @@
 #include "identification/fopdt_model.h"
 
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include <QJsonDocument>
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 #include "identification/static_model.h"
 
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include <QJsonArray>
 #include <QJsonDocument>
 

@@ -18,7 +18,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include "plot/plot_view.h"
 
 namespace finlab::ui {

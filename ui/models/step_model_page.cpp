@@ -13,7 +13,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "identification/model_files.h"
+#include "io/json_file.h"
 #include "identification/step_records.h"
 #include "plot/plot_view.h"
 

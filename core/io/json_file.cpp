@@ -1,4 +1,4 @@
-#include "identification/model_files.h"
+#include "io/json_file.h"
 
 #include <QFile>
 #include <QJsonDocument>
