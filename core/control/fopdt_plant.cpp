@@ -1,9 +1,9 @@
 #include "control/fopdt_plant.h"
 
-#include <QFile>
-#include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
+
+#include "io/json_file.h"
 
 namespace finlab {
 
@@ -23,19 +23,9 @@ QString FopdtPlant::check() const
 
 bool FopdtPlant::readJson(const QString& path, FopdtPlant* out, QString* error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, file.errorString());
+    QJsonObject o;
+    if (!loadJsonFile(path, &o, error))
         return false;
-    }
-    QJsonParseError parse{};
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
-    if (parse.error != QJsonParseError::NoError || !doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2 at offset %3)")
-                     .arg(path, parse.errorString()).arg(parse.offset);
-        return false;
-    }
-    const QJsonObject o = doc.object();
     const QString kind = o.value("kind").toString();
     if (kind != QLatin1String("fopdt")) {
         *error = QStringLiteral("%1: field \"kind\" is '%2', not 'fopdt' (give the output of finlab fit-step)")

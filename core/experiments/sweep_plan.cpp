@@ -1,13 +1,12 @@
 #include "experiments/sweep_plan.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <algorithm>
 #include <cmath>
 
 #include "experiments/builtin_plans.h"
+#include "io/json_file.h"
 
 namespace finlab {
 
@@ -322,21 +321,11 @@ bool SweepPlan::fromJson(const QJsonObject& json, const RigLimits& rig_limits, S
 
 bool SweepPlan::load(const QString& path, const RigLimits& rig_limits, SweepPlan* plan, QString* error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open (%2)").arg(path, file.errorString());
+    QJsonObject o;
+    if (!loadJsonFile(path, &o, error))
         return false;
-    }
-    QJsonParseError parse;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
-    if (parse.error != QJsonParseError::NoError || !doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2 at offset %3)")
-                     .arg(path, parse.error != QJsonParseError::NoError ? parse.errorString() : "wrong type")
-                     .arg(parse.offset);
-        return false;
-    }
     QString why;
-    if (!fromJson(doc.object(), rig_limits, plan, &why)) {
+    if (!fromJson(o, rig_limits, plan, &why)) {
         *error = path + ": " + why;
         return false;
     }
@@ -345,17 +334,7 @@ bool SweepPlan::load(const QString& path, const RigLimits& rig_limits, SweepPlan
 
 bool SweepPlan::save(const QString& path, QString* error) const
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        *error = QStringLiteral("%1: cannot open (%2)").arg(path, file.errorString());
-        return false;
-    }
-    file.write(QJsonDocument(toJson()).toJson());
-    if (!file.commit()) {
-        *error = QStringLiteral("%1: cannot write (%2)").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    return saveJsonFile(path, toJson(), error);
 }
 
 QStringList SweepPlan::presetNames() { return {"paper", "adaptive"}; }

@@ -28,10 +28,14 @@ bool loadJsonFile(const QString& path, QJsonObject* o, QString* error)
         *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
         return false;
     }
-    QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    QJsonParseError parse{};
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
+    if (parse.error != QJsonParseError::NoError) {
+        *error = QStringLiteral("%1: not a JSON object (%2 at offset %3)").arg(path, parse.errorString()).arg(parse.offset);
+        return false;
+    }
     if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, pe.errorString());
+        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, doc.isArray() ? "an array" : "a value");
         return false;
     }
     *o = doc.object();

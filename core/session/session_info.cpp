@@ -9,27 +9,11 @@
 
 #include "experiments/sweep_plan.h"
 #include "experiments/sweep_session.h"
+#include "io/json_file.h"
 
 namespace finlab {
 
 namespace {
-
-bool readJsonObject(const QString& path, QJsonObject* out, QString* error)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open (%2)").arg(path, f.errorString());
-        return false;
-    }
-    QJsonParseError parse;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, parse.errorString());
-        return false;
-    }
-    *out = doc.object();
-    return true;
-}
 
 // What the list needs from a samples or tracking CSV without reading all of it (an hour of
 // samples is some 40 MB): the `# key: value` lines, the first and the last time, and whether the
@@ -148,7 +132,7 @@ bool readProfileRun(const QDir& d, const QJsonObject& meta, SessionInfo* info, Q
 bool readTracking(const QDir& d, SessionInfo* info, QString* error)
 {
     QJsonObject metrics;
-    if (!readJsonObject(d.filePath("metrics.json"), &metrics, error))
+    if (!loadJsonFile(d.filePath("metrics.json"), &metrics, error))
         return false;
     info->kind = SessionKind::Tracking;
     info->rig_metadata = metrics.value("rig").toObject();
@@ -206,7 +190,7 @@ bool readSessionInfo(const QString& dir, SessionInfo* info, QString* error)
     bool ok = false;
     if (QFile::exists(d.filePath("metadata.json"))) {
         QJsonObject meta;
-        if (!readJsonObject(d.filePath("metadata.json"), &meta, error))
+        if (!loadJsonFile(d.filePath("metadata.json"), &meta, error))
             return false;
         info->rig_metadata = meta.value("rig").toObject();
         info->fin = meta.value("fin").toString();
