@@ -183,6 +183,9 @@ private slots:
         QCOMPARE(table->item(0, 6)->text(), QString::number(v2, 'f', 4));
         QCOMPARE(table->item(0, 7)->text(), QString::number(v2 - v1, 'f', 4));
         QCOMPARE(table->horizontalHeaderItem(6)->text(), QString("Cursor 2"));
+        // Figures right-aligned, so their digits line up; the series' names left.
+        QCOMPARE(table->item(0, 5)->textAlignment(), int(Qt::AlignRight | Qt::AlignVCenter));
+        QVERIFY(!(table->item(0, 0)->textAlignment() & Qt::AlignRight));
         // Statistics of the visible window, as RunningStats computes them.
         const auto [first, last] = h.range(h.column("t_s"), x0, x1);
         const RunningStats s = windowStats(f, first, last);

@@ -749,6 +749,7 @@ private slots:
         for (int k = 0; k < 2; ++k) {
             const double shown_before = wizard.resultPage()->levelsTable()->item(k, 2)->data(Qt::UserRole).toDouble();
             const double shown_after = wizard.resultPage()->levelsTable()->item(k, 3)->data(Qt::UserRole).toDouble();
+            QCOMPARE(wizard.resultPage()->levelsTable()->item(k, 3)->textAlignment(), int(Qt::AlignRight | Qt::AlignVCenter));
             QVERIFY2(std::abs(shown_before - core[k].magnitude_before_N) < 2e-6,
                      qPrintable(QStringLiteral("%1 vs %2").arg(shown_before).arg(core[k].magnitude_before_N)));
             QVERIFY2(std::abs(shown_after - core[k].magnitude_after_N) < 2e-6,

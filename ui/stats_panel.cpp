@@ -61,8 +61,11 @@ void StatsPanel::show(ChartView* view)
                                 number(s.at_cursor[1]),   number(delta)};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = table_->item(r, c);
-            if (!item)
+            if (!item) {
                 table_->setItem(r, c, item = new QTableWidgetItem);
+                if (c > 0)  // the figures line up by their digits
+                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            }
             item->setText(cells[c]);
         }
     }

@@ -96,6 +96,7 @@ void ProfileResultPage::initializePage()
             for (int c = 0; c < 6; ++c) {
                 auto* item = new QTableWidgetItem(c < 2 ? QString::number(values[c]) : QString::number(values[c], 'f', 4));
                 item->setData(Qt::UserRole, values[c]);
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);  // figures line up by their digits
                 levels_->setItem(k, c, item);
             }
         }
