@@ -32,6 +32,7 @@
 #include "plot/nice_axis.h"
 #include "plot/plot_history.h"
 #include "plot/plot_view.h"
+#include "plot/polar_view.h"
 #include "plot/window_stats.h"
 #include "plots_panel.h"
 #include "recording_panel.h"
@@ -611,6 +612,28 @@ private slots:
         QCOMPARE(colours.size(), 10);
     }
 
+    // A plot with nothing to show yet has an empty legend (the cursors' lines are not series to
+    // the operator); once a source is set, its series and only those are in it.
+    void theCursorLinesAreNeverInTheLegend()
+    {
+        auto visibleMarkers = [](const PlotView& plot) {
+            QStringList names;
+            for (QLegendMarker* m : plot.chart()->legend()->markers())
+                if (m->isVisible())
+                    names << m->label();
+            return names;
+        };
+        PlotView plot;
+        plot.resize(400, 300);
+        plot.show();
+        QCoreApplication::processEvents();
+        QCOMPARE(visibleMarkers(plot), QStringList());
+        PlotHistory history(QStringList{"t_s", "y"});
+        plot.setSource(&history, "t_s", {{"y", "thrust"}});
+        QCoreApplication::processEvents();
+        QCOMPARE(visibleMarkers(plot), QStringList{"thrust"});
+    }
+
     // A run page's plot starts at the run (setEarliestX), to the bit: with a 60 s window and a
     // run from 964.35 s, (964.35 + 60) - 60 rounds to just below 964.35.
     void aPlotStartsNoEarlierThanItsEarliestX()
@@ -680,6 +703,31 @@ private slots:
         const auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
         QVERIFY(y && y->min() < 0.0);
         QCOMPARE(negativeZeroTicks(y), 0);
+    }
+
+    // The force vector's rings are labelled with what they are: each label, printed with the
+    // axis' decimals, reads back as its ring's radius (a quarter of 0.1 printed "0.03" before),
+    // with no decimal to spare; the outer ring holds the largest magnitude.
+    void polarRingsAreLabelledExactly()
+    {
+        for (double r : {0.0, 0.004, 0.09, 0.1, 0.13, 0.3, 0.5, 0.77, 1.0, 1.9, 4.2, 7.0, 19.0, 33.0, 95.0}) {
+            const PolarView::RingScale rings = PolarView::ringScale(r);
+            QVERIFY(rings.top >= r);
+            QVERIFY(rings.ticks >= 5 && rings.ticks <= 6);
+            bool every_last_decimal_zero = true;
+            for (int i = 0; i < rings.ticks; ++i) {
+                const double radius = fixedTickValue(0.0, rings.top, rings.ticks, i);
+                const QString label = QString::asprintf(qPrintable(QStringLiteral("%.%1f").arg(rings.decimals)), radius);
+                QVERIFY2(std::abs(label.toDouble() - radius) < 1e-9 * rings.top,
+                         qPrintable(QStringLiteral("r %1: ring %2 labelled %3").arg(r).arg(radius).arg(label)));
+                every_last_decimal_zero = every_last_decimal_zero && label.endsWith('0');
+            }
+            QVERIFY2(rings.decimals == 0 || !every_last_decimal_zero, qPrintable(QStringLiteral("r %1: a decimal too many").arg(r)));
+        }
+        QCOMPARE(PolarView::ringScale(0.09).top, 0.1);
+        QCOMPARE(PolarView::ringScale(0.09).decimals, 2);
+        QCOMPARE(PolarView::ringScale(0.77).top, 1.0);
+        QCOMPARE(PolarView::ringScale(0.77).decimals, 1);
     }
 
     // The live plots do not draw a line across a hole in the samples (a tare, an outage): each

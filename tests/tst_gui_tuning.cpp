@@ -105,6 +105,37 @@ private slots:
         QCOMPARE(RunComparison::controllerTitle("smith-ff-pi"), QString("Smith-FF-PI"));
     }
 
+    // Without a model the simulated plots are titled and their legends named; a refused rule
+    // (AMIGO has no P rule) leaves nothing of the last gains on show: figures, responses, titles.
+    void aRefusedRuleLeavesNothingOfTheLastGains()
+    {
+        RigSession session(simFactory());
+        TuningPanel panel(&session);
+        auto* step = panel.findChild<PlotView*>("simulatedStep");
+        QVERIFY(step);
+        QCOMPARE(step->title(), QString("Simulated step"));
+        QStringList names;
+        for (QAbstractSeries* series : step->chart()->series())
+            names << series->name();
+        QVERIFY2(names.contains("reference") && names.contains("force on the model"), qPrintable(names.join(",")));
+
+        QString error;
+        QVERIFY2(panel.loadModel(model_path_, &error), qPrintable(error));
+        panel.setControllerType("pi");
+        QVERIFY(panel.setRule("amigo"));
+        QVERIFY(step->title().startsWith("Simulated step to "));
+        QVERIFY(step->drawnPointCounts().value(1) > 10);
+        QVERIFY(!panel.figureText("pm").isEmpty());
+        panel.setControllerType("p");
+        QVERIFY2(!panel.statusText().isEmpty(), "amigo has no P rule");
+        QCOMPARE(panel.figureText("pm"), QString());
+        QCOMPARE(step->title(), QString("Simulated step"));
+        QCOMPARE(step->drawnPointCounts().value(1), qsizetype(0));
+        panel.setControllerType("pi");  // and back
+        QVERIFY(step->title().startsWith("Simulated step to "));
+        QVERIFY(!panel.figureText("pm").isEmpty());
+    }
+
     void everyRuleShowsFinlabTunesFigures()
     {
         RigSession session(simFactory());

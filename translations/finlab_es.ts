@@ -1194,17 +1194,17 @@
         <translation>Ángulo después (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_result_page.cpp" line="103"/>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="104"/>
         <source>Cycle-averaged forward force against a: r = %1.</source>
         <translation>Fuerza de avance promediada por ciclo frente a a: r = %1.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_result_page.cpp" line="105"/>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="106"/>
         <source>Lateral force against b: r = %1.</source>
         <translation>Fuerza lateral frente a b: r = %1.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_result_page.cpp" line="106"/>
+        <location filename="../ui/wizards/profile_result_page.cpp" line="107"/>
         <source>Fit the static models with: finlab fit --in %1/samples.csv</source>
         <translation>Ajuste los modelos estáticos con: finlab fit --in %1/samples.csv</translation>
     </message>
@@ -1767,7 +1767,7 @@
     <message>
         <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
         <source>forward cycle mean (N)</source>
-        <translation>media por ciclo de avance (N)</translation>
+        <translation>avance medio por ciclo (N)</translation>
     </message>
     <message>
         <location filename="../ui/tuning/run_comparison.cpp" line="196"/>
@@ -2432,67 +2432,67 @@
         <translation>La vista polar no tiene cursores; elija un gráfico temporal para las estadísticas</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="71"/>
+        <location filename="../ui/stats_panel.cpp" line="74"/>
         <source>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</source>
         <translation>Cursor 1: %1 s · cursor 2: %2 s · Δt = %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="73"/>
+        <location filename="../ui/stats_panel.cpp" line="76"/>
         <source>Click a plot for cursor 1, shift+click for cursor 2</source>
         <translation>Clic en un gráfico para el cursor 1, mayús+clic para el cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>SD</source>
         <translation>DE</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Min</source>
         <translation>Mín</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Max</source>
         <translation>Máx</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Cursor 1</source>
         <translation>Cursor 1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="87"/>
+        <location filename="../ui/stats_panel.cpp" line="90"/>
         <source>Cursor 2</source>
         <translation>Cursor 2</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="88"/>
+        <location filename="../ui/stats_panel.cpp" line="91"/>
         <source>Δ 2−1</source>
         <translation>Δ 2−1</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="89"/>
+        <location filename="../ui/stats_panel.cpp" line="92"/>
         <source>Statistics of the data visible in the active plot, and the values at the cursors</source>
         <translation>Estadísticas de los datos visibles en el gráfico activo y los valores en los cursores</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="90"/>
+        <location filename="../ui/stats_panel.cpp" line="93"/>
         <source>Time between the two cursors</source>
         <translation>Tiempo entre los dos cursores</translation>
     </message>
     <message>
-        <location filename="../ui/stats_panel.cpp" line="91"/>
+        <location filename="../ui/stats_panel.cpp" line="94"/>
         <source>The active plot</source>
         <translation>El gráfico activo</translation>
     </message>
@@ -3424,255 +3424,265 @@
         <translation>K %1 N/grado, τ %2 s, L %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="358"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
         <source>Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)</source>
         <translation>Cargue un modelo FOPDT (un JSON de fit-step, o «Ajustar un controlador con este modelo…» en la vista de modelos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="378"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="399"/>
         <source> rad/s</source>
         <translation> rad/s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="379"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="400"/>
         <source> deg/N</source>
         <translation> grados/N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="380"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="382"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="383"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="401"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="403"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="404"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="384"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="405"/>
         <source> N</source>
         <translation> N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="388"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="389"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="409"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="410"/>
         <source>UNSTABLE: the loop has no positive phase margin or a gain margin below 1</source>
         <translation>INESTABLE: el lazo no tiene margen de fase positivo o su margen de ganancia es menor que 1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="398"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="399"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="366"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="367"/>
         <source>reference</source>
         <translation>referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="398"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="399"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="366"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="367"/>
         <source>force on the model</source>
         <translation>fuerza sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="400"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="419"/>
         <source>Simulated step to %1 N</source>
         <translation>Escalón simulado a %1 N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="401"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="420"/>
         <source>Simulated half-sine %1 → %2 N, period %3 s</source>
         <translation>Semiseno simulado %1 → %2 N, periodo %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="404"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="371"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="404"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="361"/>
+        <source>Simulated step</source>
+        <translation>Escalón simulado</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="361"/>
+        <source>Simulated half-sine</source>
+        <translation>Semiseno simulado</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="371"/>
         <source>force (N)</source>
         <translation>fuerza (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="435"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="449"/>
         <source>Load a FOPDT model first</source>
         <translation>Cargue primero un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="442"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
         <source>%1 by hand</source>
         <translation>%1 a mano</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="457"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="471"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>La prealimentación necesita un modelo estático: cargue un JSON de finlab fit</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
         <source>Open a FOPDT model</source>
         <translation>Abrir un modelo FOPDT</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="472"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
         <source>Model JSON (*.json)</source>
         <translation>JSON de modelo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="480"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
         <source>Open a static model</source>
         <translation>Abrir un modelo estático</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="496"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="512"/>
         <source>SIMC (Skogestad)</source>
         <translation>SIMC (Skogestad)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="513"/>
         <source>IMC</source>
         <translation>IMC</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="498"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="514"/>
         <source>AMIGO</source>
         <translation>AMIGO</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="499"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="515"/>
         <source>Ziegler–Nichols, step response</source>
         <translation>Ziegler–Nichols, respuesta al escalón</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="500"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="516"/>
         <source>Ziegler–Nichols, ultimate cycle</source>
         <translation>Ziegler–Nichols, ciclo último</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="501"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="517"/>
         <source>Cohen–Coon</source>
         <translation>Cohen–Coon</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="503"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="519"/>
         <source>IMC with the Smith predictor</source>
         <translation>IMC con el predictor de Smith</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="504"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="520"/>
         <source>By hand</source>
         <translation>A mano</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="512"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="528"/>
         <source>The paper&apos;s %1, Kp %2</source>
         <translation>%1 del artículo, Kp %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="513"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
         <source>The paper&apos;s %1, Kp %2, Ki %3</source>
         <translation>%1 del artículo, Kp %2, Ki %3</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="521"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="537"/>
         <source>The gains as typed: finlab track --gains KP,KI,KD</source>
         <translation>Las ganancias escritas: finlab track --gains KP,KI,KD</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="523"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
         <source>On the command line: finlab tune --smith</source>
         <translation>En la línea de órdenes: finlab tune --smith</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="525"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="570"/>
         <source>On the command line: finlab track --controller %1</source>
         <translation>En la línea de órdenes: finlab track --controller %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="526"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
         <source>On the command line: finlab tune --rule %1</source>
         <translation>En la línea de órdenes: finlab tune --rule %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Modelo K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="533"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
         <source>No model</source>
         <translation>Sin modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="534"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
         <source>Load FOPDT model…</source>
         <translation>Cargar modelo FOPDT…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="535"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controlador (forma paralela, segundos)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="536"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
         <source>Type</source>
         <translation>Tipo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="537"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
         <source>Tuning</source>
         <translation>Ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (grados/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (grados/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (grados s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="538"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Prealimentación (inversa del modelo estático)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>Dead-time compensation (Smith predictor)</source>
         <translation>Compensación del tiempo muerto (predictor de Smith)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
         <source>Load static model…</source>
         <translation>Cargar modelo estático…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>En el banco la prealimentación invierte un modelo de finlab fit; sobre el modelo simulado es r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
         <source>Loop on the model</source>
         <translation>Lazo sobre el modelo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="580"/>
         <source>The tuning rules of finlab tune, IMC on the delay-free model with the Smith predictor, the paper&apos;s gains, or by hand (edit the gains)</source>
         <translation>Las reglas de sintonía de finlab tune, IMC sobre el modelo sin retardo con el predictor de Smith, las ganancias del artículo, o a mano (editar las ganancias)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="502"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="518"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Phase margin</source>
         <translation>Margen de fase</translation>
     </message>
@@ -3682,102 +3692,102 @@
         <translation>de %1 a %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Gain margin</source>
         <translation>Margen de ganancia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Crossover</source>
         <translation>Cruce</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="546"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
         <source>Ultimate gain</source>
         <translation>Ganancia última</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>Ultimate period</source>
         <translation>Periodo último</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>Step overshoot</source>
         <translation>Sobreimpulso al escalón</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>Step rise (10–90 %)</source>
         <translation>Subida al escalón (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
         <source>Step settling (2 %)</source>
         <translation>Establecimiento al escalón (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="548"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
         <source>Half-sine RMSE</source>
         <translation>RMSE del semiseno</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Leer un modelo FOPDT: el JSON de finlab fit-step o de la vista de modelos</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="579"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI o PID, forma paralela: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="582"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Sumar a la orden la inversa del modelo estático (los controladores ff- de finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="567"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="583"/>
         <source>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</source>
         <translation>Dar al controlador la fuerza que el modelo predice una vez pasado su tiempo muerto (los controladores smith- de finlab track); los márgenes son los del lazo con el predictor</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="569"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="585"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Leer un modelo estático (JSON de finlab fit) para la prealimentación en el banco</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="570"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="586"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Ganancia proporcional, grados de amplitud por N de error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="571"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="587"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Ganancia integral, grados por N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="572"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="588"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Ganancia derivativa, grados·s por N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="573"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="589"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Constante de tiempo del filtro derivativo (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="574"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="590"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Respuesta al escalón en lazo cerrado simulada sobre el modelo, con el retardo exacto</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="575"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="591"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Respuesta en lazo cerrado a la referencia semiseno simulada sobre el modelo</translation>
     </message>

@@ -33,6 +33,7 @@ PlotView::PlotView(QWidget* parent) : ChartView(new QChart, parent)
         line->attachAxis(x_axis_);
         line->attachAxis(y_axis_);
     }
+    raiseCursorLines();  // out of the legend before any source is set
 }
 
 void PlotView::setSource(const PlotHistory* history, const QString& x_column, const QList<SeriesSpec>& series)

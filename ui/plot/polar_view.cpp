@@ -4,6 +4,7 @@
 #include <QPolarChart>
 #include <QScatterSeries>
 #include <QValueAxis>
+#include <algorithm>
 #include <cmath>
 
 #include "io/csv_writer.h"
@@ -26,8 +27,10 @@ PolarView::PolarView(QWidget* parent) : ChartView(new QPolarChart, parent)
     angular_->setTickCount(9);
     angular_->setLabelFormat("%.0f");
     radial_ = new QValueAxis(this);
-    radial_->setRange(0, 1);
-    radial_->setLabelFormat("%.2f");
+    const RingScale rings = ringScale(0.0);
+    radial_->setRange(0, rings.top);
+    radial_->setTickCount(rings.ticks);
+    radial_->setLabelFormat(QStringLiteral("%.%1f").arg(rings.decimals));
     polar->addAxis(angular_, QPolarChart::PolarOrientationAngular);
     polar->addAxis(radial_, QPolarChart::PolarOrientationRadial);
     trail_ = new QScatterSeries(this);
@@ -102,12 +105,28 @@ void PolarView::refresh()
     }
     trail_->replace(trail);
     now_->replace(now);
-    // Round the radius up to a tidy 1-2-5 step so the rings do not jump at every refresh.
-    double top = 0.1;
-    for (double step : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
-        if ((top = step) >= r_max * 1.05)
+    const RingScale rings = ringScale(r_max * 1.05);
+    radial_->setRange(0, rings.top);
+    radial_->setTickCount(rings.ticks);
+    radial_->setLabelFormat(QStringLiteral("%.%1f").arg(rings.decimals));
+}
+
+PolarView::RingScale PolarView::ringScale(double r_max)
+{
+    // The radius rounded up to a tidy 1-2-5 value so the rings do not jump at every refresh,
+    // and rings on round steps (a fifth of 1 or 5, a quarter of 2): a quarter of 0.1 would be
+    // labelled 0.03 at two decimals. The labels carry the decimals the step needs, no more.
+    RingScale s;
+    for (double top : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+        s.top = top;
+        if (top >= r_max)
             break;
-    radial_->setRange(0, top);
+    }
+    const double mantissa = s.top / std::pow(10.0, std::floor(std::log10(s.top) + 1e-9));
+    s.ticks = std::abs(mantissa - 2.0) < 1e-9 ? 5 : 6;
+    const double step = s.top / (s.ticks - 1);
+    s.decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+    return s;
 }
 
 bool PolarView::exportCsv(const QString& path, bool visible_only, QString* error) const

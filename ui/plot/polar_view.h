@@ -23,6 +23,14 @@ public:
     // The latest cycle-mean vector drawn, NaN before the first whole cycle.
     double magnitudeN() const { return magnitude_; }
     double angleDeg() const { return angle_; }
+    // The rings for a largest magnitude: the outer radius, the number of rings with the centre,
+    // and the decimals of their labels.
+    struct RingScale {
+        double top = 0.1;
+        int ticks = 6;
+        int decimals = 2;
+    };
+    static RingScale ringScale(double r_max);
 
     void refresh() override;
     bool exportCsv(const QString& path, bool visible_only, QString* error) const override;

@@ -257,6 +257,7 @@ void RunComparison::retranslate()
                          "the Sessions browser and finlab report open it"));
     plot_->setToolTip(tr("The reference and the measured cycle-mean forward force of every ticked run"));
     plot_->setTitle(tr("Runs on the rig: reference and measured force"));
+    updateOverlay();  // the axes' titles and the reference's legend entry, runs or none
 }
 
 }  // namespace finlab::ui

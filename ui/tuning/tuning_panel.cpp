@@ -290,8 +290,10 @@ void TuningPanel::applyRule()
         gains_ = *spec.preset;
         Tf_s_ = 0.0;
     } else if (name == kSmithRule) {
-        if (!has_model_)
+        if (!has_model_) {
+            updateAnalysis();
             return;
+        }
         ControllerType type;
         parseControllerType(controllerType(), &type);
         {
@@ -300,9 +302,7 @@ void TuningPanel::applyRule()
         }
         const PidGains smith = smithGains(plant_, type, -1.0);  // λ = L, as finlab track's smith-* controllers
         if (const QString bad = tunedGainsProblem(kSmithRule, plant_, smith); !bad.isEmpty()) {
-            status_->setText(bad);
-            analysis_valid_ = false;
-            for (QLabel* l : figure_values_) l->clear();
+            clearAnalysis(bad);
             return;
         }
         gains_ = smith;
@@ -315,9 +315,7 @@ void TuningPanel::applyRule()
         TuningResult r;
         QString e;
         if (!tune(plant_, rule, type, {}, &r, &e)) {
-            status_->setText(e);
-            analysis_valid_ = false;
-            for (QLabel* l : figure_values_) l->clear();
+            clearAnalysis(e);
             return;
         }
         gains_ = r.gains;
@@ -351,16 +349,39 @@ void TuningPanel::gainsEdited()
     updateAnalysis();
 }
 
+void TuningPanel::clearAnalysis(const QString& why)
+{
+    // Nothing of the last gains stays on show: figures, responses and titles go with them.
+    status_->setText(why);
+    analysis_valid_ = false;
+    for (QLabel* l : figure_values_)
+        l->clear();
+    step_history_.clear();
+    half_sine_history_.clear();
+    showResponses(tr("Simulated step"), tr("Simulated half-sine"));
+}
+
+void TuningPanel::showResponses(const QString& step_title, const QString& half_sine_title)
+{
+    step_plot_->setSource(&step_history_, "t_s", {{"reference", tr("reference")}, {"output", tr("force on the model")}});
+    half_sine_plot_->setSource(&half_sine_history_, "t_s", {{"reference", tr("reference")}, {"output", tr("force on the model")}});
+    step_plot_->setTitle(step_title);
+    half_sine_plot_->setTitle(half_sine_title);
+    for (PlotView* p : {step_plot_, half_sine_plot_}) {
+        p->setAxisTitles(tr("t (s)"), tr("force (N)"));
+        p->invalidate();
+        p->refresh();
+    }
+}
+
 void TuningPanel::updateAnalysis()
 {
-    analysis_valid_ = false;
     if (!has_model_) {
-        status_->setText(tr("Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)"));
+        clearAnalysis(tr("Load a FOPDT model (a fit-step JSON, or Tune this model… in the model view)"));
         return;
     }
-    const QString why = gains_.check();
-    if (!why.isEmpty()) {
-        status_->setText(why);
+    if (const QString why = gains_.check(); !why.isEmpty()) {
+        clearAnalysis(why);
         return;
     }
     const bool smith = smith_->isChecked();
@@ -395,16 +416,9 @@ void TuningPanel::updateAnalysis()
         for (std::size_t i = 0; i < response->t_s.size(); i += 10)
             history->append({response->t_s[i], response->reference[i], response->output[i], response->command[i]});
     }
-    step_plot_->setSource(&step_history_, "t_s", {{"reference", tr("reference")}, {"output", tr("force on the model")}});
-    half_sine_plot_->setSource(&half_sine_history_, "t_s", {{"reference", tr("reference")}, {"output", tr("force on the model")}});
-    step_plot_->setTitle(tr("Simulated step to %1 N").arg(num(r.step_to_N)));
-    half_sine_plot_->setTitle(tr("Simulated half-sine %1 → %2 N, period %3 s")
-                                  .arg(num(r.half_sine_min_N), num(r.half_sine_max_N), num(r.half_sine_period_s)));
-    for (PlotView* p : {step_plot_, half_sine_plot_}) {
-        p->setAxisTitles(tr("t (s)"), tr("force (N)"));
-        p->invalidate();
-        p->refresh();
-    }
+    showResponses(tr("Simulated step to %1 N").arg(num(r.step_to_N)),
+                  tr("Simulated half-sine %1 → %2 N, period %3 s")
+                      .arg(num(r.half_sine_min_N), num(r.half_sine_max_N), num(r.half_sine_period_s)));
 }
 
 QString TuningPanel::figureText(const QString& name) const
@@ -486,8 +500,10 @@ void TuningPanel::chooseStaticFile()
 void TuningPanel::changeEvent(QEvent* e)
 {
     QWidget::changeEvent(e);
-    if (e->type() == QEvent::LanguageChange)
+    if (e->type() == QEvent::LanguageChange) {
         retranslate();
+        applyRule();  // the figures' units, the plots' titles and legends, a refusal's words
+    }
 }
 
 QString TuningPanel::ruleTitle(const QString& rule)

@@ -93,6 +93,10 @@ private:
     void applyRule();
     void gainsEdited();
     void updateAnalysis();
+    // No analysis to show (no model, gains refused): `why` in the status line, figures and
+    // simulated responses emptied.
+    void clearAnalysis(const QString& why);
+    void showResponses(const QString& step_title, const QString& half_sine_title);
     void showGains();
     void chooseModelFile();
     void chooseStaticFile();
