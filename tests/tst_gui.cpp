@@ -677,13 +677,36 @@ private slots:
                 applyNiceTicks(&ours);
                 plain_nice_numbers_wrong += negativeZeroTicks(&plain) > 0;
                 QCOMPARE(negativeZeroTicks(&ours), 0);
-                // The same round range and ticks, the lower end a few units in the last place up.
-                QCOMPARE(ours.tickCount(), plain.tickCount());
+                // The same round range, a tick at zero, the lower end a few units in the last place up.
+                QCOMPARE(ours.tickCount(), plain.tickCount());  // both from Qt's default five
+                const double step = (ours.max() - ours.min()) / (ours.tickCount() - 1);
+                QVERIFY2(std::abs(ours.min() / step - std::round(ours.min() / step)) < 1e-6,
+                         qPrintable(QStringLiteral("[%1, %2] in %3 ticks").arg(ours.min()).arg(ours.max()).arg(ours.tickCount())));
                 QVERIFY(ours.max() == plain.max());
                 QVERIFY(ours.min() >= plain.min() && ours.min() - plain.min() < 1e-15);
             }
         }
         QVERIFY2(plain_nice_numbers_wrong > 0, "no range here gives Qt's -0 tick: the test would not see the fault");
+        // The ticks depend on the range only: Qt's applyNiceNumbers starts from the tick count a
+        // previous call left; ours gives the same ticks whatever the axis held before.
+        QValueAxis from_four, from_five;
+        from_four.setTickCount(4);
+        for (QValueAxis* axis : {&from_four, &from_five}) {
+            axis->setRange(-7.0, 47.0);
+            axis->applyNiceNumbers();
+        }
+        QVERIFY(from_four.tickCount() != from_five.tickCount());
+        for (int before : {4, 5, 7, 11}) {
+            QValueAxis axis;
+            axis.setTickCount(before);
+            axis.setRange(-7.0, 47.0);
+            applyNiceTicks(&axis);
+            const double step = (axis.max() - axis.min()) / (axis.tickCount() - 1);
+            QVERIFY2(std::abs(axis.min() / step - std::round(axis.min() / step)) < 1e-6, qPrintable(QString::number(before)));
+            QCOMPARE(axis.tickCount(), 5);
+            QCOMPARE(axis.min(), -20.0);
+            QCOMPARE(axis.max(), 60.0);
+        }
 
         ChartData data;  // this one is [-0.2, 1] in 7 ticks, the second of them -2.8e-17 in Qt
         data.series.push_back({"force", {0, 1, 2}, {-0.02, 0.0, 0.77}, {}});

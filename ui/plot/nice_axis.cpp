@@ -12,6 +12,11 @@ double fixedTickValue(double min, double max, int ticks, int i)
 
 void applyNiceTicks(QValueAxis* axis)
 {
+    // applyNiceNumbers() starts from the axis' tick count, which its last call changed: from the
+    // same five each time, the ticks depend on the range alone (a plot redrawn thirty times a
+    // second keeps them), and a range across zero has a tick at zero. From the count the last
+    // call left, [-7, 47] became -10, 10, 30, 50.
+    axis->setTickCount(5);
     axis->applyNiceNumbers();
     const int ticks = axis->tickCount();
     double min = axis->min();

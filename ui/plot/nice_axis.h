@@ -6,7 +6,8 @@ class QValueAxis;
 
 namespace finlab::ui {
 
-// QValueAxis::applyNiceNumbers(), then the range's lower end moved up by a few units in the last
+// QValueAxis::applyNiceNumbers() from five ticks (so a range across zero has one at zero, and
+// the ticks depend on the range only), then the range's lower end moved up by a few units in the last
 // place when a tick would otherwise fall a rounding error below zero: Qt Charts places tick i at
 // min + i·(max − min)/(ticks − 1), which for a range like [−0.1, 0.5] gives −1.4e-17 for the
 // zero tick, and printf formats that as "-0.00". The move is far below a pixel.
