@@ -5,9 +5,9 @@
 
 #include "command_line.h"
 #include "commands.h"
-#include "io/json_file.h"
 #include "identification/static_fit.h"
 #include "identification/static_fit_input.h"
+#include "io/json_file.h"
 
 namespace finlab::cli {
 

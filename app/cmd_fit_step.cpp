@@ -6,9 +6,9 @@
 #include "command_line.h"
 #include "commands.h"
 #include "identification/fopdt_fit.h"
-#include "io/json_file.h"
 #include "identification/step_records.h"
 #include "io/csv_writer.h"
+#include "io/json_file.h"
 
 namespace finlab::cli {
 

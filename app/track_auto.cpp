@@ -3,7 +3,6 @@
 // test -> FOPDT (identification), tuning (control), then tracking with each built-in candidate and
 // with the paper's FF-PI gains on the same reference, run length and seed.
 #include <QDir>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <cmath>

@@ -209,7 +209,10 @@ private slots:
             {R"({"kind":"fopdt","K":0.01,"tau_s":-0.3,"L_s":0.2})", "tau_s = -0.3"},
             {R"({"kind":"fopdt","K":0.01,"tau_s":1e300,"L_s":0.2})", "tau_s = 1e+300 s must be greater than 0 and at most 3600 s"},
             {R"({"kind":"fopdt","K":0.01,"tau_s":0.3,"L_s":7200})", "L_s = 7200 s must be between 0 and 3600 s"},
-            {"not json", "not a JSON object"},
+            {"not json", "not a JSON object (illegal value at offset"},
+            {"", "the file is empty"},
+            {" \n", "the file is empty"},
+            {"[1, 2]", "not a JSON object (it holds an array)"},
         };
         for (const auto& b : bad) {
             const QString path = dir.filePath("bad.json");

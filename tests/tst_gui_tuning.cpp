@@ -21,17 +21,17 @@
 #include "control/smith_predictor.h"
 #include "control/tracking_files.h"
 #include "control/tuning.h"
-#include "io/json_file.h"
 #include "io/csv_table.h"
+#include "io/json_file.h"
+#include "language.h"
+#include "main_window.h"
 #include "plot/plot_view.h"
+#include "recording_panel.h"
 #include "rig/sim/sim_rig.h"
 #include "session/rig_session.h"
 #include "session/session_info.h"
 #include "support/analysis_sessions.h"
 #include "support/finlab_process.h"
-#include "language.h"
-#include "main_window.h"
-#include "recording_panel.h"
 #include "tuning/run_comparison.h"
 #include "tuning/tuning_panel.h"
 
@@ -299,8 +299,8 @@ private slots:
             QCOMPARE(c->table()->item(i, RunComparison::Rmse)->text(), QString::number(rmse, 'f', 4));
             qInfo("%s: RMSE %.4f N over %zu samples", qPrintable(run.name), rmse, n);
         }
-        QCOMPARE(c->runs()[0].name, QString("pi amigo"));
-        QCOMPARE(c->runs()[1].name, QString("paper-pi"));
+        QCOMPARE(c->runs()[0].name, QString("PI AMIGO"));
+        QCOMPARE(c->runs()[1].name, QString("Paper PI"));
         QCOMPARE(c->runs()[1].config.pid.gains.Kp, 80.0);
         // The tuned PI follows the reference better than the paper's.
         QVERIFY(c->runs()[0].result.metrics.rmse_N < c->runs()[1].result.metrics.rmse_N);
@@ -312,7 +312,7 @@ private slots:
         // Each run was saved as it ended, in a session folder of its own under the sessions
         // folder, where the Sessions browser finds it: nothing is lost when the window closes.
         QCOMPARE(c->unsavedRuns(), 0);
-        QVERIFY2(c->statusText().startsWith("paper-pi saved in " + sessions + "/track-"), qPrintable(c->statusText()));
+        QVERIFY2(c->statusText().startsWith("Paper PI saved in " + sessions + "/track-"), qPrintable(c->statusText()));
         QVERIFY(c->runs()[0].saved_dir != c->runs()[1].saved_dir);
         for (const TrackingRunRecord& run : c->runs()) {
             QVERIFY2(run.saved_dir.startsWith(sessions + "/track-"), qPrintable(run.saved_dir));
@@ -377,7 +377,7 @@ private slots:
         c->setSessionsFolder([blocked] { return blocked; });
         c->addRun(first_run_);
         QCOMPARE(c->unsavedRuns(), 1);
-        QVERIFY2(c->statusText().contains("pi amigo is not saved: " + blocked + "/track-"), qPrintable(c->statusText()));
+        QVERIFY2(c->statusText().contains("PI AMIGO is not saved: " + blocked + "/track-"), qPrintable(c->statusText()));
         QVERIFY2(c->statusText().contains("cannot create the folder"), qPrintable(c->statusText()));
         QCOMPARE(c->table()->item(2, RunComparison::Name)->toolTip(), QString("Not saved"));
         QVERIFY2(c->saveRun(2, dir_.filePath("saved/again"), &error), qPrintable(error));
@@ -465,7 +465,7 @@ private slots:
         QCOMPARE(int(c->runs().size()), 2);
         const TrackingRunRecord& smith = c->runs()[0];
         const TrackingRunRecord& plain = c->runs()[1];
-        QCOMPARE(smith.name, QString("smith-pi imc"));
+        QCOMPARE(smith.name, QString("Smith-PI IMC"));
         QCOMPARE(smith.info.controller, QString("smith-pi"));
         QCOMPARE(smith.info.gains_source, QString("imc on the delay-free FOPDT"));
         QVERIFY(smith.config.smith.has_value());

@@ -878,6 +878,15 @@ private slots:
         SweepWizard other(window.session(), tmp_.path());
         QVERIFY(!other.openResults(tmp_.filePath("no_such_session"), &error));
         QVERIFY2(error.contains("metadata.json"), qPrintable(error));
+        // A damaged metadata.json is named with what is wrong in it (it was read as no plan).
+        QVERIFY(QDir().mkpath(tmp_.filePath("damaged")));
+        QFile damaged(tmp_.filePath("damaged/metadata.json"));
+        QVERIFY(damaged.open(QIODevice::WriteOnly));
+        damaged.write("{\"plan\": {\"a_deg\": ");
+        damaged.close();
+        QVERIFY(!other.openResults(tmp_.filePath("damaged"), &error));
+        QVERIFY2(error.contains(damaged.fileName()) && error.contains("not a JSON object") && error.contains("offset"),
+                 qPrintable(error));
     }
 
     // Not a check: with FINLAB_SHOTS_DIR set (under Xvfb), the documentation's screenshots of

@@ -714,7 +714,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="348"/>
+        <location filename="../ui/plot/plot_view.cpp" line="349"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -901,7 +901,7 @@
 <context>
     <name>finlab::ui::PolarView</name>
     <message>
-        <location filename="../ui/plot/polar_view.cpp" line="119"/>
+        <location filename="../ui/plot/polar_view.cpp" line="138"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -3254,22 +3254,22 @@
         <translation>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</translation>
     </message>
     <message>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="91"/>
+        <source>%1: not a sweep session (no metadata.json)</source>
+        <translation>%1: not a sweep session (no metadata.json)</translation>
+    </message>
+    <message>
         <location filename="../ui/wizards/sweep_wizard.cpp" line="51"/>
         <source>The sweep in %1 is complete (%2 tests): nothing is left to resume.</source>
         <translation>The sweep in %1 is complete (%2 tests): nothing is left to resume.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="91"/>
-        <source>%1: not a sweep session (%2)</source>
-        <translation>%1: not a sweep session (%2)</translation>
-    </message>
-    <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="99"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="101"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="106"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="108"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: the session has no completed test yet</translation>
     </message>
@@ -3504,185 +3504,190 @@
         <translation>Load a FOPDT model first</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="456"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="458"/>
+        <source>Paper %1</source>
+        <translation>Paper %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="459"/>
         <source>%1 by hand</source>
         <translation>%1 by hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="471"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="474"/>
         <source>The feedforward needs a static model: load a finlab fit JSON</source>
         <translation>The feedforward needs a static model: load a finlab fit JSON</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="489"/>
         <source>Open a FOPDT model</source>
         <translation>Open a FOPDT model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="486"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="489"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
         <source>Model JSON (*.json)</source>
         <translation>Model JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="494"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="497"/>
         <source>Open a static model</source>
         <translation>Open a static model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="512"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="515"/>
         <source>SIMC (Skogestad)</source>
         <translation>SIMC (Skogestad)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="513"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="516"/>
         <source>IMC</source>
         <translation>IMC</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="514"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="517"/>
         <source>AMIGO</source>
         <translation>AMIGO</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="515"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="518"/>
         <source>Ziegler–Nichols, step response</source>
         <translation>Ziegler–Nichols, step response</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="516"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="519"/>
         <source>Ziegler–Nichols, ultimate cycle</source>
         <translation>Ziegler–Nichols, ultimate cycle</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="517"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="520"/>
         <source>Cohen–Coon</source>
         <translation>Cohen–Coon</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="519"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="522"/>
         <source>IMC with the Smith predictor</source>
         <translation>IMC with the Smith predictor</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="520"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="523"/>
         <source>By hand</source>
         <translation>By hand</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="528"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="531"/>
         <source>The paper&apos;s %1, Kp %2</source>
         <translation>The paper&apos;s %1, Kp %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="529"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="532"/>
         <source>The paper&apos;s %1, Kp %2, Ki %3</source>
         <translation>The paper&apos;s %1, Kp %2, Ki %3</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="537"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="540"/>
         <source>The gains as typed: finlab track --gains KP,KI,KD</source>
         <translation>The gains as typed: finlab track --gains KP,KI,KD</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="539"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
         <source>On the command line: finlab tune --smith</source>
         <translation>On the command line: finlab tune --smith</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="541"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="570"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="544"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="573"/>
         <source>On the command line: finlab track --controller %1</source>
         <translation>On the command line: finlab track --controller %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="542"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="545"/>
         <source>On the command line: finlab tune --rule %1</source>
         <translation>On the command line: finlab tune --rule %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="547"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
         <source>Model K e^(−Ls) / (τs + 1)</source>
         <translation>Model K e^(−Ls) / (τs + 1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="549"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
         <source>No model</source>
         <translation>No model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="550"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
         <source>Load FOPDT model…</source>
         <translation>Load FOPDT model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="551"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
         <source>Controller (parallel form, seconds)</source>
         <translation>Controller (parallel form, seconds)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="552"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="555"/>
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="553"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
         <source>Tuning</source>
         <translation>Tuning</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>Kp (deg/N)</source>
         <translation>Kp (deg/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>Ki (deg/(N s))</source>
         <translation>Ki (deg/(N s))</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>Kd (deg s/N)</source>
         <translation>Kd (deg s/N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="554"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
         <source>Tf (s)</source>
         <translation>Tf (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="556"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="559"/>
         <source>Feedforward (static model inverse)</source>
         <translation>Feedforward (static model inverse)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="557"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
         <source>Dead-time compensation (Smith predictor)</source>
         <translation>Dead-time compensation (Smith predictor)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="558"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
         <source>Load static model…</source>
         <translation>Load static model…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="560"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
         <source>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</source>
         <translation>On the rig the feedforward inverts a finlab fit model; on the simulated model it is r / K.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="561"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
         <source>Loop on the model</source>
         <translation>Loop on the model</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="580"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="583"/>
         <source>The tuning rules of finlab tune, IMC on the delay-free model with the Smith predictor, the paper&apos;s gains, or by hand (edit the gains)</source>
         <translation>The tuning rules of finlab tune, IMC on the delay-free model with the Smith predictor, the paper&apos;s gains, or by hand (edit the gains)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="518"/>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="521"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Phase margin</source>
         <translation>Phase margin</translation>
     </message>
@@ -3692,102 +3697,102 @@
         <translation>from %1 to %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Gain margin</source>
         <translation>Gain margin</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Ms</source>
         <translation>Ms</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Crossover</source>
         <translation>Crossover</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="562"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="565"/>
         <source>Ultimate gain</source>
         <translation>Ultimate gain</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
         <source>Ultimate period</source>
         <translation>Ultimate period</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
         <source>Step overshoot</source>
         <translation>Step overshoot</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="563"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
         <source>Step rise (10–90 %)</source>
         <translation>Step rise (10–90 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="567"/>
         <source>Step settling (2 %)</source>
         <translation>Step settling (2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="564"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="567"/>
         <source>Half-sine RMSE</source>
         <translation>Half-sine RMSE</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="566"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="569"/>
         <source>Read a FOPDT model: the JSON of finlab fit-step or of the model view</source>
         <translation>Read a FOPDT model: the JSON of finlab fit-step or of the model view</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="579"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="582"/>
         <source>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</source>
         <translation>P, PI or PID, parallel form: u = Kp e + Ki ∫e dt + Kd de/dt</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="582"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="585"/>
         <source>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</source>
         <translation>Add the static model&apos;s inverse to the command (the ff- controllers of finlab track)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="583"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="586"/>
         <source>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</source>
         <translation>Feed the controller the force the model predicts once its dead time has passed (the smith- controllers of finlab track); the margins are those of the loop with the predictor</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="585"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="588"/>
         <source>Read a static model (finlab fit JSON) for the feedforward on the rig</source>
         <translation>Read a static model (finlab fit JSON) for the feedforward on the rig</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="586"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="589"/>
         <source>Proportional gain, deg of amplitude per N of error</source>
         <translation>Proportional gain, deg of amplitude per N of error</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="587"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="590"/>
         <source>Integral gain, deg per N·s</source>
         <translation>Integral gain, deg per N·s</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="588"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="591"/>
         <source>Derivative gain, deg·s per N</source>
         <translation>Derivative gain, deg·s per N</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="589"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="592"/>
         <source>Derivative filter time constant (0: Td / 10)</source>
         <translation>Derivative filter time constant (0: Td / 10)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="590"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="593"/>
         <source>Closed-loop step response simulated on the model, delay exact</source>
         <translation>Closed-loop step response simulated on the model, delay exact</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/tuning_panel.cpp" line="591"/>
+        <location filename="../ui/tuning/tuning_panel.cpp" line="594"/>
         <source>Closed-loop response to the half-sine reference simulated on the model</source>
         <translation>Closed-loop response to the half-sine reference simulated on the model</translation>
     </message>

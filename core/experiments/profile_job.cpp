@@ -5,6 +5,7 @@
 #include "experiments/sample_recorder.h"
 #include "experiments/session_metadata.h"
 #include "experiments/sweep_session.h"
+#include "io/json_file.h"
 #include "io/sample_csv.h"
 
 namespace finlab {
@@ -39,7 +40,7 @@ bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QStri
         return failure(message);
     const QJsonObject metadata =
         profileSessionMetadata(spec_.command, rig.metadata(), spec_.rig_options, spec_.parameters, spec_.tare_s);
-    if (!SweepSession::writeJson(QDir(QDir(spec_.dir).absolutePath()).filePath("metadata.json"), metadata, &message))
+    if (!saveJsonFile(QDir(QDir(spec_.dir).absolutePath()).filePath("metadata.json"), metadata, &message))
         return failure(message);
     SampleCsvWriter samples;
     if (!samples.open(samplesPath(), {rig.metadata(), loop.pipeline().mapping(), loop.pipeline().tare(), spec_.parameters},

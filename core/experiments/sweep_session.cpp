@@ -5,8 +5,9 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <unistd.h>
+
+#include "io/json_file.h"
 
 namespace finlab {
 
@@ -15,21 +16,6 @@ QString SweepSession::filePath(const QString& name) const { return QDir(dir_).fi
 QString SweepSession::samplesPath() const
 {
     return part_ == 1 ? filePath("samples.csv") : filePath(QStringLiteral("samples.%1.csv").arg(part_));
-}
-
-bool SweepSession::writeJson(const QString& path, const QJsonObject& o, QString* error)
-{
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        *error = QStringLiteral("%1: cannot open (%2)").arg(path, file.errorString());
-        return false;
-    }
-    file.write(QJsonDocument(o).toJson());
-    if (!file.commit()) {
-        *error = QStringLiteral("%1: cannot write (%2)").arg(path, file.errorString());
-        return false;
-    }
-    return true;
 }
 
 bool SweepSession::create(const QString& dir, const QJsonObject& metadata, QString* error)
@@ -47,23 +33,18 @@ bool SweepSession::create(const QString& dir, const QJsonObject& metadata, QStri
     metadata_["started_utc"] = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
     completed_.clear();
     part_ = 1;
-    return writeJson(filePath("metadata.json"), metadata_, error) && openFiles(error);
+    return saveJsonFile(filePath("metadata.json"), metadata_, error) && openFiles(error);
 }
 
 bool SweepSession::resume(const QString& dir, QString* error)
 {
     dir_ = dir;
-    QFile meta(filePath("metadata.json"));
-    if (!meta.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: no session to resume (%2)").arg(meta.fileName(), meta.errorString());
+    if (!QFile::exists(filePath("metadata.json"))) {
+        *error = QStringLiteral("%1: no session to resume (no metadata.json)").arg(dir);
         return false;
     }
-    const QJsonDocument doc = QJsonDocument::fromJson(meta.readAll());
-    if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object").arg(meta.fileName());
+    if (!loadJsonFile(filePath("metadata.json"), &metadata_, error))
         return false;
-    }
-    metadata_ = doc.object();
 
     completed_.clear();
     QFile journal(filePath("journal.jsonl"));
@@ -83,7 +64,7 @@ bool SweepSession::resume(const QString& dir, QString* error)
     QJsonArray resumes = metadata_.value("resumed_utc").toArray();
     resumes.append(QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
     metadata_["resumed_utc"] = resumes;
-    return writeJson(filePath("metadata.json"), metadata_, error) && openFiles(error);
+    return saveJsonFile(filePath("metadata.json"), metadata_, error) && openFiles(error);
 }
 
 bool SweepSession::readJournal(const QString& path, std::vector<TestResult>* completed, QString* error,
@@ -150,7 +131,7 @@ bool SweepSession::isComplete(const QString& dir)
 
 bool SweepSession::writeSummary(const SweepSummary& summary, QString* error)
 {
-    return writeJson(filePath("summary.json"), summary.toJson(), error);
+    return saveJsonFile(filePath("summary.json"), summary.toJson(), error);
 }
 
 bool SweepSession::close(QString* error)

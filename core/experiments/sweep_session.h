@@ -45,9 +45,6 @@ public:
     // Read from the folder alone, before anything opens it (resume() rewrites metadata.json).
     static bool isComplete(const QString& dir);
 
-    // Atomic JSON write (QSaveFile).
-    static bool writeJson(const QString& path, const QJsonObject& o, QString* error);
-
 private:
     bool openFiles(QString* error);
 

@@ -1,7 +1,6 @@
 #include "identification/fopdt_model.h"
 
 #include "io/json_file.h"
-#include <QJsonDocument>
 #include <cmath>
 #include <limits>
 

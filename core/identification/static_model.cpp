@@ -2,7 +2,6 @@
 
 #include "io/json_file.h"
 #include <QJsonArray>
-#include <QJsonDocument>
 
 namespace finlab {
 

@@ -28,14 +28,19 @@ bool loadJsonFile(const QString& path, QJsonObject* o, QString* error)
         *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
         return false;
     }
+    const QByteArray text = f.readAll();
+    if (text.trimmed().isEmpty()) {
+        *error = QStringLiteral("%1: the file is empty").arg(path);
+        return false;
+    }
     QJsonParseError parse{};
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
+    const QJsonDocument doc = QJsonDocument::fromJson(text, &parse);
     if (parse.error != QJsonParseError::NoError) {
         *error = QStringLiteral("%1: not a JSON object (%2 at offset %3)").arg(path, parse.errorString()).arg(parse.offset);
         return false;
     }
     if (!doc.isObject()) {
-        *error = QStringLiteral("%1: not a JSON object (%2)").arg(path, doc.isArray() ? "an array" : "a value");
+        *error = QStringLiteral("%1: not a JSON object (it holds an array)").arg(path);
         return false;
     }
     *o = doc.object();

@@ -1,6 +1,7 @@
 #pragma once
-// Whole-file JSON (fitted models, tuning and tracking results): written through QSaveFile (a crash
-// leaves the old file, never half a new one), read with the file named in every message.
+// Whole-file JSON (fitted models, sweep plans, session metadata and summaries, tuning and
+// tracking results): written through QSaveFile (a crash leaves the old file, never half a new
+// one), read with the file named in every message.
 #include <QJsonObject>
 #include <QString>
 

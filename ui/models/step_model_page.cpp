@@ -13,8 +13,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "io/json_file.h"
 #include "identification/step_records.h"
+#include "io/json_file.h"
 #include "plot/plot_view.h"
 
 namespace finlab::ui {

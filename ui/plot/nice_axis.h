@@ -1,6 +1,5 @@
 #pragma once
-// A value axis on round numbers whose zero tick reads "0", never "-0.00".
-#include <QString>
+// A value axis on round numbers whose zero tick reads "0.00" (at the axis' decimals), never "-0.00".
 
 class QValueAxis;
 

@@ -278,7 +278,7 @@ void TuningPanel::applyRule()
         QString e;
         parseControllerSpec(name, &spec, &e);
         type_box_->blockSignals(true);
-        type_box_->setCurrentIndex(int(spec.type));
+        type_box_->setCurrentIndex(type_box_->findData(controllerTypeName(spec.type)));
         type_box_->blockSignals(false);
         feedforward_->blockSignals(true);
         feedforward_->setChecked(spec.feedforward);
@@ -452,10 +452,13 @@ bool TuningPanel::currentController(const RigLimits& limits, RigRunController* o
     RigRunController c;
     c.controller = controllerName();
     const QString rule_name = rule();
-    c.name = kPaperPresets.contains(rule_name)      ? rule_name
-             : rule_name == kManual                  ? tr("%1 by hand").arg(c.controller)
-             : rule_name == kSmithRule              ? QStringLiteral("%1 imc").arg(c.controller)  // "smith-pi imc"
-                                                    : QStringLiteral("%1 %2").arg(c.controller, rule_name);
+    // The run's name in the table and the legend: "PI AMIGO", "Smith-PI IMC", "Paper FF-PI".
+    const QString controller_title = RunComparison::controllerTitle(c.controller);
+    c.name = kPaperPresets.contains(rule_name)
+                 ? tr("Paper %1").arg(RunComparison::controllerTitle(rule_name.mid(QStringLiteral("paper-").size())))
+             : rule_name == kManual   ? tr("%1 by hand").arg(controller_title)
+             : rule_name == kSmithRule ? QStringLiteral("%1 IMC").arg(controller_title)
+                                       : QStringLiteral("%1 %2").arg(controller_title, rule_name.toUpper());
     // In the saved run's files, as `finlab track` words its own.
     c.gains_source = kPaperPresets.contains(rule_name)      ? QStringLiteral("paper")
                      : rule_name == kManual                  ? QStringLiteral("set by hand")

@@ -1,12 +1,12 @@
 #include "wizards/sweep_wizard.h"
 
 #include <QDir>
-#include <QFile>
-#include <QJsonDocument>
+#include <QFileInfo>
 #include <QJsonObject>
 
 #include "experiments/session_metadata.h"
 #include "experiments/sweep_session.h"
+#include "io/json_file.h"
 #include "session/rig_session.h"
 #include "wizards/sweep_plan_page.h"
 #include "wizards/sweep_preview_page.h"
@@ -86,17 +86,19 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
 
 bool SweepWizard::openResults(const QString& dir, QString* error)
 {
-    QFile file(QDir(dir).filePath(QStringLiteral("metadata.json")));
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = tr("%1: not a sweep session (%2)").arg(file.fileName(), file.errorString());
+    const QString metadata_path = QDir(dir).filePath(QStringLiteral("metadata.json"));
+    if (!QFileInfo::exists(metadata_path)) {
+        *error = tr("%1: not a sweep session (no metadata.json)").arg(dir);
         return false;
     }
-    const QJsonObject metadata = QJsonDocument::fromJson(file.readAll()).object();
+    QJsonObject metadata;
+    if (!loadJsonFile(metadata_path, &metadata, error))
+        return false;
     SweepPlan plan;
     QString message;
     // The plan as it was run: checked against the limits it was run under, not the connected rig's.
     if (!SweepPlan::fromJson(metadata.value("plan").toObject(), RigLimits{}, &plan, &message)) {
-        *error = tr("%1: plan: %2").arg(file.fileName(), message);
+        *error = tr("%1: plan: %2").arg(metadata_path, message);
         return false;
     }
     std::vector<TestResult> results;
