@@ -294,7 +294,13 @@ private slots:
         for (int row = 0; row < 12; ++row) {
             QCOMPARE(page->table()->item(row, fwd)->data(Qt::UserRole).toDouble(), results[row].forward_N);
             QCOMPARE(csv.values("forward_N")[row], results[row].forward_N);
+            // Shown at fixed decimals by unit, so a column lines up by its decimal point.
+            QCOMPARE(page->table()->item(row, fwd)->text(), QString::number(results[row].forward_N, 'f', 4));
+            QCOMPARE(page->table()->item(row, csv.column("f_Hz"))->text(), QString::number(results[row].waveform.f_hz, 'f', 2));
         }
+        QCOMPARE(SweepResultsPage::cellText("angle_deg", -176.1034), QString("-176.1"));
+        QCOMPARE(SweepResultsPage::cellText("samples", 833), QString("833"));
+        QCOMPARE(SweepResultsPage::cellText("lateral_N", NAN), QString("–"));
         const SweepSummary core = analyseSweep(results);
         QCOMPARE(wizard.state().summary.best.index, core.best.index);
         QCOMPARE(wizard.state().summary.best.forward_N, core.best.forward_N);

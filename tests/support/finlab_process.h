@@ -17,8 +17,13 @@ inline Run runFinlab(const QStringList& args, int timeout_ms = 60000)
 {
     QProcess p;
     p.start(FINLAB_BIN, args);
-    if (!p.waitForFinished(timeout_ms))
-        qFatal("finlab %s did not finish", qPrintable(args.join(' ')));
+    if (!p.waitForFinished(timeout_ms)) {
+        // Says which: the binary did not start (e.g. being relinked), or it ran past the timeout.
+        const bool started = p.error() != QProcess::FailedToStart;
+        qFatal("finlab %s %s: %s", qPrintable(args.join(' ')),
+               started ? qPrintable(QStringLiteral("did not finish in %1 ms").arg(timeout_ms)) : "did not start",
+               qPrintable(p.errorString()));
+    }
     return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
 }
 

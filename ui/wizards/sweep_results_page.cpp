@@ -117,7 +117,7 @@ void SweepResultsPage::initializePage()
     for (int row = 0; row < static_cast<int>(state.results.size()); ++row) {
         const std::vector<double> values = resultCsvRow(state.results[row]);
         for (int c = 0; c < static_cast<int>(values.size()); ++c) {
-            auto* item = new QTableWidgetItem(QString::number(values[c], 'g', 6));
+            auto* item = new QTableWidgetItem(cellText(columns[c], values[c]));
             item->setData(Qt::UserRole, values[c]);
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(row, c, item);
@@ -128,6 +128,20 @@ void SweepResultsPage::initializePage()
     }
     if (offset_->count() > 0)
         showOffset(offset_->currentData().toDouble());
+}
+
+QString SweepResultsPage::cellText(const QString& column, double value)
+{
+    // Fixed decimals by the column's unit, so a column's figures line up by their decimal point:
+    // forces to 0.1 mN, angles to 0.1 deg, frequencies to 0.01 Hz, counts whole. The unrounded
+    // figure is the item's data (and in results.csv).
+    if (!std::isfinite(value))
+        return QStringLiteral("–");
+    const int decimals = column.endsWith(QLatin1String("_N"))     ? 4
+                         : column.endsWith(QLatin1String("_deg")) ? 1
+                         : column.endsWith(QLatin1String("_Hz"))  ? 2
+                                                                  : 0;
+    return QString::number(value, 'f', decimals);
 }
 
 QStringList SweepResultsPage::columnHeaders()

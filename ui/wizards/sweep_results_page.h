@@ -30,6 +30,8 @@ public:
     HeatmapView* lateralMap() const { return lateral_; }
     QTableWidget* table() const { return table_; }
     QLabel* summaryLabel() const { return summary_; }
+    // A figure of the results table as shown, by its results.csv column: "forward_N" 4 decimals.
+    static QString cellText(const QString& column, double value);
     // The table's column headers, one per column of the results CSV, in the same order.
     static QStringList columnHeaders();
 
