@@ -1,5 +1,7 @@
 // finlab record: hold the tail still for the tare, flap it, write every sample to a CSV.
+#include <QDir>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QJsonObject>
 #include <array>
 #include <cmath>
@@ -170,6 +172,11 @@ int runRecord(const QStringList& args)
         return fail(cmd, QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds), kBadInput);
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output CSV file", kBadInput);
+    // Samples are never written over: the same --out twice would lose the first recording. An
+    // empty file or a device (/dev/null for a soak) holds nothing to lose.
+    if (const QFileInfo out(p.value("out")); out.isFile() && out.size() > 0)
+        return fail(cmd, QStringLiteral("--out: %1 exists; a recording is never written over: give a new file")
+                             .arg(p.value("out")), kBadInput);
     if (drives_tail) {
         const QString why = rig_options.limits().check(w);
         if (!why.isEmpty())
@@ -189,6 +196,11 @@ int runRecord(const QStringList& args)
         if (ride_out_s > 0.0)
             return fail(cmd, "--tow and --ride-out: a tow cannot wait an outage out; record without one of them", kBadInput);
     }
+
+    // The CSV's folder is made now, as the other commands make their --out folders, and before
+    // the rig is opened: a folder that cannot be made costs no tare.
+    if (const QString folder = QFileInfo(p.value("out")).absolutePath(); !QDir().mkpath(folder))
+        return fail(cmd, QStringLiteral("--out: cannot create the folder %1").arg(folder), kRuntimeFailure);
 
     // With --ride-out, an outage during the tare is waited out too, and the tare taken again.
     const OutageHandling tare_outage = tareOutageWait(cmd, static_cast<int>(std::ceil(ride_out_s)));

@@ -126,11 +126,42 @@ private slots:
         QVERIFY(!QFile::exists(out));
     }
 
+    // A folder that cannot be made (not even by root: /proc) is named, before the rig is opened;
+    // a file that cannot be written in an existing folder too.
     void unwritableOutputFailsCleanly()
     {
-        const Run r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", "/nonexistent-dir/x.csv"});
+        Run r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", "/proc/finlab-none/x.csv"});
         QCOMPARE(r.code, 1);
-        QVERIFY2(r.err.contains("/nonexistent-dir/x.csv") && r.err.contains("cannot open"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("--out: cannot create the folder /proc/finlab-none"), qPrintable(r.err));
+        QVERIFY2(!r.err.contains("tare"), qPrintable(r.err));
+        r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", "/proc/x.csv"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("/proc/x.csv") && r.err.contains("cannot open"), qPrintable(r.err));
+    }
+
+    // --out in folders that do not exist yet: they are made, as the other commands make theirs;
+    // an existing file is not written over.
+    void theOutputsFolderIsMade()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("tank-a/2026-12-14/run1.csv");
+        const Run r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QFile::exists(out));
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(out, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(100));  // 1 s at 100 Hz
+        // The same --out again is refused up front, the first recording byte for byte as it was.
+        QFile first(out);
+        QVERIFY(first.open(QIODevice::ReadOnly));
+        const QByteArray before = first.readAll();
+        first.close();
+        const Run again = runFinlab({"record", "--a", "40", "--f", "1", "--duration", "2", "--out", out});
+        QCOMPARE(again.code, 2);
+        QVERIFY2(again.err.contains("--out: " + out + " exists") && again.err.trimmed().count('\n') == 0, qPrintable(again.err));
+        QVERIFY(first.open(QIODevice::ReadOnly));
+        QCOMPARE(first.readAll(), before);
     }
 
     // The window needs a display; without one, one line saying so instead of Qt's abort.

@@ -116,7 +116,9 @@ private slots:
         const QString out = QString::fromUtf8(p.readAllStandardOutput());
         QVERIFY2(out.contains(QStringLiteral("recorded %1 samples").arg(std::llround(hours * 360000.0))), qPrintable(out));
         // The recorder's memory, first third of its run against the last: the same, to within
-        // allocator noise. A recorder that kept each sample (24 bytes) would grow by 17 MB an hour.
+        // allocator noise (under load, 2.0 MB once appeared late in the run). The recorder that
+        // kept each sample grew from 22 to 39 MB over these two hours, some 11 MB between the
+        // thirds: 4 MB tells the two apart.
         QVERIFY2(rss.size() >= 15, qPrintable(QString::number(rss.size())));
         const std::size_t third = rss.size() / 3;
         const long early = *std::max_element(rss.begin() + 1, rss.begin() + third);
@@ -129,7 +131,7 @@ private slots:
         // check belongs to the normal build, which `make test` runs first.
         QSKIP("resident memory is not the recorder's under AddressSanitizer");
 #endif
-        QVERIFY2(late - early < 2048, qPrintable(QString("grew from %1 to %2 kB").arg(early).arg(late)));
+        QVERIFY2(late - early < 4096, qPrintable(QString("grew from %1 to %2 kB").arg(early).arg(late)));
     }
 };
 
