@@ -34,6 +34,7 @@ run: build
 	  echo "No display here (DISPLAY and WAYLAND_DISPLAY are unset): the GUI cannot open."; \
 	  echo "The headless equivalent, on the simulated rig:"; \
 	  echo "  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out $(BUILD)/record.csv"; \
+	  rm -f $(BUILD)/record.csv; \
 	  $(BUILD)/bin/finlab record --rig sim --a 60 --b 0 --f 1.4 --duration 20 --out $(BUILD)/record.csv; \
 	  echo "See $(BUILD)/bin/finlab --help for every command."; \
 	else \

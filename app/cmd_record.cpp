@@ -174,9 +174,11 @@ int runRecord(const QStringList& args)
         return fail(cmd, "--out: give the output CSV file", kBadInput);
     // Samples are never written over: the same --out twice would lose the first recording. An
     // empty file or a device (/dev/null for a soak) holds nothing to lose.
-    if (const QFileInfo out(p.value("out")); out.isFile() && out.size() > 0)
+    if (const QFileInfo out_info(p.value("out")); out_info.isFile() && out_info.size() > 0)
         return fail(cmd, QStringLiteral("--out: %1 exists; a recording is never written over: give a new file")
                              .arg(p.value("out")), kBadInput);
+    else if (out_info.isDir() || out_info.fileName().isEmpty())
+        return fail(cmd, QStringLiteral("--out: %1 is a folder; give the CSV file to write").arg(p.value("out")), kBadInput);
     if (drives_tail) {
         const QString why = rig_options.limits().check(w);
         if (!why.isEmpty())
@@ -197,16 +199,27 @@ int runRecord(const QStringList& args)
             return fail(cmd, "--tow and --ride-out: a tow cannot wait an outage out; record without one of them", kBadInput);
     }
 
-    // The CSV's folder is made now, as the other commands make their --out folders, and before
-    // the rig is opened: a folder that cannot be made costs no tare.
+    // The CSV's folder is made and the file created (empty, claimed) now, as the other commands
+    // make their --out folders, and before the rig is opened: a path that cannot be written
+    // costs no tare. The header, which holds the tare, is written once the rig is tared.
     if (const QString folder = QFileInfo(p.value("out")).absolutePath(); !QDir().mkpath(folder))
         return fail(cmd, QStringLiteral("--out: cannot create the folder %1").arg(folder), kRuntimeFailure);
+    const bool created = !QFileInfo::exists(p.value("out"));
+    if (created) {
+        QFile claim(p.value("out"));
+        if (!claim.open(QIODevice::WriteOnly | QIODevice::NewOnly))
+            return fail(cmd, QStringLiteral("--out: %1: cannot create: %2").arg(p.value("out"), claim.errorString()),
+                        kRuntimeFailure);
+    }
 
     // With --ride-out, an outage during the tare is waited out too, and the tare taken again.
     const OutageHandling tare_outage = tareOutageWait(cmd, static_cast<int>(std::ceil(ride_out_s)));
     CommandRig device(cmd, rig_options);
-    if (const int failed = device.open(tare_s, ride_out_s > 0.0 ? &tare_outage : nullptr); failed != kOk)
+    if (const int failed = device.open(tare_s, ride_out_s > 0.0 ? &tare_outage : nullptr); failed != kOk) {
+        if (created)
+            QFile::remove(p.value("out"));  // the empty file claimed above: nothing was recorded
         return failed;
+    }
     Rig& rig = device.rig();
     AcquisitionPipeline& pipeline = device.pipeline();
     AcquisitionLoop& loop = device.loop();

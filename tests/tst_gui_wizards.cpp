@@ -301,6 +301,8 @@ private slots:
         QCOMPARE(SweepResultsPage::cellText("angle_deg", -176.1034), QString("-176.1"));
         QCOMPARE(SweepResultsPage::cellText("samples", 833), QString("833"));
         QCOMPARE(SweepResultsPage::cellText("lateral_N", NAN), QString("–"));
+        QCOMPARE(SweepResultsPage::cellText("lateral_N", -3e-5), QString("0.0000"));
+        QCOMPARE(SweepResultsPage::cellText("angle_deg", -0.04), QString("0.0"));
         const SweepSummary core = analyseSweep(results);
         QCOMPARE(wizard.state().summary.best.index, core.best.index);
         QCOMPARE(wizard.state().summary.best.forward_N, core.best.forward_N);

@@ -129,10 +129,14 @@ private slots:
         QVERIFY(first < 5);
         // The oscillator starts when the command is sent; the first frame after it can come a
         // few slots later on a loaded machine (theta 8.76 at the first row once): its start is
-        // read off the first row (less than a quarter cycle in, where asin is the phase).
+        // read off the first row (less than an eighth of a cycle in, where asin is the phase),
+        // and must be a whole number of 10 ms slots before it, after the row before it.
         QVERIFY2(theta[first] >= 5.0 && theta[first] < 5.0 + 30.0 * std::sin(std::numbers::pi / 4),
                  qPrintable(QString::number(theta[first])));
         const double start = time[first] - std::asin((theta[first] - 5.0) / 30.0) / (2 * std::numbers::pi);
+        const double slot_count = (time[first] - start) / 0.01;
+        QVERIFY2(std::abs(slot_count - std::round(slot_count)) < 1e-6, qPrintable(QString::number(slot_count, 'g', 10)));
+        QVERIFY(first == 0 || start >= time[first - 1] - 1e-9);
         for (std::size_t i = first; i < t.rows(); i += 7) {
             const double expected = 5.0 + 30.0 * std::sin(2 * std::numbers::pi * (time[i] - start));
             QVERIFY2(std::abs(theta[i] - expected) < 1e-6, qPrintable(QString("row %1: %2 vs %3").arg(i).arg(theta[i]).arg(expected)));

@@ -1,5 +1,6 @@
 // `finlab record` end to end, as an operator runs it: the real binary, its CSV, its messages.
 #include "support/finlab_process.h"
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -127,7 +128,7 @@ private slots:
     }
 
     // A folder that cannot be made (not even by root: /proc) is named, before the rig is opened;
-    // a file that cannot be written in an existing folder too.
+    // a file that cannot be created in an existing folder too.
     void unwritableOutputFailsCleanly()
     {
         Run r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", "/proc/finlab-none/x.csv"});
@@ -136,11 +137,12 @@ private slots:
         QVERIFY2(!r.err.contains("tare"), qPrintable(r.err));
         r = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", "/proc/x.csv"});
         QCOMPARE(r.code, 1);
-        QVERIFY2(r.err.contains("/proc/x.csv") && r.err.contains("cannot open"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("--out: /proc/x.csv: cannot create") && !r.err.contains("tare"), qPrintable(r.err));
     }
 
     // --out in folders that do not exist yet: they are made, as the other commands make theirs;
-    // an existing file is not written over.
+    // an existing file is not written over, an empty one is; a folder as --out is refused up
+    // front, and bad input in a new folder leaves no folder behind.
     void theOutputsFolderIsMade()
     {
         QTemporaryDir dir;
@@ -162,6 +164,23 @@ private slots:
         QVERIFY2(again.err.contains("--out: " + out + " exists") && again.err.trimmed().count('\n') == 0, qPrintable(again.err));
         QVERIFY(first.open(QIODevice::ReadOnly));
         QCOMPARE(first.readAll(), before);
+        first.close();
+
+        const QString empty = dir.filePath("empty.csv");
+        QFile touch(empty);
+        QVERIFY(touch.open(QIODevice::WriteOnly));
+        touch.close();
+        QCOMPARE(runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", empty}).code, 0);
+        QVERIFY(QFileInfo(empty).size() > 0);
+        for (const QString& folder : {dir.path(), dir.filePath("tank-a") + "/", dir.filePath("later") + "/"}) {
+            const Run r2 = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", folder});
+            QCOMPARE(r2.code, 2);
+            QVERIFY2(r2.err.contains("is a folder"), qPrintable(r2.err));
+        }
+        QVERIFY(!QFileInfo::exists(dir.filePath("later")));
+        const Run bad = runFinlab({"record", "--a", "90", "--f", "1", "--duration", "1", "--out", dir.filePath("new/x.csv")});
+        QCOMPARE(bad.code, 2);
+        QVERIFY(!QFileInfo::exists(dir.filePath("new")));
     }
 
     // The window needs a display; without one, one line saying so instead of Qt's abort.

@@ -141,7 +141,9 @@ QString SweepResultsPage::cellText(const QString& column, double value)
                          : column.endsWith(QLatin1String("_deg")) ? 1
                          : column.endsWith(QLatin1String("_Hz"))  ? 2
                                                                   : 0;
-    return QString::number(value, 'f', decimals);
+    const QString text = QString::number(value, 'f', decimals);
+    // A side force of -3e-5 N is "0.0000", not "-0.0000".
+    return text.toDouble() == 0.0 ? QString::number(0.0, 'f', decimals) : text;
 }
 
 QStringList SweepResultsPage::columnHeaders()
