@@ -172,13 +172,14 @@ int runRecord(const QStringList& args)
         return fail(cmd, QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds), kBadInput);
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output CSV file", kBadInput);
+    const QString out_path = p.value("out");
     // Samples are never written over: the same --out twice would lose the first recording. An
     // empty file or a device (/dev/null for a soak) holds nothing to lose.
-    if (const QFileInfo out_info(p.value("out")); out_info.isFile() && out_info.size() > 0)
+    if (const QFileInfo out_info(out_path); out_info.isFile() && out_info.size() > 0)
         return fail(cmd, QStringLiteral("--out: %1 exists; a recording is never written over: give a new file")
-                             .arg(p.value("out")), kBadInput);
+                             .arg(out_path), kBadInput);
     else if (out_info.isDir() || out_info.fileName().isEmpty())
-        return fail(cmd, QStringLiteral("--out: %1 is a folder; give the CSV file to write").arg(p.value("out")), kBadInput);
+        return fail(cmd, QStringLiteral("--out: %1 is a folder; give the CSV file to write").arg(out_path), kBadInput);
     if (drives_tail) {
         const QString why = rig_options.limits().check(w);
         if (!why.isEmpty())
@@ -202,13 +203,13 @@ int runRecord(const QStringList& args)
     // The CSV's folder is made and the file created (empty, claimed) now, as the other commands
     // make their --out folders, and before the rig is opened: a path that cannot be written
     // costs no tare. The header, which holds the tare, is written once the rig is tared.
-    if (const QString folder = QFileInfo(p.value("out")).absolutePath(); !QDir().mkpath(folder))
+    if (const QString folder = QFileInfo(out_path).absolutePath(); !QDir().mkpath(folder))
         return fail(cmd, QStringLiteral("--out: cannot create the folder %1").arg(folder), kRuntimeFailure);
-    const bool created = !QFileInfo::exists(p.value("out"));
+    const bool created = !QFileInfo::exists(out_path);
     if (created) {
-        QFile claim(p.value("out"));
+        QFile claim(out_path);
         if (!claim.open(QIODevice::WriteOnly | QIODevice::NewOnly))
-            return fail(cmd, QStringLiteral("--out: %1: cannot create: %2").arg(p.value("out"), claim.errorString()),
+            return fail(cmd, QStringLiteral("--out: %1: cannot create: %2").arg(out_path, claim.errorString()),
                         kRuntimeFailure);
     }
 
@@ -217,7 +218,7 @@ int runRecord(const QStringList& args)
     CommandRig device(cmd, rig_options);
     if (const int failed = device.open(tare_s, ride_out_s > 0.0 ? &tare_outage : nullptr); failed != kOk) {
         if (created)
-            QFile::remove(p.value("out"));  // the empty file claimed above: nothing was recorded
+            QFile::remove(out_path);  // the empty file claimed above: nothing was recorded
         return failed;
     }
     Rig& rig = device.rig();
@@ -236,7 +237,7 @@ int runRecord(const QStringList& args)
         header.parameters.insert("tow_z_m_s", tow.velocity_m_s[2]);
     }
     SampleCsvWriter writer;
-    if (!writer.open(p.value("out"), header, &message))
+    if (!writer.open(out_path, header, &message))
         return device.abort(message);
 
     if (drives_tail && !rig.setWaveform(w, &message))

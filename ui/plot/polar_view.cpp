@@ -27,10 +27,7 @@ PolarView::PolarView(QWidget* parent) : ChartView(new QPolarChart, parent)
     angular_->setTickCount(9);
     angular_->setLabelFormat("%.0f");
     radial_ = new QValueAxis(this);
-    const RingScale rings = ringScale(0.0);
-    radial_->setRange(0, rings.top);
-    radial_->setTickCount(rings.ticks);
-    radial_->setLabelFormat(QStringLiteral("%.%1f").arg(rings.decimals));
+    showRings(0.0);
     polar->addAxis(angular_, QPolarChart::PolarOrientationAngular);
     polar->addAxis(radial_, QPolarChart::PolarOrientationRadial);
     trail_ = new QScatterSeries(this);
@@ -105,7 +102,12 @@ void PolarView::refresh()
     }
     trail_->replace(trail);
     now_->replace(now);
-    const RingScale rings = ringScale(r_max * 1.05);
+    showRings(r_max * 1.05);
+}
+
+void PolarView::showRings(double r_max)
+{
+    const RingScale rings = ringScale(r_max);
     radial_->setRange(0, rings.top);
     radial_->setTickCount(rings.ticks);
     radial_->setLabelFormat(QStringLiteral("%.%1f").arg(rings.decimals));

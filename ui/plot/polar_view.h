@@ -38,6 +38,7 @@ public:
 
 private:
     QPair<std::size_t, std::size_t> rows() const;
+    void showRings(double r_max);  // the radial axis as ringScale(r_max) gives it
 
     const PlotHistory* history_ = nullptr;
     QString x_, forward_, lateral_;
