@@ -436,6 +436,39 @@ private slots:
         session.disconnectRig();
     }
 
+    // The run table's words follow the language: a stopped run's name and the tooltips of its
+    // name (where it is saved) and controller (the command line's name), and the ticks stay.
+    void theRunTableSpeaksTheLanguageChosenAfterTheRuns()
+    {
+        QVERIFY(!first_run_.result.rows.empty());
+        Language language;
+        language.apply("en");
+        RunComparison c;
+        TrackingRunRecord stopped = first_run_;
+        stopped.result.completed = false;
+        const QString sessions = dir_.filePath("language_sessions");
+        c.setSessionsFolder([sessions] { return sessions; });
+        c.addRun(first_run_);  // saved in `sessions`
+        c.setSessionsFolder({});
+        c.addRun(stopped);  // not saved
+        c.table()->item(0, RunComparison::Name)->setCheckState(Qt::Unchecked);
+        auto name = [&c](int row) { return c.table()->item(row, RunComparison::Name); };
+        QCOMPARE(name(1)->text(), first_run_.name + " (stopped)");
+        QCOMPARE(name(1)->toolTip(), QString("Not saved"));
+        QCOMPARE(language.apply("es"), QString("es"));
+        QCOMPARE(name(0)->text(), first_run_.name);
+        QVERIFY(c.runs()[0].saved_dir.startsWith(sessions));
+        QCOMPARE(name(0)->toolTip(), "Guardada en " + QDir::toNativeSeparators(c.runs()[0].saved_dir));
+        QCOMPARE(name(1)->text(), first_run_.name + " (detenida)");
+        QCOMPARE(name(1)->toolTip(), QString("Sin guardar"));
+        QCOMPARE(c.table()->item(1, RunComparison::Controller)->toolTip(),
+                 "En la línea de órdenes: finlab track --controller " + first_run_.info.controller);
+        QCOMPARE(name(0)->checkState(), Qt::Unchecked);
+        QCOMPARE(name(1)->checkState(), Qt::Checked);
+        language.apply("en");
+        QCOMPARE(name(1)->text(), first_run_.name + " (stopped)");
+    }
+
     // smith-imc runs on the rig with the predictor (finlab track's smith-pi), and the same gains
     // unticked run without it. Each run's commands are replayed from its recorded rows through a
     // PidController fed the estimate, plus a SmithPredictor's correction for the first: they are

@@ -112,9 +112,8 @@ void RunComparison::fillRow(int row)
     const TrackingMetrics& m = r.result.metrics;
     auto f4 = [](double v) { return std::isfinite(v) ? QString::number(v, 'f', 4) : QStringLiteral("–"); };
     const PidGains& gains = r.config.pid.gains;
-    const QString name = r.result.completed ? r.name : tr("%1 (stopped)").arg(r.name);
     const std::pair<QString, double> cells[ColumnCount] = {
-        {name, NAN},
+        {QString(), NAN},  // the name and the tooltips are words: set in translateRow
         {controllerTitle(r.info.controller), NAN},
         {QString::number(gains.Kp, 'g', 4), gains.Kp},
         {QString::number(gains.Ki, 'g', 4), gains.Ki},
@@ -131,14 +130,24 @@ void RunComparison::fillRow(int row)
         if (c == Name) {
             item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
             item->setCheckState(Qt::Checked);
-            item->setToolTip(r.saved_dir.isEmpty() ? tr("Not saved") : tr("Saved in %1").arg(QDir::toNativeSeparators(r.saved_dir)));
-        } else if (c == Controller) {
-            item->setToolTip(tr("On the command line: finlab track --controller %1").arg(r.info.controller));
-        } else if (c != Reference) {
+        } else if (c != Controller && c != Reference) {
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         }
         table_->setItem(row, c, item);
     }
+    translateRow(row);
+}
+
+void RunComparison::translateRow(int row)
+{
+    const TrackingRunRecord& r = runs_[row];
+    if (QTableWidgetItem* name = table_->item(row, Name)) {
+        name->setText(r.result.completed ? r.name : tr("%1 (stopped)").arg(r.name));
+        name->setToolTip(r.saved_dir.isEmpty() ? tr("Not saved")
+                                               : tr("Saved in %1").arg(QDir::toNativeSeparators(r.saved_dir)));
+    }
+    if (QTableWidgetItem* controller = table_->item(row, Controller))
+        controller->setToolTip(tr("On the command line: finlab track --controller %1").arg(r.info.controller));
 }
 
 void RunComparison::updateOverlay()
@@ -201,8 +210,7 @@ bool RunComparison::saveRun(std::size_t index, const QString& dir, QString* erro
         return false;
     r.saved_dir = dir;
     const QSignalBlocker quiet(table_);  // a tooltip changes no plot
-    if (QTableWidgetItem* item = table_->item(int(index), Name))
-        item->setToolTip(tr("Saved in %1").arg(QDir::toNativeSeparators(dir)));
+    translateRow(int(index));
     return true;
 }
 
@@ -257,6 +265,11 @@ void RunComparison::retranslate()
                          "the Sessions browser and finlab report open it"));
     plot_->setToolTip(tr("The reference and the measured cycle-mean forward force of every ticked run"));
     plot_->setTitle(tr("Runs on the rig: reference and measured force"));
+    {
+        const QSignalBlocker quiet(table_);  // the names' words change, not which runs are ticked
+        for (int row = 0; row < table_->rowCount(); ++row)
+            translateRow(row);
+    }
     updateOverlay();  // the axes' titles and the reference's legend entry, runs or none
 }
 

@@ -51,6 +51,7 @@ protected:
 private:
     void retranslate();
     void fillRow(int row);
+    void translateRow(int row);  // the name, "(stopped)" and the tooltips, in the current language
     void updateOverlay();
     void removeSelected();
     void saveSelected();
