@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonObject>
+#include <QLockFile>
 #include <array>
 #include <cmath>
 
@@ -205,6 +206,22 @@ int runRecord(const QStringList& args)
     // costs no tare. The header, which holds the tare, is written once the rig is tared.
     if (const QString folder = QFileInfo(out_path).absolutePath(); !QDir().mkpath(folder))
         return fail(cmd, QStringLiteral("--out: cannot create the folder %1").arg(folder), kRuntimeFailure);
+    // While this run tares, its claim is an empty file, which a second run with the same --out
+    // would accept: the lock beside it (out.csv.lock, removed at the end) is held for the whole
+    // recording. A crashed run's lock is found stale by its process id. A device (/dev/null)
+    // has nothing to protect and no folder to hold a lock.
+    QLockFile out_lock(out_path + QStringLiteral(".lock"));
+    out_lock.setStaleLockTime(0);
+    if ((!QFileInfo::exists(out_path) || QFileInfo(out_path).isFile()) && !out_lock.tryLock(0)
+        && out_lock.error() == QLockFile::LockFailedError) {
+        qint64 pid = 0;
+        QString host, app;
+        out_lock.getLockInfo(&pid, &host, &app);
+        return fail(cmd, QStringLiteral("--out: %1 is being recorded by another %2 (process %3 on %4): give a new file")
+                             .arg(out_path, app.isEmpty() ? QStringLiteral("program") : app)
+                             .arg(pid)
+                             .arg(host), kBadInput);
+    }
     const bool created = !QFileInfo::exists(out_path);
     if (created) {
         QFile claim(out_path);

@@ -1,6 +1,7 @@
 // `finlab record` end to end, as an operator runs it: the real binary, its CSV, its messages.
 #include "support/finlab_process.h"
 #include <QFileInfo>
+#include <QLockFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -181,6 +182,35 @@ private slots:
         const Run bad = runFinlab({"record", "--a", "90", "--f", "1", "--duration", "1", "--out", dir.filePath("new/x.csv")});
         QCOMPARE(bad.code, 2);
         QVERIFY(!QFileInfo::exists(dir.filePath("new")));
+    }
+
+    // A second record into the file a first one has claimed (empty while the first tares) is
+    // refused, naming the process that records it; the lock goes with the run.
+    void aFileBeingRecordedIsNotRecordedTwice()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("run.csv");
+        QFile claim(out);
+        QVERIFY(claim.open(QIODevice::WriteOnly));  // the first run's claim, still empty
+        claim.close();
+        QLockFile first(out + ".lock");  // as the first run holds it
+        first.setStaleLockTime(0);
+        QVERIFY(first.tryLock(0));
+        const Run second = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out});
+        QCOMPARE(second.code, 2);
+        QVERIFY2(second.err.contains("--out: " + out + " is being recorded by another")
+                     && second.err.contains(QString("(process %1 on ").arg(QCoreApplication::applicationPid()))
+                     && second.err.trimmed().count('\n') == 0,
+                 qPrintable(second.err));
+        QCOMPARE(QFileInfo(out).size(), 0);
+        first.unlock();
+        const Run after = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out});
+        QVERIFY2(after.code == 0, qPrintable(after.err));
+        CsvTable t;
+        QString e;
+        QVERIFY2(CsvTable::read(out, &t, &e), qPrintable(e));
+        QCOMPARE(t.rows(), std::size_t(100));
+        QVERIFY(!QFileInfo::exists(out + ".lock"));
     }
 
     // The window needs a display; without one, one line saying so instead of Qt's abort.
