@@ -181,6 +181,13 @@ int runRecord(const QStringList& args)
                              .arg(out_path), kBadInput);
     else if (out_info.isDir() || out_info.fileName().isEmpty())
         return fail(cmd, QStringLiteral("--out: %1 is a folder; give the CSV file to write").arg(out_path), kBadInput);
+    // A device is accepted (/dev/null, /dev/stdout), but not the rig's own: the CSV would go down
+    // the sensor's or the servo's serial line.
+    for (const auto& [device, port] : {std::pair{"the FT300", rig_options.spec.ft300_port},
+                                       std::pair{"the servo link", rig_options.spec.servo_port}})
+        if (!port.isEmpty() && !sameFileClash({{"--rig", port}, {"--out", out_path}}).isEmpty())
+            return fail(cmd, QStringLiteral("--out: %1 is the serial port of %2 (--rig); give the CSV file to write")
+                                 .arg(out_path, QLatin1String(device)), kBadInput);
     if (drives_tail) {
         const QString why = rig_options.limits().check(w);
         if (!why.isEmpty())

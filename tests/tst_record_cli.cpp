@@ -117,6 +117,12 @@ private slots:
             {{"record", "--rig", "ft300:/dev/null", "--duration", "1", "--out", out, "--tow", "0.1"}, "--tow: this rig has no UR5"},
             {{"record", "--rig", "ft300:/dev/null,servo:/dev/null", "--a", "60", "--f", "3", "--speed-limit", "1000", "--duration", "1", "--out", out},
              "--speed-limit: the servo firmware refuses a*f above 84 deg*Hz"},
+            // The CSV down the sensor's or the servo's line, by another spelling of the port too.
+            {{"record", "--rig", "ft300:" + dir.filePath("ttyUSB0"), "--duration", "1", "--out", dir.path() + "/./ttyUSB0"},
+             "--out: " + dir.path() + "/./ttyUSB0 is the serial port of the FT300 (--rig)"},
+            {{"record", "--rig", "ft300:" + dir.filePath("ttyUSB0") + ",servo:" + dir.filePath("ttyACM0"), "--a", "30", "--f", "1",
+              "--duration", "1", "--out", dir.filePath("ttyACM0")},
+             "is the serial port of the servo link (--rig)"},
             {{"nonsense"}, "unknown command"},
         };
         for (const Case& c : cases) {
