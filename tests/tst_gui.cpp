@@ -33,6 +33,7 @@
 #include "plot/plot_history.h"
 #include "plot/plot_view.h"
 #include "plot/polar_view.h"
+#include "plot/scatter_view.h"
 #include "plot/window_stats.h"
 #include "plots_panel.h"
 #include "recording_panel.h"
@@ -726,6 +727,66 @@ private slots:
         const auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
         QVERIFY(y && y->min() < 0.0);
         QCOMPARE(negativeZeroTicks(y), 0);
+    }
+
+    // A short plot (the stepped input under a step response) asks for fewer ticks, so Qt Charts
+    // has room to show every label and zero is one of them; with five asked for, [-2, 42] was
+    // -10 ... 50 in seven ticks, every other label hidden, 0 and 40 among them. A plot that grows
+    // is drawn again with the ticks of its new height.
+    void aShortPlotLabelsEveryTickAndZero()
+    {
+        PlotHistory history(QStringList{"t_s", "a_deg"});
+        for (int i = 0; i <= 1000; ++i)
+            history.append({i * 0.01, i < 500 ? 0.0 : 40.0});
+        struct Shown { int ticks; double pixels_per_tick; bool zero; };
+        auto shown = [](PlotView& plot) {
+            const auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
+            const int n = y->tickCount();
+            bool zero = false;
+            for (int i = 0; i < n; ++i)
+                zero = zero || fixedTickValue(y->min(), y->max(), n, i) == 0.0;
+            return Shown{n, plot.chart()->plotArea().height() / (n - 1), zero};
+        };
+        PlotView tall, short_plot;
+        for (PlotView* plot : {&tall, &short_plot}) {
+            plot->resize(700, plot == &tall ? 500 : 170);
+            plot->setSource(&history, "t_s", {{"a_deg", "a_deg"}});
+            plot->setWindowSeconds(0.0);
+            plot->show();
+            QVERIFY(QTest::qWaitForWindowExposed(plot));
+            QCoreApplication::processEvents();
+            plot->refresh();
+        }
+        const Shown t = shown(tall), s = shown(short_plot);
+        qInfo("tall: %d ticks, %.0f px apart; short: %d ticks, %.0f px apart", t.ticks, t.pixels_per_tick, s.ticks,
+              s.pixels_per_tick);
+        QVERIFY(short_plot.chart()->plotArea().height() < 120);
+        QVERIFY2(s.pixels_per_tick >= 18.0 && s.zero, qPrintable(QString::number(s.pixels_per_tick)));
+        QVERIFY(t.pixels_per_tick >= 18.0 && t.zero);
+        QVERIFY(t.ticks >= 5);
+        short_plot.resize(700, 500);
+        QTRY_COMPARE(shown(short_plot).ticks, t.ticks);
+    }
+
+    // The sweep preview's a-f plane keeps the plan's bounds, with its ticks on round values
+    // inside them: 0.5, 1.0 ... 2.5 Hz and 20, 30 ... 60 deg, not 0.4, 0.9, 1.5 ... and 15, 28, 40 ...
+    void theScatterPlotsTicksAreRound()
+    {
+        ScatterView plane;
+        plane.setRanges(0.4, 2.6, 15.0, 65.0);
+        const auto* x = qobject_cast<QValueAxis*>(plane.chart()->axes(Qt::Horizontal).value(0));
+        const auto* y = qobject_cast<QValueAxis*>(plane.chart()->axes(Qt::Vertical).value(0));
+        QVERIFY(x && y);
+        QCOMPARE(x->min(), 0.4);
+        QCOMPARE(y->max(), 65.0);
+        for (const auto* axis : {x, y}) {
+            QCOMPARE(axis->tickType(), QValueAxis::TicksDynamic);
+            QCOMPARE(axis->tickAnchor(), 0.0);
+        }
+        QCOMPARE(x->tickInterval(), 0.5);
+        QCOMPARE(x->labelFormat(), QString("%.1f"));
+        QCOMPARE(y->tickInterval(), 10.0);
+        QCOMPARE(y->labelFormat(), QString("%.0f"));
     }
 
     // The force vector's rings are labelled with what they are: each label, printed with the

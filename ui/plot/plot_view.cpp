@@ -36,6 +36,16 @@ PlotView::PlotView(QWidget* parent) : ChartView(new QChart, parent)
     raiseCursorLines();  // out of the legend before any source is set
 }
 
+void PlotView::resizeEvent(QResizeEvent* e)
+{
+    ChartView::resizeEvent(e);
+    // A plot that is not live (a fitted model, a finished run) is drawn again at its new size:
+    // its points are decimated for its width and its ticks chosen for its height. Queued, after
+    // the chart has laid itself out. Not on every change of the plot area: a refresh's new tick
+    // labels move it by a few pixels, and the next refresh's labels could move it back.
+    QMetaObject::invokeMethod(this, [this] { refresh(); }, Qt::QueuedConnection);
+}
+
 void PlotView::setSource(const PlotHistory* history, const QString& x_column, const QList<SeriesSpec>& series)
 {
     dirty_ = true;
@@ -205,23 +215,19 @@ void PlotView::refresh()
     computeRange();
     const std::size_t rows = history_ ? history_->rows() : 0;
     const int pixel_columns = std::max(16, static_cast<int>(chart()->plotArea().width()));
-    // Nothing new to draw: same rows, same range, same width (the usual case when paused).
-    if (!dirty_ && rows == drawn_rows_ && x0_ == drawn_x0_ && x1_ == drawn_x1_ && pixel_columns == drawn_columns_)
+    const int y_ticks = niceTicksFor(chart()->plotArea().height());
+    // Nothing new to draw: same rows, same range, same size (the usual case when paused).
+    if (!dirty_ && rows == drawn_rows_ && x0_ == drawn_x0_ && x1_ == drawn_x1_ && pixel_columns == drawn_columns_
+        && y_ticks == drawn_y_ticks_)
         return;
     dirty_ = false;
     drawn_rows_ = rows;
     drawn_x0_ = x0_;
     drawn_x1_ = x1_;
     drawn_columns_ = pixel_columns;
+    drawn_y_ticks_ = y_ticks;
     x_axis_->setRange(x0_, x1_);
-    // Ticks on round times (1-2-5 steps, about five of them) that scroll with the data.
-    const double raw_step = (x1_ - x0_) / 5.0;
-    const double decade = std::pow(10.0, std::floor(std::log10(raw_step)));
-    const double step = decade * (raw_step / decade < 1.5 ? 1.0 : raw_step / decade < 3.5 ? 2.0 : raw_step / decade < 7.5 ? 5.0 : 10.0);
-    x_axis_->setTickType(QValueAxis::TicksDynamic);
-    x_axis_->setTickAnchor(0.0);
-    x_axis_->setTickInterval(step);
-    x_axis_->setLabelFormat(step >= 1.0 ? "%.0f" : step >= 0.1 ? "%.1f" : "%.2f");
+    applyRoundStepTicks(x_axis_);  // round times that scroll with the data
     double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
     const int xc = history_ ? history_->column(x_column_) : -1;
     for (int i = 0; i < lines_.size(); ++i) {
@@ -251,7 +257,7 @@ void PlotView::refresh()
     }
     const double pad = std::max((y1 - y0) * 0.05, 1e-3);
     y_axis_->setRange(y0 - pad, y1 + pad);
-    applyNiceTicks(y_axis_);  // round tick labels; widens the range a little
+    applyNiceTicks(y_axis_, y_ticks);  // round tick labels; widens the range a little
     updateCursorLines(y_axis_->min(), y_axis_->max());
     emit viewChanged();
 }

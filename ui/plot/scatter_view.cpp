@@ -4,6 +4,7 @@
 #include <QValueAxis>
 
 #include "io/csv_writer.h"
+#include "plot/nice_axis.h"
 
 namespace finlab::ui {
 
@@ -11,8 +12,6 @@ ScatterView::ScatterView(QWidget* parent) : ChartView(new QChart, parent)
 {
     x_axis_ = new QValueAxis(this);
     y_axis_ = new QValueAxis(this);
-    x_axis_->setLabelFormat("%.1f");
-    y_axis_->setLabelFormat("%.0f");
     chart()->addAxis(x_axis_, Qt::AlignBottom);
     chart()->addAxis(y_axis_, Qt::AlignLeft);
 }
@@ -27,6 +26,10 @@ void ScatterView::setRanges(double x0, double x1, double y0, double y1)
 {
     x_axis_->setRange(x0, x1);
     y_axis_->setRange(y0, y1);
+    // The bounds stay the plan's; the ticks go on round values inside them (five fixed ticks
+    // over a of 15-65 deg read 15, 28, 40, 53, 65).
+    applyRoundStepTicks(x_axis_);
+    applyRoundStepTicks(y_axis_);
 }
 
 void ScatterView::setGroups(const QStringList& names, const QList<QList<QPointF>>& points)
