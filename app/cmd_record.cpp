@@ -181,8 +181,8 @@ int runRecord(const QStringList& args)
                              .arg(out_path), kBadInput);
     else if (out_info.isDir() || out_info.fileName().isEmpty())
         return fail(cmd, QStringLiteral("--out: %1 is a folder; give the CSV file to write").arg(out_path), kBadInput);
-    // A device is accepted (/dev/null, /dev/stdout), but not the rig's own: the CSV would go down
-    // the sensor's or the servo's serial line.
+    // A device is accepted (/dev/null), but not the rig's own: the CSV would go down the sensor's
+    // or the servo's serial line.
     for (const auto& [device, port] : {std::pair{"the FT300", rig_options.spec.ft300_port},
                                        std::pair{"the servo link", rig_options.spec.servo_port}})
         if (!port.isEmpty() && !sameFileClash({{"--rig", port}, {"--out", out_path}}).isEmpty())
@@ -215,19 +215,27 @@ int runRecord(const QStringList& args)
         return fail(cmd, QStringLiteral("--out: cannot create the folder %1").arg(folder), kRuntimeFailure);
     // While this run tares, its claim is an empty file, which a second run with the same --out
     // would accept: the lock beside it (out.csv.lock, removed at the end) is held for the whole
-    // recording. A crashed run's lock is found stale by its process id. A device (/dev/null)
-    // has nothing to protect and no folder to hold a lock.
-    QLockFile out_lock(out_path + QStringLiteral(".lock"));
+    // recording. It is named after the file itself (links and "..", resolved), so every spelling
+    // of one file meets the same lock. A crashed run's lock is found stale by its process id. A
+    // device (/dev/null) has nothing to protect and no folder to hold a lock.
+    const QFileInfo out_file(out_path);
+    const QString real_out = out_file.exists() ? out_file.canonicalFilePath()
+                                               : QDir(out_file.absolutePath()).canonicalPath() + QLatin1Char('/') + out_file.fileName();
+    const QString lock_path = real_out + QStringLiteral(".lock");
+    QLockFile out_lock(lock_path);
     out_lock.setStaleLockTime(0);
-    if ((!QFileInfo::exists(out_path) || QFileInfo(out_path).isFile()) && !out_lock.tryLock(0)
+    if ((!out_file.exists() || QFileInfo(real_out).isFile()) && !out_lock.tryLock(0)
         && out_lock.error() == QLockFile::LockFailedError) {
         qint64 pid = 0;
         QString host, app;
-        out_lock.getLockInfo(&pid, &host, &app);
-        return fail(cmd, QStringLiteral("--out: %1 is being recorded by another %2 (process %3 on %4): give a new file")
+        if (!out_lock.getLockInfo(&pid, &host, &app))
+            return fail(cmd, QStringLiteral("--out: %1 exists and is not a recording's lock; remove it, or give a new file")
+                                 .arg(lock_path), kBadInput);
+        return fail(cmd, QStringLiteral("--out: %1 is being recorded by another %2 (process %3 on %4, which holds %5): "
+                                        "give a new file")
                              .arg(out_path, app.isEmpty() ? QStringLiteral("program") : app)
                              .arg(pid)
-                             .arg(host), kBadInput);
+                             .arg(host, lock_path), kBadInput);
     }
     const bool created = !QFileInfo::exists(out_path);
     if (created) {

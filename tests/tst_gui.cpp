@@ -21,6 +21,7 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QValueAxis>
+#include <QGraphicsTextItem>
 #include <QtTest>
 #include <cmath>
 
@@ -67,6 +68,18 @@ QPoint plotPoint(PlotView* plot, double fx)
 {
     const QRectF a = plot->chart()->plotArea();
     return QPoint(static_cast<int>(std::lround(a.left() + fx * a.width())), static_cast<int>(a.center().y()));
+}
+}  // namespace
+
+namespace {
+// Every text a chart view draws (tick labels, titles, legend), as drawn.
+QStringList drawnTexts(QGraphicsView& view)
+{
+    QStringList texts;
+    for (QGraphicsItem* item : view.scene()->items())
+        if (auto* text = dynamic_cast<QGraphicsTextItem*>(item); text && text->isVisible() && !text->toPlainText().isEmpty())
+            texts << text->toPlainText();
+    return texts;
 }
 }  // namespace
 
@@ -730,42 +743,56 @@ private slots:
     }
 
     // A short plot (the stepped input under a step response) asks for fewer ticks, so Qt Charts
-    // has room to show every label and zero is one of them; with five asked for, [-2, 42] was
-    // -10 ... 50 in seven ticks, every other label hidden, 0 and 40 among them. A plot that grows
-    // is drawn again with the ticks of its new height.
+    // has room to draw every label and zero is one of them; with five asked for, [-2, 42] was
+    // -10 ... 50 in seven ticks, every other label hidden, 0 and 40 among them, and five ticks
+    // 19 px apart are all drawn as "…". Checked on the labels drawn. A plot that grows is drawn
+    // again with the ticks of its new height.
     void aShortPlotLabelsEveryTickAndZero()
     {
         PlotHistory history(QStringList{"t_s", "a_deg"});
         for (int i = 0; i <= 1000; ++i)
             history.append({i * 0.01, i < 500 ? 0.0 : 40.0});
-        struct Shown { int ticks; double pixels_per_tick; bool zero; };
-        auto shown = [](PlotView& plot) {
-            const auto* y = qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0));
-            const int n = y->tickCount();
-            bool zero = false;
-            for (int i = 0; i < n; ++i)
-                zero = zero || fixedTickValue(y->min(), y->max(), n, i) == 0.0;
-            return Shown{n, plot.chart()->plotArea().height() / (n - 1), zero};
+        // The value axis' labels as drawn: text items left of the plot area, below its top.
+        auto valueLabels = [](PlotView& plot) {
+            QStringList labels;
+            const QRectF area = plot.chart()->plotArea();
+            for (QGraphicsItem* item : plot.scene()->items())
+                if (auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+                    text && text->isVisible() && !text->toPlainText().isEmpty()) {
+                    const QRectF r = text->sceneBoundingRect();
+                    // Not the axis' title, which is drawn turned, further left.
+                    if (r.right() <= area.left() + 1 && r.center().y() >= area.top() - 10
+                        && r.center().y() <= area.bottom() + 10 && text->rotation() == 0.0)
+                        labels << text->toPlainText();
+                }
+            return labels;
         };
-        PlotView tall, short_plot;
-        for (PlotView* plot : {&tall, &short_plot}) {
-            plot->resize(700, plot == &tall ? 500 : 170);
-            plot->setSource(&history, "t_s", {{"a_deg", "a_deg"}});
-            plot->setWindowSeconds(0.0);
-            plot->show();
-            QVERIFY(QTest::qWaitForWindowExposed(plot));
-            QCoreApplication::processEvents();
-            plot->refresh();
+        auto ticks = [](PlotView& plot) {
+            return qobject_cast<QValueAxis*>(plot.chart()->axes(Qt::Vertical).value(0))->tickCount();
+        };
+        for (int height : {500, 170, 140}) {
+            PlotView plot;
+            plot.resize(700, height);
+            plot.setSource(&history, "t_s", {{"a_deg", "a_deg"}});
+            plot.setWindowSeconds(0.0);
+            plot.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&plot));
+            plot.refresh();
+            QTRY_COMPARE(valueLabels(plot).size(), ticks(plot));  // every tick labelled
+            const QStringList labels = valueLabels(plot);
+            qInfo("%d px: %s", height, qPrintable(labels.join(' ')));
+            QVERIFY2(!labels.join(' ').contains(QChar(0x2026)), qPrintable(labels.join(' ')));
+            QVERIFY2(labels.contains("0.0"), qPrintable(labels.join(' ')));
+            if (height == 500) {
+                QVERIFY(ticks(plot) >= 5);
+            } else {
+                QVERIFY(ticks(plot) <= 5);
+                plot.resize(700, 500);
+                QTRY_VERIFY(ticks(plot) >= 5);
+                // Drawn with the new count too (a count set after the range was drawn stale).
+                QTRY_COMPARE(valueLabels(plot).size(), ticks(plot));
+            }
         }
-        const Shown t = shown(tall), s = shown(short_plot);
-        qInfo("tall: %d ticks, %.0f px apart; short: %d ticks, %.0f px apart", t.ticks, t.pixels_per_tick, s.ticks,
-              s.pixels_per_tick);
-        QVERIFY(short_plot.chart()->plotArea().height() < 120);
-        QVERIFY2(s.pixels_per_tick >= 18.0 && s.zero, qPrintable(QString::number(s.pixels_per_tick)));
-        QVERIFY(t.pixels_per_tick >= 18.0 && t.zero);
-        QVERIFY(t.ticks >= 5);
-        short_plot.resize(700, 500);
-        QTRY_COMPARE(shown(short_plot).ticks, t.ticks);
     }
 
     // The sweep preview's a-f plane keeps the plan's bounds, with its ticks on round values
@@ -787,6 +814,19 @@ private slots:
         QCOMPARE(x->labelFormat(), QString("%.1f"));
         QCOMPARE(y->tickInterval(), 10.0);
         QCOMPARE(y->labelFormat(), QString("%.0f"));
+        // Across zero, no "-0.0": Qt's walk of [-0.35, 0.35] in steps of 0.1 reaches -2.8e-17.
+        QVERIFY(std::signbit(dynamicTickValue(-0.35, 0.0, 0.1, 3)));
+        for (double low : {-0.35, -0.75, -0.45, -1.3, -0.035, -0.0007}) {
+            ScatterView around_zero;
+            around_zero.resize(700, 500);
+            around_zero.setRanges(low, -low, low, -low);
+            around_zero.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&around_zero));
+            QStringList labels;
+            QTRY_VERIFY((labels = drawnTexts(around_zero)).size() >= 6);
+            QVERIFY2(!labels.filter(QRegularExpression("^-0(\\.0*)?$")).size() && labels.filter(QRegularExpression("^0(\\.0*)?$")).size() == 2,
+                     qPrintable(QString::number(low) + ": " + labels.join(' ')));
+        }
     }
 
     // The force vector's rings are labelled with what they are: each label, printed with the

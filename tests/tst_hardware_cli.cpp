@@ -2,6 +2,7 @@
 // simulated FT300 (and servo firmware) running on pseudo-terminals in this test process.
 #include "support/finlab_process.h"
 #include <QElapsedTimer>
+#include <QLockFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -372,6 +373,43 @@ private slots:
     // at once, says it was interrupted before anything was recorded (not that the rig failed),
     // writes no samples file and never flaps the tail. `finlab step` (whose job tares) and
     // `finlab record` (whose CommandRig tares, riding outages out or not) take the paths there are.
+    // A recording holds its file's lock (FILE.csv.lock, with its process id) from its claim to
+    // its end. During its tare, when the file it claimed is still empty, a second record into
+    // the file is refused naming the first; the lock is still there once the first records, and
+    // gone at its end, the first recording whole.
+    void aRecordingHoldsItsFileUntilItEnds()
+    {
+        FakeFt300 fake;
+        FakeServoFirmware fw;
+        QString e;
+        QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("held.csv");
+        QProcess first;
+        first.start(FINLAB_BIN, recordFlapping(fake, fw, "2", csv, {"--tare", "2"}));
+        QVERIFY(first.waitForStarted());
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(csv + ".lock"), 5000);
+        QCOMPARE(QFileInfo(csv).size(), 0);  // claimed, taring
+        QLockFile held(csv + ".lock");
+        qint64 pid = 0;
+        QString host, app;
+        QVERIFY(held.getLockInfo(&pid, &host, &app));
+        QCOMPARE(pid, first.processId());
+        const Run second = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", csv});
+        QCOMPARE(second.code, 2);
+        QVERIFY2(second.err.contains(QString("is being recorded by another finlab (process %1 on ").arg(pid)),
+                 qPrintable(second.err));
+        QCOMPARE(QFileInfo(csv).size(), 0);
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(csv).size() > 0, 10000);  // tared: the header is written
+        QVERIFY(QFileInfo::exists(csv + ".lock"));
+        QVERIFY(first.waitForFinished(20000));
+        QVERIFY2(first.exitCode() == 0, first.readAllStandardError().constData());
+        QVERIFY(!QFileInfo::exists(csv + ".lock"));
+        CsvTable t;
+        QVERIFY2(CsvTable::read(csv, &t, &e), qPrintable(e));
+        QVERIFY2(t.rows() >= 190 && t.rows() <= 210, qPrintable(QString::number(t.rows())));  // 2 s at 100 Hz
+    }
+
     void interruptedInTheTareRecordsNothing_data()
     {
         QTest::addColumn<QString>("command");

@@ -215,17 +215,17 @@ void PlotView::refresh()
     computeRange();
     const std::size_t rows = history_ ? history_->rows() : 0;
     const int pixel_columns = std::max(16, static_cast<int>(chart()->plotArea().width()));
-    const int y_ticks = niceTicksFor(chart()->plotArea().height());
+    const int plot_height = static_cast<int>(chart()->plotArea().height());
     // Nothing new to draw: same rows, same range, same size (the usual case when paused).
     if (!dirty_ && rows == drawn_rows_ && x0_ == drawn_x0_ && x1_ == drawn_x1_ && pixel_columns == drawn_columns_
-        && y_ticks == drawn_y_ticks_)
+        && plot_height == drawn_plot_height_)
         return;
     dirty_ = false;
     drawn_rows_ = rows;
     drawn_x0_ = x0_;
     drawn_x1_ = x1_;
     drawn_columns_ = pixel_columns;
-    drawn_y_ticks_ = y_ticks;
+    drawn_plot_height_ = plot_height;
     x_axis_->setRange(x0_, x1_);
     applyRoundStepTicks(x_axis_);  // round times that scroll with the data
     double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
@@ -257,7 +257,8 @@ void PlotView::refresh()
     }
     const double pad = std::max((y1 - y0) * 0.05, 1e-3);
     y_axis_->setRange(y0 - pad, y1 + pad);
-    applyNiceTicks(y_axis_, y_ticks);  // round tick labels; widens the range a little
+    // Round tick labels, as many as its height shows; widens the range a little.
+    applyNiceTicks(y_axis_, niceTicksFitting(y_axis_, chart()->plotArea().height()));
     updateCursorLines(y_axis_->min(), y_axis_->max());
     emit viewChanged();
 }

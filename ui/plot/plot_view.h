@@ -124,7 +124,7 @@ private:
     std::size_t drawn_rows_ = 0;
     double drawn_x0_ = 0.0, drawn_x1_ = 0.0;
     int drawn_columns_ = 0;
-    int drawn_y_ticks_ = 0;
+    int drawn_plot_height_ = 0;
 };
 
 }  // namespace finlab::ui
