@@ -209,7 +209,23 @@ private slots:
                      && second.err.trimmed().count('\n') == 0,
                  qPrintable(second.err));
         QCOMPARE(QFileInfo(out).size(), 0);
+        // Another spelling of the file (a link to it) meets the same lock.
+        const QString alias = dir.filePath("alias.csv");
+        QVERIFY(QFile::link(out, alias));
+        const Run by_link = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", alias});
+        QCOMPARE(by_link.code, 2);
+        QVERIFY2(by_link.err.contains("is being recorded by another") && by_link.err.contains(out + ".lock"),
+                 qPrintable(by_link.err));
         first.unlock();
+        // A .lock that is not a recording's is named, not taken for one.
+        const QString other = dir.filePath("other.csv");
+        QFile foreign(other + ".lock");
+        QVERIFY(foreign.open(QIODevice::WriteOnly) && foreign.write("notes\n") > 0);
+        foreign.close();
+        const Run beside_foreign = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", other});
+        QCOMPARE(beside_foreign.code, 2);
+        QVERIFY2(beside_foreign.err.contains(other + ".lock exists and is not a recording's lock"), qPrintable(beside_foreign.err));
+        QVERIFY(!QFileInfo::exists(other));
         const Run after = runFinlab({"record", "--a", "30", "--f", "1", "--duration", "1", "--out", out});
         QVERIFY2(after.code == 0, qPrintable(after.err));
         CsvTable t;
