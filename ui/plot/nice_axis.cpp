@@ -68,6 +68,11 @@ int niceTicksFitting(const QValueAxis* axis, double pixels)
     // A label's height and Qt's padding around it (measured: labels of the default font show from
     // about 23 px apart, and are elided at 19).
     const double room = QFontMetricsF(axis->labelsFont()).height() + 8.0;
+    // From five, Qt's rounding gives nine ticks at most (the range rounded up by 2.5 at most,
+    // the step down by 1.5): a plot that tall needs no trial, which spares a live plot's refresh
+    // the axes made for it.
+    if (pixels / 8.0 >= room)
+        return 5;
     for (int from = 5; from > 2; --from) {
         QValueAxis rounding;
         roundOnTheSide(axis, from, &rounding);
