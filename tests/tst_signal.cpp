@@ -174,7 +174,7 @@ private slots:
     {
         // The pipeline averages forward and lateral as one pair: each lane must be, to the bit,
         // what an averager of that channel alone gives, through fill, flapping, a stop, a
-        // restart, a reset and a slow stretch whose window outgrows the buffer (which also
+        // restart, a reset and a slow stretch whose window outgrows its first run (which also
         // moves to its front many times over 6000 samples).
         CycleMeans<2> pair;
         CycleAverager a, b;
@@ -199,6 +199,36 @@ private slots:
                 phase += (k < 4000 ? 1.4 : 0.2) * 0.01;  // 0.2 Hz: a 500-point window
         }
         QVERIFY(pair.windowSize() > 400);
+    }
+
+    void aCycleLongerThanTheBufferIsNeverWhole()
+    {
+        // A 100-point buffer and a 200-sample cycle (0.5 Hz at 100 Hz): the window never holds
+        // a whole cycle, so the mean stays NaN rather than covering part of one. At 2 Hz (50
+        // samples) it is whole again, and the same as an averager with the default buffer.
+        CycleAverager small(1.0, 1.0, 100), roomy;
+        double phase = 0.0;
+        int valid_at_slow = 0, first_valid_fast = -1;
+        for (int k = 0; k < 2000; ++k) {
+            const double t = k * 0.01, x = 1.0 + std::sin(2 * std::numbers::pi * phase) + 0.001 * k;
+            small.add(t, phase, x);
+            roomy.add(t, phase, x);
+            QVERIFY(small.windowSize() <= 100);
+            if (k < 1000) {
+                valid_at_slow += small.valid() ? 1 : 0;
+                QVERIFY(std::isnan(small.mean()));
+                QCOMPARE(roomy.valid(), k >= 200);
+            } else if (small.valid()) {
+                if (first_valid_fast < 0)
+                    first_valid_fast = k;
+                QVERIFY2(std::abs(small.mean() - roomy.mean()) < 1e-12, qPrintable(QString::number(k)));
+            }
+            phase += (k < 1000 ? 0.5 : 2.0) * 0.01;
+        }
+        QCOMPARE(valid_at_slow, 0);
+        // Whole once the window spans one 2 Hz cycle after the change (50 samples), not later.
+        QVERIFY2(first_valid_fast >= 1000 && first_valid_fast <= 1051, qPrintable(QString::number(first_valid_fast)));
+        QVERIFY(small.valid());
     }
 
     void averagerIgnoresTimesThatCarryNoWidth()
@@ -235,7 +265,7 @@ private slots:
         };
         auto original = std::make_unique<CycleAverager>();
         CycleAverager same_as_copy, same_as_assigned;
-        for (int k = 0; k < 700; ++k) {
+        for (int k = 0; k < 1300; ++k) {
             feed(*original, k, 1.0);
             feed(same_as_copy, k, 1.0);
             feed(same_as_assigned, k, 1.0);
@@ -243,8 +273,8 @@ private slots:
         CycleAverager copy(*original);
         CycleAverager assigned;
         assigned = *original;
-        for (int k = 700; k < 1500; ++k) {
-            if (k == 1100)
+        for (int k = 1300; k < 2100; ++k) {
+            if (k == 1700)
                 original.reset();
             if (original)
                 feed(*original, k, 7.0);
@@ -256,7 +286,7 @@ private slots:
         }
         QCOMPARE(copy.windowSize(), same_as_copy.windowSize());
         QCOMPARE(assigned.windowSize(), same_as_assigned.windowSize());
-        QVERIFY(copy.windowSize() > 300);  // a buffer grown past its first 256 points was copied
+        QVERIFY(copy.windowSize() > 300);  // copied after its window had moved to the front (1024 points)
     }
 };
 

@@ -9,10 +9,14 @@
 // (each sample enters and leaves the window once). Channels sampled together share one window,
 // so the pipeline's forward and lateral means cost one edge search, not two. `cycles` must be
 // positive: with cycles <= 0, or a phase that is not finite, the window is the time window.
+//
+// The window is kept in a buffer of max_points points, allocated once and touched only as far as
+// windows have reached: a window longer than that (a cycle of more than 5 min at 100 Hz with the
+// default) never holds a whole cycle, and its means stay NaN.
 #include <algorithm>
 #include <cstddef>
 #include <limits>
-#include <vector>
+#include <memory>
 
 namespace finlab {
 
@@ -39,23 +43,38 @@ class CycleMeans {
 public:
     using Lanes = typename CycleLanes<N>::type;
 
-    explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0)
-        : cycles_(cycles), fallback_s_(fallback_window_s), points_(256)
+    static constexpr std::size_t kDefaultMaxPoints = std::size_t{1} << 15;
+
+    explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0, std::size_t max_points = kDefaultMaxPoints)
+        : cycles_(cycles), fallback_s_(fallback_window_s), capacity_(1 + std::max<std::size_t>(max_points, 4)),
+          // Not value-initialised: the pages of a buffer no window reaches are never touched.
+          points_(std::make_unique_for_overwrite<Point[]>(capacity_))
     {
         points_[0].t = kNaN;  // the sentinel before the window: no time is after it
         reset();
     }
     // The window is held by pointers into points_: a copy points into its own buffer.
-    CycleMeans(const CycleMeans& other) { *this = other; }
+    CycleMeans(const CycleMeans& other)
+        : capacity_(other.capacity_), points_(std::make_unique_for_overwrite<Point[]>(capacity_))
+    {
+        points_[0].t = kNaN;
+        *this = other;
+    }
     CycleMeans& operator=(const CycleMeans& other)
     {
         if (this != &other) {
+            if (capacity_ != other.capacity_) {
+                capacity_ = other.capacity_;
+                points_ = std::make_unique_for_overwrite<Point[]>(capacity_);
+                points_[0].t = kNaN;
+            }
             cycles_ = other.cycles_;
             fallback_s_ = other.fallback_s_;
-            points_ = other.points_;
-            head_ = points_.data() + (other.head_ - other.points_.data());
-            end_ = points_.data() + (other.end_ - other.points_.data());
-            capacity_end_ = points_.data() + points_.size();
+            const Point* const base = other.points_.get();
+            std::copy(other.head_, other.end_, points_.get() + (other.head_ - base));
+            head_ = points_.get() + (other.head_ - base);
+            end_ = points_.get() + (other.end_ - base);
+            room_end_ = points_.get() + (other.room_end_ - base);
             valid_ = other.valid_;
             mean_ = other.mean_;
         }
@@ -67,15 +86,14 @@ public:
     {
         insert(t, phase, x);
         // Room for the next sample is made after this one, when no value of the hot path is
-        // still needed: a call before it would make the compiler keep t, phase and x in memory
-        // across it on every sample, not only on the rare sample that makes room.
-        if (end_ == capacity_end_) [[unlikely]]
+        // still needed.
+        if (end_ == room_end_) [[unlikely]]
             makeRoom();
     }
     void reset()
     {
-        head_ = end_ = points_.data() + 1;
-        capacity_end_ = points_.data() + points_.size();
+        head_ = end_ = points_.get() + 1;
+        room_end_ = points_.get() + std::min<std::size_t>(kRun, capacity_ - 1);
         invalidate();
     }
 
@@ -101,6 +119,10 @@ private:
         // are taken once, with the reciprocal of the width (see insert).
         Lanes x, integral;
     };
+    // Inline and without a call (no allocation, no memmove): the caller's per-sample loop
+    // inlines add(), and any call in it, however rare, makes the compiler keep the loop's
+    // floating-point values in memory on every sample (no xmm register survives a call in the
+    // x86-64 System V convention). That cost about 8 % of the pipeline's time per sample.
     void makeRoom();
     void insert(double t, double phase, Lanes x);  // there is room for one more point
     void invalidate()
@@ -110,7 +132,7 @@ private:
     }
     void restartAt(double t, double phase, Lanes x)
     {
-        head_ = points_.data() + 1;
+        head_ = points_.get() + 1;
         *head_ = Point{t, 0.0, phase, 0.0, x, Lanes{}};
         end_ = head_ + 1;
         invalidate();
@@ -121,12 +143,16 @@ private:
     double fallback_s_;
     // The window is [head_, end_): a straight run in points_, not a ring, so the hot path
     // indexes without wrapping. points_[0] is a sentinel whose time is NaN, so the first sample
-    // needs no test of its own. When the run reaches the end it is moved back to the front
-    // (makeRoom), which costs one window's copy every (capacity - window) samples.
-    std::vector<Point> points_;
+    // needs no test of its own. When the run reaches room_end_ it is moved back to the front
+    // (makeRoom) and given room for as many points again as it holds (at least kRun): one
+    // window's copy every window (or kRun) samples, and a small window moves within the first
+    // kRun points (64 kB). A shorter run (255) measured 4 % slower for the copies it makes.
+    static constexpr std::size_t kRun = 1023;
+    std::size_t capacity_;  // points, the sentinel included
+    std::unique_ptr<Point[]> points_;
     Point* head_ = nullptr;
     Point* end_ = nullptr;
-    Point* capacity_end_ = nullptr;
+    Point* room_end_ = nullptr;
     bool valid_ = false;
     Lanes mean_{};
 };
@@ -134,7 +160,11 @@ private:
 // One signal.
 class CycleAverager {
 public:
-    explicit CycleAverager(double cycles = 1.0, double fallback_window_s = 1.0) : means_(cycles, fallback_window_s) {}
+    explicit CycleAverager(double cycles = 1.0, double fallback_window_s = 1.0,
+                           std::size_t max_points = CycleMeans<1>::kDefaultMaxPoints)
+        : means_(cycles, fallback_window_s, max_points)
+    {
+    }
     void add(double t_s, double phase_cycles, double x) { means_.add(t_s, phase_cycles, x); }
     void reset() { means_.reset(); }
     bool valid() const { return means_.valid(); }
@@ -146,21 +176,28 @@ private:
 };
 
 template <std::size_t N>
-void CycleMeans<N>::makeRoom()
+inline void CycleMeans<N>::makeRoom()
 {
-    const std::size_t size = windowSize();
-    // Keep at least as much room as the window holds, so the copy stays amortised O(1).
-    if (points_.size() < 1 + 2 * size) {
-        std::vector<Point> bigger(2 * points_.size());
-        bigger[0].t = kNaN;
-        std::copy(head_, end_, bigger.data() + 1);
-        points_.swap(bigger);
-    } else if (head_ != points_.data() + 1) {
-        std::copy(head_, end_, points_.data() + 1);
+    Point* const front = points_.get() + 1;
+    std::size_t size = windowSize();
+    if (size + 1 == capacity_) {
+        // The window fills the buffer and still holds no whole cycle's edge it could let go:
+        // keep its newer half. The next edge is then before the window (NaN, as the class
+        // comment says) until the cycles are short enough again.
+        head_ = end_ - size / 2;
+        size /= 2;
     }
-    head_ = points_.data() + 1;
-    end_ = head_ + size;
-    capacity_end_ = points_.data() + points_.size();
+    if (head_ != front) {
+        // By hand: std::copy of trivially copyable points is a call to memmove (see above).
+        // Forward: front is before head_, so no point is overwritten before it is copied.
+        Point* to = front;
+        for (const Point* from = head_; from != end_; ++from, ++to)
+            *to = *from;
+    }
+    head_ = front;
+    end_ = front + size;
+    // As much room again as the window holds keeps the copies amortised O(1).
+    room_end_ = front + std::min(std::max(kRun, 2 * size), capacity_ - 1);
 }
 
 template <std::size_t N>
