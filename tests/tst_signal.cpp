@@ -229,6 +229,20 @@ private slots:
         // Whole once the window spans one 2 Hz cycle after the change (50 samples), not later.
         QVERIFY2(first_valid_fast >= 1000 && first_valid_fast <= 1051, qPrintable(QString::number(first_valid_fast)));
         QVERIFY(small.valid());
+
+        // The default buffer (65 535 points) holds five 0.2 Hz cycles at 100 Hz (2500 points),
+        // and a cycle of 10 min, not one of 11 min.
+        CycleAverager five_cycles(5.0), at_10min, at_11min;
+        for (int k = 0; k < 70000; ++k) {
+            const double t = k * 0.01;
+            five_cycles.add(t, 0.2 * t, 1.0);
+            at_10min.add(t, t / 600.0, 1.0);
+            at_11min.add(t, t / 660.0, 1.0);
+            QCOMPARE(at_10min.valid(), k >= 60000);
+            QVERIFY(!at_11min.valid());
+        }
+        QVERIFY(five_cycles.valid() && at_10min.valid());
+        QCOMPARE(at_10min.mean(), 1.0);
     }
 
     void averagerIgnoresTimesThatCarryNoWidth()

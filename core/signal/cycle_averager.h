@@ -10,13 +10,14 @@
 // so the pipeline's forward and lateral means cost one edge search, not two. `cycles` must be
 // positive: with cycles <= 0, or a phase that is not finite, the window is the time window.
 //
-// The window is kept in a buffer of max_points points, allocated once and touched only as far as
-// windows have reached: a window longer than that (a cycle of more than 5 min at 100 Hz with the
+// The window is kept in a buffer of max_points points, mapped once and backed only as far as
+// windows reach: a window longer than that (a cycle of more than 10 min at 100 Hz with the
 // default) never holds a whole cycle, and its means stay NaN.
 #include <algorithm>
 #include <cstddef>
 #include <limits>
-#include <memory>
+
+#include "signal/mapped_array.h"
 
 namespace finlab {
 
@@ -43,19 +44,18 @@ class CycleMeans {
 public:
     using Lanes = typename CycleLanes<N>::type;
 
-    static constexpr std::size_t kDefaultMaxPoints = std::size_t{1} << 15;
+    // 4 MB of address space, of which a window of one 1.4 Hz cycle at 100 Hz uses 64 kB.
+    static constexpr std::size_t kDefaultMaxPoints = (std::size_t{1} << 16) - 1;
 
     explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0, std::size_t max_points = kDefaultMaxPoints)
         : cycles_(cycles), fallback_s_(fallback_window_s), capacity_(1 + std::max<std::size_t>(max_points, 4)),
-          // Not value-initialised: the pages of a buffer no window reaches are never touched.
-          points_(std::make_unique_for_overwrite<Point[]>(capacity_))
+          points_(capacity_)
     {
         points_[0].t = kNaN;  // the sentinel before the window: no time is after it
         reset();
     }
     // The window is held by pointers into points_: a copy points into its own buffer.
-    CycleMeans(const CycleMeans& other)
-        : capacity_(other.capacity_), points_(std::make_unique_for_overwrite<Point[]>(capacity_))
+    CycleMeans(const CycleMeans& other) : capacity_(other.capacity_), points_(capacity_)
     {
         points_[0].t = kNaN;
         *this = other;
@@ -65,7 +65,7 @@ public:
         if (this != &other) {
             if (capacity_ != other.capacity_) {
                 capacity_ = other.capacity_;
-                points_ = std::make_unique_for_overwrite<Point[]>(capacity_);
+                points_ = MappedArray<Point>(capacity_);
                 points_[0].t = kNaN;
             }
             cycles_ = other.cycles_;
@@ -149,7 +149,7 @@ private:
     // kRun points (64 kB). A shorter run (255) measured 4 % slower for the copies it makes.
     static constexpr std::size_t kRun = 1023;
     std::size_t capacity_;  // points, the sentinel included
-    std::unique_ptr<Point[]> points_;
+    MappedArray<Point> points_;
     Point* head_ = nullptr;
     Point* end_ = nullptr;
     Point* room_end_ = nullptr;
