@@ -179,7 +179,7 @@ private slots:
         CycleMeans<2> pair;
         CycleAverager a, b;
         double phase = 0.0;
-        for (int k = 0; k < 6000; ++k) {
+        for (int k = 0; k < 9000; ++k) {
             const double t = k * 0.01, xa = std::sin(0.37 * k), xb = 1.0 + std::cos(0.11 * k);
             if (k == 3000) {
                 pair.reset();
@@ -196,9 +196,9 @@ private slots:
                 QVERIFY(std::isnan(pair.mean(0)) && std::isnan(pair.mean(1)) && std::isnan(a.mean()));
             }
             if (k < 1500 || k > 2500)
-                phase += (k < 4000 ? 1.4 : 0.2) * 0.01;  // 0.2 Hz: a 500-point window
+                phase += (k < 4000 ? 1.4 : 0.08) * 0.01;  // 0.08 Hz: a 1250-point window
         }
-        QVERIFY(pair.windowSize() > 400);
+        QVERIFY(pair.windowSize() > 1200);  // longer than the first run of 1023 points
     }
 
     void aCycleLongerThanTheBufferIsNeverWhole()
@@ -221,7 +221,8 @@ private slots:
             } else if (small.valid()) {
                 if (first_valid_fast < 0)
                     first_valid_fast = k;
-                QVERIFY2(std::abs(small.mean() - roomy.mean()) < 1e-12, qPrintable(QString::number(k)));
+                // The same integrals from the same first point: the same means, to the bit.
+                QVERIFY2(small.mean() == roomy.mean(), qPrintable(QString::number(k)));
             }
             phase += (k < 1000 ? 0.5 : 2.0) * 0.01;
         }
@@ -231,18 +232,20 @@ private slots:
         QVERIFY(small.valid());
 
         // The default buffer (65 535 points) holds five 0.2 Hz cycles at 100 Hz (2500 points),
-        // and a cycle of 10 min, not one of 11 min.
+        // and a cycle of 10 min, not one of 11 min. On a ramp the mean over the last 600 s is
+        // the time 300 s ago, exactly for a piecewise-linear signal.
         CycleAverager five_cycles(5.0), at_10min, at_11min;
         for (int k = 0; k < 70000; ++k) {
             const double t = k * 0.01;
-            five_cycles.add(t, 0.2 * t, 1.0);
-            at_10min.add(t, t / 600.0, 1.0);
-            at_11min.add(t, t / 660.0, 1.0);
+            five_cycles.add(t, 0.2 * t, t);
+            at_10min.add(t, t / 600.0, t);
+            at_11min.add(t, t / 660.0, t);
             QCOMPARE(at_10min.valid(), k >= 60000);
             QVERIFY(!at_11min.valid());
         }
         QVERIFY(five_cycles.valid() && at_10min.valid());
-        QCOMPARE(at_10min.mean(), 1.0);
+        QVERIFY2(std::abs(at_10min.mean() - (69999 * 0.01 - 300.0)) < 1e-9, qPrintable(QString::number(at_10min.mean(), 'g', 17)));
+        QVERIFY(std::abs(five_cycles.mean() - (69999 * 0.01 - 12.5)) < 1e-9);
     }
 
     void averagerIgnoresTimesThatCarryNoWidth()
@@ -285,7 +288,7 @@ private slots:
             feed(same_as_assigned, k, 1.0);
         }
         CycleAverager copy(*original);
-        CycleAverager assigned;
+        CycleAverager assigned(1.0, 1.0, 100);  // a buffer of another size, replaced by the original's
         assigned = *original;
         for (int k = 1300; k < 2100; ++k) {
             if (k == 1700)
@@ -300,7 +303,7 @@ private slots:
         }
         QCOMPARE(copy.windowSize(), same_as_copy.windowSize());
         QCOMPARE(assigned.windowSize(), same_as_assigned.windowSize());
-        QVERIFY(copy.windowSize() > 300);  // copied after its window had moved to the front (1024 points)
+        QVERIFY(copy.windowSize() > 300);  // copied after its window had moved to the front (1023 points)
     }
 };
 

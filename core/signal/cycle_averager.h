@@ -11,8 +11,9 @@
 // positive: with cycles <= 0, or a phase that is not finite, the window is the time window.
 //
 // The window is kept in a buffer of max_points points, mapped once and backed only as far as
-// windows reach: a window longer than that (a cycle of more than 10 min at 100 Hz with the
-// default) never holds a whole cycle, and its means stay NaN.
+// windows reach: a window of more than max_points - 1 points (with the default, a cycle of more
+// than about 10.9 min at 100 Hz) never holds a whole cycle, and its means stay NaN. Close to
+// that length the window is moved back at almost every sample.
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -44,7 +45,8 @@ class CycleMeans {
 public:
     using Lanes = typename CycleLanes<N>::type;
 
-    // 4 MB of address space, of which a window of one 1.4 Hz cycle at 100 Hz uses 64 kB.
+    // For a pair of channels (64-byte points) 4 MB of address space, of which a window of one
+    // 1.4 Hz cycle at 100 Hz uses 64 kB; for one channel (48-byte points) 3 MB and 48 kB.
     static constexpr std::size_t kDefaultMaxPoints = (std::size_t{1} << 16) - 1;
 
     explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0, std::size_t max_points = kDefaultMaxPoints)
@@ -64,9 +66,10 @@ public:
     {
         if (this != &other) {
             if (capacity_ != other.capacity_) {
+                MappedArray<Point> points(other.capacity_);  // may throw: nothing is changed yet
+                points[0].t = kNaN;
+                points_ = std::move(points);
                 capacity_ = other.capacity_;
-                points_ = MappedArray<Point>(capacity_);
-                points_[0].t = kNaN;
             }
             cycles_ = other.cycles_;
             fallback_s_ = other.fallback_s_;
@@ -93,7 +96,7 @@ public:
     void reset()
     {
         head_ = end_ = points_.get() + 1;
-        room_end_ = points_.get() + std::min<std::size_t>(kRun, capacity_ - 1);
+        room_end_ = head_ + std::min<std::size_t>(kRun, capacity_ - 1);
         invalidate();
     }
 
@@ -144,9 +147,10 @@ private:
     // The window is [head_, end_): a straight run in points_, not a ring, so the hot path
     // indexes without wrapping. points_[0] is a sentinel whose time is NaN, so the first sample
     // needs no test of its own. When the run reaches room_end_ it is moved back to the front
-    // (makeRoom) and given room for as many points again as it holds (at least kRun): one
-    // window's copy every window (or kRun) samples, and a small window moves within the first
-    // kRun points (64 kB). A shorter run (255) measured 4 % slower for the copies it makes.
+    // (makeRoom) and given room for as many points again as it holds (at least kRun), as far as
+    // the buffer allows: one window's copy every window (or kRun) samples, and a small window
+    // moves within the first kRun points (64 kB for a pair). A shorter run (255) measured 4 %
+    // slower for the copies it makes.
     static constexpr std::size_t kRun = 1023;
     std::size_t capacity_;  // points, the sentinel included
     MappedArray<Point> points_;
@@ -196,7 +200,8 @@ inline void CycleMeans<N>::makeRoom()
     }
     head_ = front;
     end_ = front + size;
-    // As much room again as the window holds keeps the copies amortised O(1).
+    // As much room again as the window holds keeps the copies amortised O(1), for windows up to
+    // half the buffer; a longer one gets what is left.
     room_end_ = front + std::min(std::max(kRun, 2 * size), capacity_ - 1);
 }
 

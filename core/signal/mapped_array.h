@@ -5,10 +5,12 @@
 // the whole process when it frees a large block of its own, after which the process's growing
 // vectors stay on the heap: the plot history of finlab-bench measured 20 % more resident memory
 // per sample once averagers with 2 MB malloc'd buffers had come and gone. Neither the standard
-// library nor Qt has such an allocation, hence these few lines.
+// library nor Qt has such an allocation, hence these few lines. Under AddressSanitizer the array
+// comes from operator new instead, so that an overrun meets its redzone.
 #include <sys/mman.h>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <new>
 #include <type_traits>
@@ -23,16 +25,28 @@ class MappedArray {
 public:
     explicit MappedArray(std::size_t n) : size_(n)
     {
+        if (n == 0 || n > std::numeric_limits<std::size_t>::max() / sizeof(T))
+            throw std::bad_array_new_length();
+#if defined(__SANITIZE_ADDRESS__)
+        void* p = ::operator new(bytes());
+#else
         void* p = mmap(nullptr, bytes(), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (p == MAP_FAILED)
             throw std::bad_alloc();
+        madvise(p, bytes(), MADV_NOHUGEPAGE);  // a first write backs 4 kB, not 2 MB
+#endif
         data_ = static_cast<T*>(p);
         std::uninitialized_default_construct_n(data_, size_);  // no code: T is trivial
     }
     ~MappedArray()
     {
-        if (data_)
-            munmap(data_, bytes());
+        if (!data_)
+            return;
+#if defined(__SANITIZE_ADDRESS__)
+        ::operator delete(data_);
+#else
+        munmap(data_, bytes());
+#endif
     }
     MappedArray(const MappedArray&) = delete;
     MappedArray& operator=(const MappedArray&) = delete;
