@@ -175,7 +175,7 @@ private slots:
         // The pipeline averages forward and lateral as one pair: each lane must be, to the bit,
         // what an averager of that channel alone gives, through fill, flapping, a stop, a
         // restart, a reset and a slow stretch whose window outgrows its first run (which also
-        // moves to its front many times over 6000 samples).
+        // moves to its front many times over 9000 samples).
         CycleMeans<2> pair;
         CycleAverager a, b;
         double phase = 0.0;
