@@ -50,14 +50,13 @@ public:
     static constexpr std::size_t kDefaultMaxPoints = (std::size_t{1} << 16) - 1;
 
     explicit CycleMeans(double cycles = 1.0, double fallback_window_s = 1.0, std::size_t max_points = kDefaultMaxPoints)
-        : cycles_(cycles), fallback_s_(fallback_window_s), capacity_(1 + std::max<std::size_t>(max_points, 4)),
-          points_(capacity_)
+        : cycles_(cycles), fallback_s_(fallback_window_s), points_(1 + std::max<std::size_t>(max_points, 4))
     {
         points_[0].t = kNaN;  // the sentinel before the window: no time is after it
         reset();
     }
     // The window is held by pointers into points_: a copy points into its own buffer.
-    CycleMeans(const CycleMeans& other) : capacity_(other.capacity_), points_(capacity_)
+    CycleMeans(const CycleMeans& other) : points_(other.capacity())
     {
         points_[0].t = kNaN;
         *this = other;
@@ -65,11 +64,10 @@ public:
     CycleMeans& operator=(const CycleMeans& other)
     {
         if (this != &other) {
-            if (capacity_ != other.capacity_) {
-                MappedArray<Point> points(other.capacity_);  // may throw: nothing is changed yet
+            if (capacity() != other.capacity()) {
+                MappedArray<Point> points(other.capacity());  // may throw: nothing is changed yet
                 points[0].t = kNaN;
                 points_ = std::move(points);
-                capacity_ = other.capacity_;
             }
             cycles_ = other.cycles_;
             fallback_s_ = other.fallback_s_;
@@ -96,7 +94,7 @@ public:
     void reset()
     {
         head_ = end_ = points_.get() + 1;
-        room_end_ = head_ + std::min<std::size_t>(kRun, capacity_ - 1);
+        room_end_ = head_ + std::min<std::size_t>(kRun, capacity() - 1);
         invalidate();
     }
 
@@ -152,7 +150,7 @@ private:
     // moves within the first kRun points (64 kB for a pair). A shorter run (255) measured 4 %
     // slower for the copies it makes.
     static constexpr std::size_t kRun = 1023;
-    std::size_t capacity_;  // points, the sentinel included
+    std::size_t capacity() const { return points_.size(); }  // points, the sentinel included
     MappedArray<Point> points_;
     Point* head_ = nullptr;
     Point* end_ = nullptr;
@@ -184,7 +182,7 @@ inline void CycleMeans<N>::makeRoom()
 {
     Point* const front = points_.get() + 1;
     std::size_t size = windowSize();
-    if (size + 1 == capacity_) {
+    if (size + 1 == capacity()) {
         // The window fills the buffer and still holds no whole cycle's edge it could let go:
         // keep its newer half. The next edge is then before the window (NaN, as the class
         // comment says) until the cycles are short enough again.
@@ -202,7 +200,7 @@ inline void CycleMeans<N>::makeRoom()
     end_ = front + size;
     // As much room again as the window holds keeps the copies amortised O(1), for windows up to
     // half the buffer; a longer one gets what is left.
-    room_end_ = front + std::min(std::max(kRun, 2 * size), capacity_ - 1);
+    room_end_ = front + std::min(std::max(kRun, 2 * size), capacity() - 1);
 }
 
 template <std::size_t N>
