@@ -15,6 +15,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "control/loop_analysis.h"
@@ -50,6 +51,15 @@ void connectTaredInVirtualTime(RigSession& session)
     QString error;
     QVERIFY2(session.connectRig(RigSpec{}, sim, &error, 0.5), qPrintable(error));
     QTRY_VERIFY(!session.isTaring());
+}
+
+// Rows of the history from `from` on in which the tail was commanded to flap: how far a run has
+// gone. Not the history's length: samples queued before the run began (the GUI thread busy
+// loading the model, say) reach the history after it.
+std::ptrdiff_t flappedRowsSince(const PlotHistory& history, std::size_t from)
+{
+    const std::vector<double>& a = history.values(history.column("a_deg"));
+    return std::count_if(a.begin() + std::ptrdiff_t(from), a.end(), [](double a_deg) { return a_deg > 0.0; });
 }
 }  // namespace
 
@@ -410,7 +420,7 @@ private slots:
         QSignalSpy finished(&panel, &TuningPanel::runFinished);
         QVERIFY2(panel.runOnRig("step:to=0.3", 60.0, 0.0, 1.4, &error), qPrintable(error));
         const std::size_t rows_at_start = session.history().rows();
-        QTRY_VERIFY(session.history().rows() > rows_at_start + 200);  // about two seconds
+        QTRY_VERIFY(flappedRowsSince(session.history(), rows_at_start) > 200);  // about two seconds
         session.stop();  // the window's STOP
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
         QCOMPARE(finished.at(0).at(0).toBool(), false);
@@ -603,7 +613,7 @@ private slots:
         QVERIFY(panel->setRule("simc"));
         QVERIFY2(panel->runOnRig("step:to=0.3", 60.0, 0.0, 1.4, &error), qPrintable(error));
         const std::size_t rows_at_start = window.session()->history().rows();
-        QTRY_VERIFY(window.session()->history().rows() > rows_at_start + 150);
+        QTRY_VERIFY(flappedRowsSince(window.session()->history(), rows_at_start) > 150);
         asked.clear();
         QVERIFY(window.close());
         QVERIFY(asked.isEmpty());
