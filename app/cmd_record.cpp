@@ -269,15 +269,27 @@ int runRecord(const QStringList& args)
         header.parameters.insert("tow_z_m_s", tow.velocity_m_s[2]);
     }
     SampleCsvWriter writer;
+    // Refused before the first row (the file, the servo or the UR5 after the tare): nothing was
+    // recorded, so the file is left as it was found: one this run created goes, as it does when
+    // the tare fails, and an empty one given is emptied of the header again.
+    auto abortBeforeTheFirstRow = [&](const QString& why) {
+        QString ignored;  // the run fails with `why` either way
+        writer.close(&ignored);
+        if (created)
+            QFile::remove(out_path);
+        else if (QFileInfo(out_path).isFile())
+            QFile::resize(out_path, 0);
+        return device.abort(why + QStringLiteral("; nothing was recorded"));
+    };
     if (!writer.open(out_path, header, &message))
-        return device.abort(message);
+        return abortBeforeTheFirstRow(message);
 
     if (drives_tail && !rig.setWaveform(w, &message))
-        return device.abort(message);
+        return abortBeforeTheFirstRow(message);
     // The tow starts with the flapping, after the tare, and lasts the recording; closing the
     // rig (at the end, on an error, on Ctrl-C) stops it.
     if (towing && !rig.tow(tow, &message))
-        return device.abort(message);
+        return abortBeforeTheFirstRow(message);
 
     QElapsedTimer wall;
     wall.start();

@@ -172,6 +172,36 @@ private slots:
         QCOMPARE(fw.a(), 0.0);  // the tail centred at the end
     }
 
+    // A tow refused after the tare (the UR5 hung up): nothing was recorded, so `record` leaves
+    // no file of its own behind, an empty file given to it stays empty, and the tail is centred.
+    void aTowRefusedAfterTheTareLeavesTheFileAsItWas()
+    {
+        QTemporaryDir dir;
+        const QString given = dir.filePath("given.csv");
+        QFile empty(given);
+        QVERIFY(empty.open(QIODevice::WriteOnly));
+        empty.close();
+        for (const QString& csv : {dir.filePath("new.csv"), given}) {
+            FakeFt300 fake;
+            FakeServoFirmware fw;
+            HangingUpServer ur5;
+            QString e;
+            QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
+            const QString rig =
+                QString("ft300:%1,servo:%2,ur5:127.0.0.1:%3").arg(fake.portPath(), fw.portPath()).arg(ur5.port());
+            const Run r = runFinlab({"record", "--rig", rig, "--a", "20", "--f", "1", "--duration", "2", "--tare", "0.2",
+                                     "--tow", "0.05", "--out", csv});
+            QCOMPARE(r.code, 1);
+            QCOMPARE(QFileInfo::exists(csv), csv == given);
+            QCOMPARE(QFileInfo(given).size(), 0);
+            QVERIFY2(r.err.startsWith("finlab record: UR5 at 127.0.0.1:" + QString::number(ur5.port())), qPrintable(r.err));
+            QVERIFY2(r.err.trimmed().endsWith("; nothing was recorded"), qPrintable(r.err));
+            QCOMPARE(r.err.trimmed().count('\n'), 0);
+            QVERIFY(!QFileInfo::exists(csv + ".lock"));
+            QCOMPARE(fw.a(), 0.0);
+        }
+    }
+
     void lostSensorEndsTheRecordingKeepingTheRows()
     {
         FakeFt300Options o;

@@ -60,4 +60,33 @@ private:
     bool closed_ = false;
 };
 
+// A UR5 that takes the connection and hangs up at once, as a controller powering down would:
+// the rig opens, and the tow sent after the tare finds no controller.
+class HangingUpServer {
+public:
+    HangingUpServer()
+    {
+        std::promise<quint16> port;
+        auto got = port.get_future();
+        thread_ = std::thread([&port] {
+            QTcpServer server;
+            server.listen(QHostAddress::LocalHost, 0);
+            port.set_value(server.serverPort());
+            if (server.waitForNewConnection(5000)) {
+                QTcpSocket* s = server.nextPendingConnection();
+                s->disconnectFromHost();
+                if (s->state() != QAbstractSocket::UnconnectedState)
+                    s->waitForDisconnected(1000);
+            }
+        });
+        port_ = got.get();
+    }
+    ~HangingUpServer() { thread_.join(); }
+    quint16 port() const { return port_; }
+
+private:
+    std::thread thread_;
+    quint16 port_ = 0;
+};
+
 }  // namespace finlab::testing
