@@ -3,7 +3,6 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonObject>
-#include <QLockFile>
 #include <array>
 #include <cmath>
 
@@ -11,6 +10,7 @@
 #include "command_rig.h"
 #include "commands.h"
 #include "io/sample_csv.h"
+#include "output_lock.h"
 
 namespace finlab::cli {
 
@@ -214,29 +214,10 @@ int runRecord(const QStringList& args)
     if (const QString folder = QFileInfo(out_path).absolutePath(); !QDir().mkpath(folder))
         return fail(cmd, QStringLiteral("--out: cannot create the folder %1").arg(folder), kRuntimeFailure);
     // While this run tares, its claim is an empty file, which a second run with the same --out
-    // would accept: the lock beside it (out.csv.lock, removed at the end) is held for the whole
-    // recording. It is named after the file itself (links and "..", resolved), so every spelling
-    // of one file meets the same lock. A crashed run's lock is found stale by its process id. A
-    // device (/dev/null) has nothing to protect and no folder to hold a lock.
-    const QFileInfo out_file(out_path);
-    const QString real_out = out_file.exists() ? out_file.canonicalFilePath()
-                                               : QDir(out_file.absolutePath()).canonicalPath() + QLatin1Char('/') + out_file.fileName();
-    const QString lock_path = real_out + QStringLiteral(".lock");
-    QLockFile out_lock(lock_path);
-    out_lock.setStaleLockTime(0);
-    if ((!out_file.exists() || QFileInfo(real_out).isFile()) && !out_lock.tryLock(0)
-        && out_lock.error() == QLockFile::LockFailedError) {
-        qint64 pid = 0;
-        QString host, app;
-        if (!out_lock.getLockInfo(&pid, &host, &app))
-            return fail(cmd, QStringLiteral("--out: %1 exists and is not a recording's lock; remove it, or give a new file")
-                                 .arg(lock_path), kBadInput);
-        return fail(cmd, QStringLiteral("--out: %1 is being recorded by another %2 (process %3 on %4, which holds %5): "
-                                        "give a new file")
-                             .arg(out_path, app.isEmpty() ? QStringLiteral("program") : app)
-                             .arg(pid)
-                             .arg(host, lock_path), kBadInput);
-    }
+    // would accept: the lock beside it (out.csv.lock) is held for the whole recording.
+    OutputLock out_lock;
+    if (const QString taken = out_lock.claim(out_path, OutputLock::Kind::File); !taken.isEmpty())
+        return fail(cmd, taken, kBadInput);
     const bool created = !QFileInfo::exists(out_path);
     if (created) {
         QFile claim(out_path);

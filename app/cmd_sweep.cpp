@@ -9,6 +9,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "experiment_cli.h"
+#include "output_lock.h"
 #include "experiments/session_metadata.h"
 #include "experiments/sweep_job.h"
 #include "experiments/sweep_plan.h"
@@ -92,7 +93,11 @@ int runSweep(const QStringList& args)
 
     SweepSession session;
     SweepPlan plan;
+    OutputLock out_lock;  // DIR.lock, held to the end of the run
     if (resume) {
+        // A folder that is not there has no session to resume; resume() below says so.
+        if (const QString taken = out_lock.claim(dir, OutputLock::Kind::Folder); !taken.isEmpty())
+            return fail(cmd, taken, kBadInput);
         // A finished sweep has nothing to run: no rig, and nothing written (resume() would record
         // the resume in metadata.json and rewrite results.csv).
         if (SweepSession::isComplete(dir)) {
@@ -122,8 +127,6 @@ int runSweep(const QStringList& args)
             return fail(cmd, "--plan: give paper, adaptive or a plan JSON file", kBadInput);
         if (!loadPlan(p.value("plan"), rig_options.limits(), &plan, &message))
             return fail(cmd, message, kBadInput);
-        if (!p.isSet("save-plan") && QFile::exists(QDir(dir).filePath("journal.jsonl")))
-            return fail(cmd, "--out: " + dir + " already holds a session (continue it with --resume)", kBadInput);
         if (p.isSet("save-plan")) {
             if (!plan.save(p.value("save-plan"), &message))
                 return fail(cmd, message, kRuntimeFailure);
@@ -134,6 +137,16 @@ int runSweep(const QStringList& args)
 
     if (!rig_options.spec.drivesTail())
         return fail(cmd, "--rig: a sweep drives the tail: add servo:PORT", kBadInput);
+    if (!resume) {
+        // A sweep's own session can be resumed; any other is never written over.
+        auto in_use = [](const QString& folder) {
+            if (QFile::exists(QDir(folder).filePath("journal.jsonl")))
+                return "--out: " + folder + " already holds a session (continue it with --resume)";
+            return sessionFolderInUse(folder);
+        };
+        if (const QString why = claimSessionFolder(dir, &out_lock, &code, in_use); !why.isEmpty())
+            return fail(cmd, why, code);
+    }
     std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
     if (!rig)
         return fail(cmd, message, kRuntimeFailure);

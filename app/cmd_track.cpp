@@ -8,6 +8,7 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "output_lock.h"
 #include "control/controller_spec.h"
 #include "rig/acquisition.h"
 #include "rig/pipeline.h"
@@ -136,6 +137,9 @@ int runTrack(const QStringList& args)
             return fail(cmd, "--auto runs on the simulated rig only (--rig sim)", kBadInput);
         if (req.config.reference.minOver(req.config.duration_s) < 0.0)
             return fail(cmd, "--reference goes below 0 N: the loop pushes forward", kBadInput);
+        OutputLock out_lock;  // DIR.lock, held to the end of the run
+        if (const QString why = claimSessionFolder(p.value("out"), &out_lock, &code); !why.isEmpty())
+            return fail(cmd, why, code);
         return runTrackAuto(req, p.value("out"));
     }
     if (!rig_options.spec.drivesTail())
@@ -171,6 +175,9 @@ int runTrack(const QStringList& args)
     }
     if (!prepareTrack(&req, &message))
         return fail(cmd, message, kBadInput);
+    OutputLock out_lock;  // DIR.lock, held to the end of the run
+    if (const QString why = claimSessionFolder(p.value("out"), &out_lock, &code); !why.isEmpty())
+        return fail(cmd, why, code);
     TrackOutcome outcome;
     code = runTrackSession(req, p.value("out"), &outcome);
     return code;

@@ -105,10 +105,15 @@ bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check
             return QStringLiteral("--tare: give 0 to %1 s").arg(kMaxTareSeconds);
         if (!s->rig_options.spec.drivesTail())
             return QStringLiteral("--rig: a %1 drives the tail: add servo:PORT").arg(s->command == "step" ? "step test" : "modulated sweep");
-        return sessionFolderInUse(p.value("out"));
+        return {};
     };
     if (const QString message = check(); !message.isEmpty()) {
         *exit_code = fail(s->command, message, kBadInput);
+        return false;
+    }
+    int code = kOk;
+    if (const QString message = claimSessionFolder(p.value("out"), &s->out_lock, &code); !message.isEmpty()) {
+        *exit_code = fail(s->command, message, code);
         return false;
     }
     s->dir = p.value("out");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rig/acquisition.h"
+#include "output_lock.h"
 #include "rig_options.h"
 
 namespace finlab::cli {
@@ -30,13 +31,14 @@ struct ProfileSession {
     std::function<TailWaveform(double)> profile;
     double duration_s = 0.0;
     std::vector<SampleConsumer*> meters;
+    OutputLock out_lock;  // DIR.lock, held from endProfileOptions to the end of the run
 };
 int runProfileSession(const ProfileSession& s);
 
 // How `modulate` and `step` begin and end reading their arguments, around their own options.
 // beginProfileOptions parses them and reads the rig options into *s. endProfileOptions checks
 // --out and --tare, then the profile (`profile_check`: the profile's check against
-// s->rig_options.limits(), empty when it fits), and takes --out as the session's folder. Both
+// s->rig_options.limits(), empty when it fits), and claims --out as the session's folder. Both
 // return false when the command is to exit, with *exit_code set: 0 after --help, 2 after bad
 // input (the message on stderr).
 bool beginProfileOptions(QCommandLineParser& p, const QStringList& args, const QString& command,

@@ -3,6 +3,7 @@
 #include "support/finlab_process.h"
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLockFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -344,6 +345,7 @@ private slots:
         const QList<Case> cases = {
             {{"step", "--kind", "offset", "--from", "0", "--to", "10", "--out", st}, "--out: " + st + " already holds a session (metadata.json)"},
             {{"modulate", "--profile", "amplitude", "--out", st}, "already holds a session"},
+            {{"sweep", "--plan", "paper", "--out", st}, "--out: " + st + " already holds a session (metadata.json)"},
             {{"track", "--controller", "pi", "--gains", "50,100", "--reference", "step:to=0.3", "--duration", "5", "--out", st},
              "already holds a session"},
             {{"fit", "--in", st + "/samples.csv", "--target", "forward_cycle_N", "--json", st + "/../st/samples.csv"},
@@ -370,6 +372,56 @@ private slots:
     // Numbers far beyond any run (a week; a tare of ten minutes; a simulated response of an
     // hour), an option given twice, and a rig that cannot drive the tail: refused at once, with
     // no folder left behind, instead of filling the disk, running out of memory or taring first.
+    // A session folder another run holds (DIR.lock beside it) is refused by every command that
+    // writes one, naming that run, and under any spelling of the folder; once it is free a run
+    // writes there and its lock goes with it. A .lock that is not a run's is named.
+    void aSessionFolderBeingWrittenIsNotWrittenTwice()
+    {
+        QTemporaryDir dir;
+        const QString held = dir.filePath("held");
+        QVERIFY(QDir().mkdir(held));
+        const QString alias = dir.filePath("alias");
+        QVERIFY(QFile::link(held, alias));
+        QLockFile first(held + ".lock");  // as a first run holds it
+        first.setStaleLockTime(0);
+        QVERIFY(first.tryLock(0));
+        const QStringList step = {"step", "--kind", "amplitude", "--from", "20", "--to", "40", "--pre", "2", "--post", "3"};
+        struct Case { QStringList args; QString out; };
+        const QList<Case> cases = {
+            {step, held},
+            {step, alias},
+            {step, dir.filePath("sub/../held")},
+            {{"modulate", "--profile", "amplitude"}, held},
+            {{"track", "--controller", "pi", "--gains", "50,100", "--reference", "step:to=0.3", "--duration", "5"}, held},
+            {{"track", "--auto", "--reference", "step:to=0.3", "--duration", "5"}, held},
+            {{"sweep", "--plan", "paper"}, held},
+            {{"sweep", "--resume"}, held},
+        };
+        for (const Case& c : cases) {
+            const Run r = runFinlab(c.args + QStringList{"--out", c.out});
+            const QString says = "--out: " + c.out + " is being written by another";
+            QVERIFY2(r.code == 2 && r.err.contains(says) && r.err.contains(held + ".lock")
+                         && r.err.contains(QString("(process %1 on ").arg(QCoreApplication::applicationPid()))
+                         && r.err.trimmed().count('\n') == 0,
+                     qPrintable(c.args.join(' ') + " -> " + QString::number(r.code) + ": " + r.err));
+        }
+        QVERIFY(QDir(held).isEmpty(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot));
+        first.unlock();
+        const QString other = dir.filePath("other");
+        QFile foreign(other + ".lock");
+        QVERIFY(foreign.open(QIODevice::WriteOnly) && foreign.write("notes\n") > 0);
+        foreign.close();
+        const Run beside_foreign = runFinlab(step + QStringList{"--out", other});
+        QCOMPARE(beside_foreign.code, 2);
+        QVERIFY2(beside_foreign.err.contains("--out: " + other + ".lock exists and is not a session's lock; remove it, or give a new folder"),
+                 qPrintable(beside_foreign.err));
+        QVERIFY(!QFileInfo::exists(other));
+        const Run free = runFinlab(step + QStringList{"--out", held});
+        QVERIFY2(free.code == 0, qPrintable(free.err));
+        QVERIFY(QFileInfo::exists(held + "/samples.csv"));
+        QVERIFY(!QFileInfo::exists(held + ".lock"));
+    }
+
     void runawayNumbersAndRepeatedOptionsAreRefusedUpFront()
     {
         QTemporaryDir dir;
