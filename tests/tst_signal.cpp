@@ -246,6 +246,31 @@ private slots:
         QVERIFY(five_cycles.valid() && at_10min.valid());
         QVERIFY2(std::abs(at_10min.mean() - (69999 * 0.01 - 300.0)) < 1e-9, qPrintable(QString::number(at_10min.mean(), 'g', 17)));
         QVERIFY(std::abs(five_cycles.mean() - (69999 * 0.01 - 12.5)) < 1e-9);
+
+        // A still tail's time window longer than the buffer (5 s, 500 samples, in 100 points)
+        // is never whole either; a 0.5 s one is, and is the mean of the last 0.5 s of a ramp.
+        CycleAverager still_long(1.0, 5.0, 100), still_short(1.0, 0.5, 100);
+        for (int k = 0; k < 1500; ++k) {
+            const double t = k * 0.01;
+            still_long.add(t, 0.0, t);
+            still_short.add(t, 0.0, t);
+            QVERIFY(!still_long.valid() && still_long.windowSize() <= 100);
+            QCOMPARE(still_short.valid(), k >= 50);
+        }
+        QVERIFY(std::abs(still_short.mean() - (1499 * 0.01 - 0.25)) < 1e-9);
+
+        // A buffer asked for fewer than 4 points has 4: a cycle of two samples (50 Hz at
+        // 100 Hz, three points) is whole, one of four samples (five points) never.
+        CycleAverager tiny_fast(1.0, 1.0, 0), tiny_slow(1.0, 1.0, 0);
+        for (int k = 0; k < 100; ++k) {
+            const double t = k * 0.01;
+            tiny_fast.add(t, 50.0 * t, t);
+            tiny_slow.add(t, 25.0 * t, t);
+            QVERIFY(tiny_fast.windowSize() <= 4 && tiny_slow.windowSize() <= 4);
+            QVERIFY(!tiny_slow.valid());
+        }
+        QVERIFY(tiny_fast.valid());
+        QVERIFY(std::abs(tiny_fast.mean() - (99 * 0.01 - 0.01)) < 1e-12);
     }
 
     void averagerIgnoresTimesThatCarryNoWidth()
