@@ -47,13 +47,13 @@ int runModulate(const QStringList& args)
         || !numberOption(p, "a-mod", &profile.a_mod_hz, &message) || !numberOption(p, "b-amp", &profile.b_amp_deg, &message)
         || !numberOption(p, "b-mod", &profile.b_mod_hz, &message) || !numberOption(p, "tare", &s.tare_s, &message))
         return fail(cmd, message, kBadInput);
+    s.duration_s = profile.duration_s;
     if (!endProfileOptions(p, profile.check(s.rig_options.limits()), &s, &code))
         return code;
 
     FollowMeter follow;
     s.parameters = profile.toJson();
     s.profile = [profile](double t) { return profile.at(t); };
-    s.duration_s = profile.duration_s;
     s.meters = {&follow};
     code = runProfileSession(s);
     if (code == kOk)

@@ -49,13 +49,13 @@ int runStep(const QStringList& args)
     if (repeats < 1 || repeats > 10000)
         return fail(cmd, "--repeats: must be between 1 and 10000", kBadInput);
     step.repeats = static_cast<int>(repeats);
+    s.duration_s = step.durationS();
     if (!endProfileOptions(p, step.check(s.rig_options.limits()), &s, &code))
         return code;
 
     StepLevelMeter levels(step);
     s.parameters = step.toJson();
     s.profile = [step](double t) { return step.at(t); };
-    s.duration_s = step.durationS();
     s.meters = {&levels};
     code = runProfileSession(s);
     if (code != kOk)

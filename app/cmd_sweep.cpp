@@ -96,8 +96,9 @@ int runSweep(const QStringList& args)
     OutputLock out_lock;  // DIR.lock, held to the end of the run
     if (resume) {
         // A folder that is not there has no session to resume; resume() below says so.
-        if (const QString taken = out_lock.claim(dir, OutputLock::Kind::Folder); !taken.isEmpty())
-            return fail(cmd, taken, kBadInput);
+        if (QFileInfo(dir).isDir())
+            if (const QString taken = out_lock.claim(dir, OutputLock::Kind::Folder); !taken.isEmpty())
+                return fail(cmd, taken, kBadInput);
         // A finished sweep has nothing to run: no rig, and nothing written (resume() would record
         // the resume in metadata.json and rewrite results.csv).
         if (SweepSession::isComplete(dir)) {
@@ -137,6 +138,9 @@ int runSweep(const QStringList& args)
 
     if (!rig_options.spec.drivesTail())
         return fail(cmd, "--rig: a sweep drives the tail: add servo:PORT", kBadInput);
+    std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
+    if (!rig)
+        return fail(cmd, message, kRuntimeFailure);
     if (!resume) {
         // A sweep's own session can be resumed; any other is never written over.
         auto in_use = [](const QString& folder) {
@@ -146,11 +150,6 @@ int runSweep(const QStringList& args)
         };
         if (const QString why = claimSessionFolder(dir, &out_lock, &code, in_use); !why.isEmpty())
             return fail(cmd, why, code);
-    }
-    std::unique_ptr<Rig> rig = rig_options.makeRig(&message);
-    if (!rig)
-        return fail(cmd, message, kRuntimeFailure);
-    if (!resume) {
         const QJsonObject metadata = sweepSessionMetadata(rig->metadata(), rigOptionsJson(rig_options), plan, tare_s);
         if (!session.create(dir, metadata, &message))
             return fail(cmd, message, kRuntimeFailure);

@@ -98,6 +98,8 @@ int runTrack(const QStringList& args)
                              .arg(kMaxRunSeconds), kBadInput);
     if (!p.isSet("out"))
         return fail(cmd, "--out: give the output folder", kBadInput);
+    // Checked here first so that a used folder is named before the other options; checked
+    // again, under the folder's lock, just before the run.
     if (const QString in_use = sessionFolderInUse(p.value("out")); !in_use.isEmpty())
         return fail(cmd, in_use, kBadInput);
     if (req.config.control_period_s < 0.0 || req.config.pid.Tt_s < 0.0 || req.tare_s < 0.0 || req.pre_roll_s < 0.0)

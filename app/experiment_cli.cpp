@@ -48,10 +48,6 @@ QString rigOptionsFromJson(const QJsonObject& stored, const QCommandLineParser& 
 int runProfileSession(const ProfileSession& s)
 {
     const QString& cmd = s.command;
-    if (!(s.duration_s <= kMaxRunSeconds))
-        return fail(cmd, QStringLiteral("%1: the run would last %2 s, longer than a week (%3 s): shorten it")
-                             .arg(cmd == "step" ? "--pre, --post and --repeats" : "--duration")
-                             .arg(s.duration_s).arg(kMaxRunSeconds), kBadInput);
     QString message;
     CommandRig device(cmd, s.rig_options);
     if (const int failed = device.open(0.0); failed != kOk)  // the job tares
@@ -99,6 +95,11 @@ bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check
     auto check = [&]() -> QString {
         if (!profile_check.isEmpty())
             return profile_check;
+        if (!(s->duration_s <= kMaxRunSeconds))
+            return QStringLiteral("%1: the run would last %2 s, longer than a week (%3 s): shorten it")
+                .arg(s->command == "step" ? "--pre, --post and --repeats" : "--duration")
+                .arg(s->duration_s)
+                .arg(kMaxRunSeconds);
         if (!p.isSet("out"))
             return QStringLiteral("--out: give the output folder");
         if (s->tare_s < 0.0 || s->tare_s > kMaxTareSeconds)

@@ -37,8 +37,8 @@ int runProfileSession(const ProfileSession& s);
 
 // How `modulate` and `step` begin and end reading their arguments, around their own options.
 // beginProfileOptions parses them and reads the rig options into *s. endProfileOptions checks
-// --out and --tare, then the profile (`profile_check`: the profile's check against
-// s->rig_options.limits(), empty when it fits), and claims --out as the session's folder. Both
+// the profile (`profile_check`: the profile's check against s->rig_options.limits(), empty when
+// it fits), s->duration_s, --out and --tare, and then claims --out as the session's folder. Both
 // return false when the command is to exit, with *exit_code set: 0 after --help, 2 after bad
 // input (the message on stderr).
 bool beginProfileOptions(QCommandLineParser& p, const QStringList& args, const QString& command,

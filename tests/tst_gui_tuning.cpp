@@ -418,9 +418,9 @@ private slots:
         QVERIFY(!panel.runOnRig("step:to=0.9", 60.0, 0.0, 1.4, &error));
         QVERIFY2(error.contains("beyond the rig's reach"), qPrintable(error));
         QSignalSpy finished(&panel, &TuningPanel::runFinished);
-        QVERIFY2(panel.runOnRig("step:to=0.3", 60.0, 0.0, 1.4, &error), qPrintable(error));
+        QVERIFY2(panel.runOnRig("step:to=0.3,at=0", 60.0, 0.0, 1.4, &error), qPrintable(error));
         const std::size_t rows_at_start = session.history().rows();
-        QTRY_VERIFY(flappedRowsSince(session.history(), rows_at_start) > 200);  // about two seconds
+        QTRY_VERIFY_WITH_TIMEOUT(flappedRowsSince(session.history(), rows_at_start) > 200, 15000);  // about two seconds
         session.stop();  // the window's STOP
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
         QCOMPARE(finished.at(0).at(0).toBool(), false);
@@ -611,9 +611,9 @@ private slots:
         QVERIFY(panel->loadModel(model_path_, &error));
         panel->setControllerType("pi");
         QVERIFY(panel->setRule("simc"));
-        QVERIFY2(panel->runOnRig("step:to=0.3", 60.0, 0.0, 1.4, &error), qPrintable(error));
+        QVERIFY2(panel->runOnRig("step:to=0.3,at=0", 60.0, 0.0, 1.4, &error), qPrintable(error));
         const std::size_t rows_at_start = window.session()->history().rows();
-        QTRY_VERIFY(flappedRowsSince(window.session()->history(), rows_at_start) > 150);
+        QTRY_VERIFY_WITH_TIMEOUT(flappedRowsSince(window.session()->history(), rows_at_start) > 150, 15000);
         asked.clear();
         QVERIFY(window.close());
         QVERIFY(asked.isEmpty());

@@ -184,12 +184,13 @@ private slots:
         for (const QString& csv : {dir.filePath("new.csv"), given}) {
             FakeFt300 fake;
             FakeServoFirmware fw;
-            HangingUpServer ur5;
+            RecordingServer ur5(RecordingServer::HangUp);
             QString e;
             QVERIFY2(fake.open(&e) && fw.open(&e), qPrintable(e));
             const QString rig =
                 QString("ft300:%1,servo:%2,ur5:127.0.0.1:%3").arg(fake.portPath(), fw.portPath()).arg(ur5.port());
-            const Run r = runFinlab({"record", "--rig", rig, "--a", "20", "--f", "1", "--duration", "2", "--tare", "0.2",
+            // A tare of 1 s: the UR5 link has long seen the hang-up when the tow is sent.
+            const Run r = runFinlab({"record", "--rig", rig, "--a", "20", "--f", "1", "--duration", "2", "--tare", "1",
                                      "--tow", "0.05", "--out", csv});
             QCOMPARE(r.code, 1);
             QCOMPARE(QFileInfo::exists(csv), csv == given);

@@ -369,9 +369,6 @@ private slots:
         QVERIFY(!QFileInfo::exists(st + "/track.csv") && !QFileInfo::exists(dir.filePath("o.json")));
     }
 
-    // Numbers far beyond any run (a week; a tare of ten minutes; a simulated response of an
-    // hour), an option given twice, and a rig that cannot drive the tail: refused at once, with
-    // no folder left behind, instead of filling the disk, running out of memory or taring first.
     // A session folder another run holds (DIR.lock beside it) is refused by every command that
     // writes one, naming that run, and under any spelling of the folder; once it is free a run
     // writes there and its lock goes with it. A .lock that is not a run's is named.
@@ -422,10 +419,13 @@ private slots:
         QVERIFY(!QFileInfo::exists(held + ".lock"));
     }
 
+    // Numbers far beyond any run (a week; a tare of ten minutes; a simulated response of an
+    // hour), an option given twice, and a rig that cannot drive the tail: refused at once, with
+    // no folder left behind, instead of filling the disk, running out of memory or taring first.
     void runawayNumbersAndRepeatedOptionsAreRefusedUpFront()
     {
         QTemporaryDir dir;
-        const QString out = dir.filePath("x");
+        const QString out = dir.filePath("new/x");  // not even the folder above it is made
         struct Case { QStringList args; QString says; };
         const QList<Case> cases = {
             {{"record", "--a", "30", "--f", "1", "--duration", "1e300", "--out", out}, "--duration: give a recording length greater than 0 s and at most 604800 s"},
@@ -450,7 +450,7 @@ private slots:
             const Run r = runFinlab(c.args);
             QVERIFY2(r.code == 2, qPrintable(c.args.join(' ') + " -> " + QString::number(r.code) + ": " + r.err));
             QVERIFY2(r.err.contains(c.says), qPrintable(r.err));
-            QVERIFY2(!QFileInfo::exists(out), qPrintable(c.args.join(' ')));
+            QVERIFY2(!QFileInfo::exists(dir.filePath("new")), qPrintable(c.args.join(' ')));
         }
     }
 };

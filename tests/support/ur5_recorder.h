@@ -10,20 +10,31 @@
 
 namespace finlab::testing {
 
-// Runs a QTcpServer in its own thread with blocking calls; records everything received.
+// Runs a QTcpServer in its own thread with blocking calls; records everything received. One
+// made with HangUp takes the connection and closes it at once, as a controller powering down
+// would: the rig opens, and a program sent after the tare finds no controller.
 class RecordingServer {
 public:
-    RecordingServer()
+    enum Behaviour { Record, HangUp };
+    explicit RecordingServer(Behaviour behaviour = Record)
     {
         std::promise<quint16> port;
         auto got = port.get_future();
-        thread_ = std::thread([this, &port] {
+        thread_ = std::thread([this, &port, behaviour] {
             QTcpServer server;
             server.listen(QHostAddress::LocalHost, 0);
             port.set_value(server.serverPort());
             if (!server.waitForNewConnection(5000))
                 return;
             QTcpSocket* s = server.nextPendingConnection();
+            if (behaviour == HangUp) {
+                s->disconnectFromHost();
+                if (s->state() != QAbstractSocket::UnconnectedState)
+                    s->waitForDisconnected(1000);
+                std::lock_guard lock(mutex_);
+                closed_ = true;
+                return;
+            }
             const QByteArray state(1220, '\x10');  // a state packet's worth of bytes
             while (!quit_ && s->state() == QAbstractSocket::ConnectedState) {
                 s->write(state);
@@ -58,35 +69,6 @@ private:
     mutable std::mutex mutex_;
     QByteArray received_;
     bool closed_ = false;
-};
-
-// A UR5 that takes the connection and hangs up at once, as a controller powering down would:
-// the rig opens, and the tow sent after the tare finds no controller.
-class HangingUpServer {
-public:
-    HangingUpServer()
-    {
-        std::promise<quint16> port;
-        auto got = port.get_future();
-        thread_ = std::thread([&port] {
-            QTcpServer server;
-            server.listen(QHostAddress::LocalHost, 0);
-            port.set_value(server.serverPort());
-            if (server.waitForNewConnection(5000)) {
-                QTcpSocket* s = server.nextPendingConnection();
-                s->disconnectFromHost();
-                if (s->state() != QAbstractSocket::UnconnectedState)
-                    s->waitForDisconnected(1000);
-            }
-        });
-        port_ = got.get();
-    }
-    ~HangingUpServer() { thread_.join(); }
-    quint16 port() const { return port_; }
-
-private:
-    std::thread thread_;
-    quint16 port_ = 0;
 };
 
 }  // namespace finlab::testing
