@@ -273,6 +273,28 @@ private slots:
         QVERIFY(std::abs(tiny_fast.mean() - (99 * 0.01 - 0.01)) < 1e-12);
     }
 
+    // Times grow without bound over a long session. The window's width is a difference of close
+    // times, so it loses nothing to that growth: after a day and after eleven days of samples a
+    // constant's cycle mean (flapping, then still) is the constant to within 1e-12, the
+    // rounding of the integrals themselves (about 1e-13). Computed from the edge's absolute time,
+    // it was off by 6e-12 after a day and 5e-11 after eleven.
+    void aConstantsMeanKeepsItsDigitsAfterDaysOfSamples()
+    {
+        for (const double t0 : {0.0, 1e5, 1e6}) {
+            CycleMeans<2> means;
+            double worst = 0.0;
+            for (int k = 0; k < 4000; ++k) {
+                const double t = t0 + k * 0.01;
+                const bool flapping = k < 3000;
+                means.add(t, flapping ? 1.4 * t : 1.4 * (t0 + 29.99), CycleMeans<2>::Lanes{0.7, -0.3});
+                if (means.valid())
+                    worst = std::max({worst, std::abs(means.mean(0) - 0.7), std::abs(means.mean(1) + 0.3)});
+            }
+            QVERIFY(means.valid());
+            QVERIFY2(worst <= 1e-12, qPrintable(QString("t0 = %1 s: off by %2").arg(t0).arg(worst)));
+        }
+    }
+
     void averagerIgnoresTimesThatCarryNoWidth()
     {
         // A NaN, repeated or earlier time is dropped: the means go on as if it never came, and a

@@ -110,16 +110,22 @@ private:
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     // One sample and the segment to the next one. t and phase are not neighbours: stored as one
     // 16-byte pair, the next sample's 8-byte loads of them would have to wait for the store to
-    // retire instead of being forwarded from it, which measurably slowed the loop.
+    // retire instead of being forwarded from it, which measurably slowed the loop. The
+    // segment's two fields are set when the next point arrives (closeSegment).
     struct alignas(2 * sizeof(double)) Point {
         double t;
-        double dt;  // next point's t - t (set when it arrives)
+        double s_per_cycle;  // the segment's t step / phase step; 0 if the phase stays
         double phase;
-        double inv_step;  // 1 / (next point's phase - phase); 0 if it does not advance
+        double inv_step;  // 1 / the segment's phase step; 0 if the phase stays
         // Twice the integral of x dt since the oldest point ever kept: the trapezoids' halves
         // are taken once, with the reciprocal of the width (see insert).
         Lanes x, integral;
     };
+    static void closeSegment(Point* p, double dt, double inv_step)
+    {
+        p->inv_step = inv_step;
+        p->s_per_cycle = dt * inv_step;
+    }
     // Inline and without a call (no allocation, no memmove): the caller's per-sample loop
     // inlines add(), and any call in it, however rare, makes the compiler keep the loop's
     // floating-point values in memory on every sample (no xmm register survives a call in the
@@ -206,9 +212,15 @@ inline void CycleMeans<N>::makeRoom()
 template <std::size_t N>
 inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
 {
-    // Runs for every sample of every stream. While the tail flaps, the only division on the way
-    // to the mean is 1/width, taken in one instruction with this step's 1/(phase step), which
-    // the edge interpolation uses about a cycle later.
+    // Runs for every sample of every stream. Its time is set by the length of its longest chain
+    // (the edge's time, the width, 1/width, the mean) more than by its instruction count
+    // (measured: four dependent additions added to the loop cost it 1 ns, four independent
+    // comparisons 0.3 ns), so that chain is kept short. Each segment's time per cycle is taken
+    // when its right-hand point arrives, so the edge's time offset is one product. The width is
+    // (t - front) - offset and the window's integral (newest - front) - the front's part:
+    // differences of close numbers first, so the width does not lose digits as times grow (a
+    // constant's mean after eleven days of samples is off by 1e-13, the integrals' own rounding,
+    // not by 5e-11).
     Point* const newest = end_;
     Point* const prev = newest - 1;
     if (!(t > prev->t)) [[unlikely]] {
@@ -221,7 +233,6 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
     }
     end_ = newest + 1;
     const double dt = t - prev->t;
-    prev->dt = dt;
     newest->t = t;
     newest->phase = phase;
     newest->x = x;
@@ -234,7 +245,7 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
     const double step = phase - prev->phase;
     const double edge = phase - cycles_;
     if (!(step > 0.0) || !(edge < phase)) [[unlikely]] {
-        prev->inv_step = step > 0.0 ? 1.0 / step : 0.0;
+        closeSegment(prev, dt, step > 0.0 ? 1.0 / step : 0.0);
         addStill(t, prev, newest);
         return;
     }
@@ -244,27 +255,29 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
         ++h;
     head_ = h;
     if (h->phase > edge) [[unlikely]] {  // less than a whole window yet
-        prev->inv_step = 1.0 / step;
+        closeSegment(prev, dt, 1.0 / step);
         invalidate();
         return;
     }
-    const double u = (edge - h->phase) * (h == prev ? 1.0 / step : h->inv_step);
-    const double dt_edge = u * h->dt;
-    const double width = t - (h->t + dt_edge);
+    // The edge in its segment: phase offset, time offset. In the newest segment (a window
+    // shorter than a sample interval) the segment's fields are not set yet.
+    const double edge_phase = edge - h->phase;
+    const double dt_edge = edge_phase * (h == prev ? dt / step : h->s_per_cycle);
+    const double width = (t - h->t) - dt_edge;
     if (!(width > 0.0)) [[unlikely]] {
-        prev->inv_step = 1.0 / step;
+        closeSegment(prev, dt, 1.0 / step);
         invalidate();
         return;
     }
-    using Pair = typename CycleLanes<2>::type;
-    // 0.5 / width: the integrals are doubled. Scaling by 2 and by 0.5 is exact in binary
-    // floating point, so the means are those of halving every trapezoid, to the bit, with two
-    // multiplications fewer per sample.
-    const Pair inv = Pair{1.0, 0.5} / Pair{step, width};
-    prev->inv_step = inv[0];
-    const Lanes x_edge = h->x + u * (h[1].x - h->x);
-    const Lanes integral_edge = h->integral + (h->x + x_edge) * dt_edge;
-    mean_ = (newest->integral - integral_edge) * inv[1];
+    // Two divisions, not one of a pair: packing and unpacking the pair lengthened the chain.
+    // 0.5 / width: the integrals are doubled (scaling by 2 and by 0.5 is exact).
+    const double inv_step = 1.0 / step;
+    const double half_inv_width = 0.5 / width;
+    closeSegment(prev, dt, inv_step);
+    const double u = edge_phase * (h == prev ? inv_step : h->inv_step);
+    // Twice the integral from the front point to the edge, x linear in between.
+    const Lanes front_part = (h->x + h->x + u * (h[1].x - h->x)) * dt_edge;
+    mean_ = ((newest->integral - h->integral) - front_part) * half_inv_width;
     valid_ = true;
 }
 
@@ -280,16 +293,15 @@ inline void CycleMeans<N>::addStill(double t, const Point* prev, const Point* ne
         invalidate();
         return;
     }
-    const double u = (edge - h->t) / h->dt;
-    const double dt_edge = u * h->dt;
-    const double width = t - (h->t + dt_edge);
+    const double dt_edge = edge - h->t;
+    const double width = (t - h->t) - dt_edge;
     if (!(width > 0.0)) {
         invalidate();
         return;
     }
-    const Lanes x_edge = h->x + u * (h[1].x - h->x);
-    const Lanes integral_edge = h->integral + (h->x + x_edge) * dt_edge;
-    mean_ = (newest->integral - integral_edge) * (0.5 / width);
+    const double u = dt_edge / (h[1].t - h->t);
+    const Lanes front_part = (h->x + h->x + u * (h[1].x - h->x)) * dt_edge;
+    mean_ = ((newest->integral - h->integral) - front_part) * (0.5 / width);
     valid_ = true;
 }
 
