@@ -212,10 +212,9 @@ inline void CycleMeans<N>::makeRoom()
 template <std::size_t N>
 inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
 {
-    // Runs for every sample of every stream. Its time is set by the length of its longest chain
-    // (the edge's time, the width, 1/width, the mean) more than by its instruction count
-    // (measured: four dependent additions added to the loop cost it 1 ns, four independent
-    // comparisons 0.3 ns), so that chain is kept short. Each segment's time per cycle is taken
+    // Runs for every sample of every stream. The chain from the window's front point to the
+    // mean (the edge's time, the width, 1/width) is kept short: shortened by two operations it
+    // measured 4-5 % faster, with three instructions more. Each segment's time per cycle is taken
     // when its right-hand point arrives, so the edge's time offset is one product. The width is
     // (t - front) - offset and the window's integral (newest - front) - the front's part:
     // differences of close numbers first, so the width does not lose digits as times grow (a
