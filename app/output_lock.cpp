@@ -5,20 +5,37 @@
 
 namespace finlab::cli {
 
+namespace {
+// "new/" is the folder new.
+QString withoutTrailingSlashes(QString path)
+{
+    while (path.size() > 1 && path.endsWith(QLatin1Char('/')))
+        path.chop(1);
+    return path;
+}
+}  // namespace
+
 QString OutputLock::claim(const QString& path, Kind kind)
 {
-    // An output that exists is named by its canonical path as given (a link's "..", resolved
-    // after the link); one still to be made by its folder's and its name ("new/" included).
-    const QFileInfo given(path);
+    // Named by the canonical path, so that links and ".." resolve as the file system resolves
+    // them (a link's ".." after the link): an output that exists by its own, one still to be
+    // made by its folder's and its name.
+    const QFileInfo given(withoutTrailingSlashes(path));
     if (given.exists() && (kind == Kind::File ? !given.isFile() : !given.isDir()))
         return {};
     QString real = given.canonicalFilePath();
     if (!given.exists()) {
-        const QFileInfo out(QDir::cleanPath(path));
-        const QString folder = QDir(out.absolutePath()).canonicalPath();
+        QString folder = QDir(given.path()).canonicalPath();
+        QString name = given.fileName();
+        if (folder.isEmpty()) {
+            // A ".." after a folder that is not there: as Qt's mkpath makes it, by the spelling.
+            const QFileInfo cleaned(QDir::cleanPath(given.absoluteFilePath()));
+            folder = QDir(cleaned.path()).canonicalPath();
+            name = cleaned.fileName();
+        }
         if (folder.isEmpty())  // no folder to hold a lock: the run's own writes say why
             return {};
-        real = folder + QLatin1Char('/') + out.fileName();
+        real = folder + QLatin1Char('/') + name;
     }
     const QString lock_path = real + QStringLiteral(".lock");
     auto lock = std::make_unique<QLockFile>(lock_path);
@@ -46,7 +63,7 @@ QString OutputLock::claim(const QString& path, Kind kind)
 QString claimSessionFolder(const QString& dir, OutputLock* lock, int* exit_code,
                            const std::function<QString(const QString&)>& in_use)
 {
-    if (const QString parent = QFileInfo(QDir::cleanPath(dir)).absolutePath(); !QDir().mkpath(parent)) {
+    if (const QString parent = QFileInfo(withoutTrailingSlashes(dir)).absolutePath(); !QDir().mkpath(parent)) {
         *exit_code = kRuntimeFailure;
         return QStringLiteral("--out: cannot create the folder %1").arg(parent);
     }

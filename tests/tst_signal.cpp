@@ -221,8 +221,9 @@ private slots:
             } else if (small.valid()) {
                 if (first_valid_fast < 0)
                     first_valid_fast = k;
-                // The same integrals from the same first point: the same means, to the bit.
-                QVERIFY2(small.mean() == roomy.mean(), qPrintable(QString::number(k)));
+                // The same window: the same means, to rounding (the integrals are taken from
+                // the front point whenever a window moves, and the two move at different times).
+                QVERIFY2(std::abs(small.mean() - roomy.mean()) <= 1e-13, qPrintable(QString::number(k)));
             }
             phase += (k < 1000 ? 0.5 : 2.0) * 0.01;
         }
@@ -273,12 +274,13 @@ private slots:
         QVERIFY(std::abs(tiny_fast.mean() - (99 * 0.01 - 0.01)) < 1e-12);
     }
 
-    // Times grow without bound over a long session. The window's width is a difference of close
-    // times, so it loses nothing to that growth: after a day and after eleven days of samples a
-    // constant's cycle mean (flapping, then still) is the constant to within 1e-12, the
-    // rounding of the integrals themselves (about 1e-13). Computed from the edge's absolute time,
-    // it was off by 6e-12 after a day and 5e-11 after eleven.
-    void aConstantsMeanKeepsItsDigitsAfterDaysOfSamples()
+    // Times and integrals grow over a long session; the means must not lose digits to that.
+    // The width is a difference of close times, so at t = 1e5 and 1e6 s a constant's cycle mean
+    // (flapping, then still) is the constant to within 1e-12 (computed from the edge's absolute
+    // time it was off by 6e-12 and 5e-11). The integrals are taken from the window's front point
+    // each time the window moves, so after 1e6 s of samples (5 s apart, 100 a cycle) the mean is
+    // within 1e-13 (summed since the first sample, they made it 2e-12).
+    void aConstantsMeanKeepsItsDigitsOverALongSession()
     {
         for (const double t0 : {0.0, 1e5, 1e6}) {
             CycleMeans<2> means;
@@ -293,6 +295,15 @@ private slots:
             QVERIFY(means.valid());
             QVERIFY2(worst <= 1e-12, qPrintable(QString("t0 = %1 s: off by %2").arg(t0).arg(worst)));
         }
+        CycleMeans<2> session;
+        double worst = 0.0;
+        for (int k = 0; k < 200000; ++k) {
+            const double t = k * 5.0 + 0.37 * std::sin(0.7 * k);  // uneven steps: sums that round
+            session.add(t, 0.002 * t, CycleMeans<2>::Lanes{0.7, -0.3});
+            if (k >= 190000)
+                worst = std::max({worst, std::abs(session.mean(0) - 0.7), std::abs(session.mean(1) + 0.3)});
+        }
+        QVERIFY2(worst <= 1e-13, qPrintable(QString("after 1e6 s: off by %1").arg(worst)));
     }
 
     void averagerIgnoresTimesThatCarryNoWidth()

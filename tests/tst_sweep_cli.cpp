@@ -403,6 +403,20 @@ private slots:
                      qPrintable(c.args.join(' ') + " -> " + QString::number(r.code) + ": " + r.err));
         }
         QVERIFY(QDir(held).isEmpty(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot));
+        // A ".." after a link goes up from where the link points, existing folder or new: the
+        // file system's path, not the spelling's.
+        QVERIFY(QDir().mkpath(dir.filePath("real/inner")) && QDir().mkdir(dir.filePath("real/held")));
+        QVERIFY(QFile::link(dir.filePath("real/inner"), dir.filePath("lnk")));
+        for (const QString name : {"held", "new"}) {
+            QLockFile other_run(dir.filePath("real/" + name + ".lock"));
+            other_run.setStaleLockTime(0);
+            QVERIFY(other_run.tryLock(0));
+            const QString spelled = dir.filePath("lnk/../" + name);
+            const Run r = runFinlab(step + QStringList{"--out", spelled});
+            QVERIFY2(r.code == 2 && r.err.contains("--out: " + spelled + " is being written by another"),
+                     qPrintable(name + " -> " + QString::number(r.code) + ": " + r.err));
+        }
+        QVERIFY(!QFileInfo::exists(dir.filePath("real/new")) && !QFileInfo::exists(dir.filePath("new")));
         first.unlock();
         const QString other = dir.filePath("other");
         QFile foreign(other + ".lock");

@@ -117,8 +117,8 @@ private:
         double s_per_cycle;  // the segment's t step / phase step; 0 if the phase stays
         double phase;
         double inv_step;  // 1 / the segment's phase step; 0 if the phase stays
-        // Twice the integral of x dt since the oldest point ever kept: the trapezoids' halves
-        // are taken once, with the reciprocal of the width (see insert).
+        // Twice the integral of x dt since the window's first point, or its front point when it
+        // was last moved (makeRoom): the trapezoids' halves are taken once, with 1/width.
         Lanes x, integral;
     };
     static void closeSegment(Point* p, double dt, double inv_step)
@@ -195,12 +195,18 @@ inline void CycleMeans<N>::makeRoom()
         head_ = end_ - size / 2;
         size /= 2;
     }
+    // A moved window's integrals are taken from its front point (each mean is a difference of
+    // two of them), so they stay as small as a window and its run: summed since the first
+    // sample, they would grow with the session and round at its size (2e-12 in a mean after
+    // 1e6 s). By hand: std::copy of trivially copyable points is a call to memmove (see above).
+    // Forward: front is before head_, so no point is overwritten before it is copied.
     if (head_ != front) {
-        // By hand: std::copy of trivially copyable points is a call to memmove (see above).
-        // Forward: front is before head_, so no point is overwritten before it is copied.
+        const Lanes base = head_->integral;
         Point* to = front;
-        for (const Point* from = head_; from != end_; ++from, ++to)
+        for (const Point* from = head_; from != end_; ++from, ++to) {
             *to = *from;
+            to->integral -= base;
+        }
     }
     head_ = front;
     end_ = front + size;
@@ -214,12 +220,11 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
 {
     // Runs for every sample of every stream. The chain from the window's front point to the
     // mean (the edge's time, the width, 1/width) is kept short: shortened by two operations it
-    // measured 4-5 % faster, with three instructions more. Each segment's time per cycle is taken
-    // when its right-hand point arrives, so the edge's time offset is one product. The width is
-    // (t - front) - offset and the window's integral (newest - front) - the front's part:
-    // differences of close numbers first, so the width does not lose digits as times grow (a
-    // constant's mean after eleven days of samples is off by 1e-13, the integrals' own rounding,
-    // not by 5e-11).
+    // measured about 2 % faster, with three instructions more. Each segment's time per cycle is
+    // taken when its right-hand point arrives, so the edge's time offset is one product. The
+    // width is (t - front) - offset and the window's integral (newest - front) - the front's
+    // part: differences of close numbers first, so the width does not lose digits as times grow
+    // (at t = 1e6 s a constant's mean is off by 1e-13, not by 5e-11).
     Point* const newest = end_;
     Point* const prev = newest - 1;
     if (!(t > prev->t)) [[unlikely]] {
@@ -259,7 +264,8 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
         return;
     }
     // The edge in its segment: phase offset, time offset. In the newest segment (a window
-    // shorter than a sample interval) the segment's fields are not set yet.
+    // shorter than a sample interval) the segment's fields are not set yet, and its time per
+    // cycle is divided here (a third division, for such windows only).
     const double edge_phase = edge - h->phase;
     const double dt_edge = edge_phase * (h == prev ? dt / step : h->s_per_cycle);
     const double width = (t - h->t) - dt_edge;
