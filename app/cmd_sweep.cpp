@@ -9,11 +9,11 @@
 #include "command_line.h"
 #include "commands.h"
 #include "experiment_cli.h"
-#include "output_lock.h"
 #include "experiments/session_metadata.h"
 #include "experiments/sweep_job.h"
 #include "experiments/sweep_plan.h"
 #include "experiments/sweep_session.h"
+#include "output_lock.h"
 #include "rig/pipeline.h"
 
 namespace finlab::cli {

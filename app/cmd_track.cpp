@@ -8,8 +8,8 @@
 
 #include "command_line.h"
 #include "commands.h"
-#include "output_lock.h"
 #include "control/controller_spec.h"
+#include "output_lock.h"
 #include "rig/acquisition.h"
 #include "rig/pipeline.h"
 #include "rig_options.h"

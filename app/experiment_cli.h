@@ -6,8 +6,8 @@
 #include <functional>
 #include <vector>
 
-#include "rig/acquisition.h"
 #include "output_lock.h"
+#include "rig/acquisition.h"
 #include "rig_options.h"
 
 namespace finlab::cli {
@@ -40,7 +40,8 @@ int runProfileSession(const ProfileSession& s);
 // the profile (`profile_check`: the profile's check against s->rig_options.limits(), empty when
 // it fits), s->duration_s, --out and --tare, and then claims --out as the session's folder. Both
 // return false when the command is to exit, with *exit_code set: 0 after --help, 2 after bad
-// input (the message on stderr).
+// input or a folder in use, 1 when the folders above --out cannot be made (the message on
+// stderr).
 bool beginProfileOptions(QCommandLineParser& p, const QStringList& args, const QString& command,
                          const QString& description, ProfileSession* s, int* exit_code);
 bool endProfileOptions(const QCommandLineParser& p, const QString& profile_check, ProfileSession* s, int* exit_code);
