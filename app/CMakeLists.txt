@@ -1,6 +1,6 @@
 add_library(finlab_cli STATIC
   command_line.cpp rig_options.cpp commands.cpp
-  cmd_record.cpp output_lock.cpp
+  cmd_record.cpp output_claim.cpp
   cmd_probe.cpp
   experiment_cli.cpp cmd_sweep.cpp cmd_modulate.cpp cmd_step.cpp
   cmd_fit.cpp cmd_fit_step.cpp

@@ -10,7 +10,7 @@
 #include "command_rig.h"
 #include "commands.h"
 #include "io/sample_csv.h"
-#include "output_lock.h"
+#include "output_claim.h"
 
 namespace finlab::cli {
 
@@ -216,7 +216,7 @@ int runRecord(const QStringList& args)
     // While this run tares, its claim is an empty file, which a second run with the same --out
     // would accept: the lock beside it (out.csv.lock) is held for the whole recording.
     OutputLock out_lock;
-    if (const QString taken = out_lock.claim(out_path, OutputLock::Kind::File); !taken.isEmpty())
+    if (const QString taken = claimOutput(&out_lock, out_path, OutputLock::Kind::File); !taken.isEmpty())
         return fail(cmd, taken, kBadInput);
     const bool created = !QFileInfo::exists(out_path);
     if (created) {

@@ -13,7 +13,7 @@
 #include "experiments/sweep_job.h"
 #include "experiments/sweep_plan.h"
 #include "experiments/sweep_session.h"
-#include "output_lock.h"
+#include "output_claim.h"
 #include "rig/pipeline.h"
 
 namespace finlab::cli {
@@ -97,7 +97,7 @@ int runSweep(const QStringList& args)
     if (resume) {
         // A folder that is not there has no session to resume; resume() below says so.
         if (QFileInfo(dir).isDir())
-            if (const QString taken = out_lock.claim(dir, OutputLock::Kind::Folder); !taken.isEmpty())
+            if (const QString taken = claimOutput(&out_lock, dir, OutputLock::Kind::Folder); !taken.isEmpty())
                 return fail(cmd, taken, kBadInput);
         // A finished sweep has nothing to run: no rig, and nothing written (resume() would record
         // the resume in metadata.json and rewrite results.csv).

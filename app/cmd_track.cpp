@@ -9,7 +9,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "control/controller_spec.h"
-#include "output_lock.h"
+#include "output_claim.h"
 #include "rig/acquisition.h"
 #include "rig/pipeline.h"
 #include "rig_options.h"

@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstdio>
 
+#include "session/session_folder.h"
+
 namespace finlab::cli {
 
 namespace {
@@ -92,10 +94,8 @@ QString sameFileClash(const QList<std::pair<QString, QString>>& options)
 
 QString sessionFolderInUse(const QString& dir)
 {
-    for (const char* name : {"metadata.json", "samples.csv", "journal.jsonl", "results.csv", "track.csv", "metrics.json",
-                             "comparison.json"})
-        if (QFileInfo::exists(QDir(dir).filePath(QString::fromLatin1(name))))
-            return QStringLiteral("--out: %1 already holds a session (%2); give a new folder").arg(dir, QString::fromLatin1(name));
+    if (const QString file = sessionFileIn(dir); !file.isEmpty())
+        return QStringLiteral("--out: %1 already holds a session (%2); give a new folder").arg(dir, file);
     return {};
 }
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "output_lock.h"
+#include "output_claim.h"
 #include "rig/acquisition.h"
 #include "rig_options.h"
 

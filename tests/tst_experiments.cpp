@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "experiments/adaptive_design.h"
+#include "experiments/profile_job.h"
 #include "experiments/profile_runner.h"
 #include "experiments/sweep_plan.h"
 #include "experiments/sweep_runner.h"
@@ -383,6 +384,57 @@ private slots:
         QCOMPARE(third.completed().size(), std::size_t(4));
         QVERIFY(!SweepSession().create(dir.path(), {}, &error));
         QVERIFY2(error.contains("already holds a session"), qPrintable(error));
+    }
+
+    // A new sweep or step test never writes into a folder that holds another session: the
+    // sweep's metadata.json and results.csv would replace a step test's, and a step test's
+    // metadata.json a sweep's. Both refuse with the file found, write nothing and leave the tail
+    // centred.
+    void aNewSessionNeverWritesOverAnother()
+    {
+        QTemporaryDir dir;
+        const QByteArray step_metadata = "{\"command\": \"step\"}\n", step_samples = "# a step test\nt_s\n0\n";
+        for (const auto& [name, text] : {std::pair{"metadata.json", step_metadata}, std::pair{"samples.csv", step_samples}}) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        const auto contents = [&](const char* name) {
+            QFile f(dir.filePath(name));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(missing)");
+        };
+        QString error;
+        QVERIFY(!SweepSession().create(dir.path(), {{"plan", smallPlan().toJson()}}, &error));
+        QCOMPARE(error, dir.path() + ": already holds a session (metadata.json); a new sweep would write over it");
+        QCOMPARE(contents("metadata.json"), step_metadata);
+        QCOMPARE(contents("samples.csv"), step_samples);
+        QVERIFY(!QFile::exists(dir.filePath("results.csv")) && !QFile::exists(dir.filePath("journal.jsonl")));
+
+        // A sweep's folder: a step test into it refuses before its tare.
+        QTemporaryDir sweep_dir;
+        SweepSession sweep;
+        QVERIFY2(sweep.create(sweep_dir.path(), {{"plan", smallPlan().toJson()}}, &error), qPrintable(error));
+        QVERIFY(sweep.close(&error));
+        QFile sweep_metadata(sweep_dir.filePath("metadata.json"));
+        QVERIFY(sweep_metadata.open(QIODevice::ReadOnly));
+        const QByteArray sweep_before = sweep_metadata.readAll();
+        sweep_metadata.close();
+        Bench bench(1);
+        ProfileJobSpec spec;
+        spec.command = "step";
+        spec.dir = sweep_dir.path();
+        spec.profile = [](double t) { return TailWaveform{t < 1.0 ? 20.0 : 40.0, 0.0, 1.4}; };
+        spec.duration_s = 2.0;
+        spec.tare_s = 1.0;
+        ProfileJob job(spec);
+        QVERIFY(!job.run(bench.loop, nullptr, &error));
+        QCOMPARE(error, sweep_dir.path() + ": already holds a session (metadata.json); a new run would write over it");
+        QVERIFY(!job.hasSamplesFile());
+        QVERIFY(sweep_metadata.open(QIODevice::ReadOnly));
+        QCOMPARE(sweep_metadata.readAll(), sweep_before);
+        QVERIFY(!QFile::exists(sweep_dir.filePath("samples.csv")));
+        QVERIFY(bench.loop.runUntil([](const ProcessedSample&) { return true; }, &error));
+        QCOMPARE(bench.loop.last().raw.waveform, TailWaveform{});
     }
 
     void modulationProfilesAreThePapers()

@@ -7,6 +7,7 @@
 #include "experiments/sweep_session.h"
 #include "io/json_file.h"
 #include "io/sample_csv.h"
+#include "session/session_folder.h"
 
 namespace finlab {
 
@@ -24,6 +25,8 @@ bool ProfileJob::run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QStri
     };
     if (!QDir().mkpath(spec_.dir))
         return failure(spec_.dir + ": cannot create the folder");
+    if (const QString file = sessionFileIn(spec_.dir); !file.isEmpty())
+        return failure(QStringLiteral("%1: already holds a session (%2); a new run would write over it").arg(spec_.dir, file));
     QString message;
     // A device lost during the tare, before anything is measured, is waited out and the tare
     // taken again; during the run an outage ends it (the profile cannot be taken up again).

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "io/json_file.h"
+#include "session/session_folder.h"
 
 namespace finlab {
 
@@ -27,6 +28,10 @@ bool SweepSession::create(const QString& dir, const QJsonObject& metadata, QStri
     }
     if (QFile::exists(filePath("journal.jsonl"))) {
         *error = QStringLiteral("%1: already holds a session (use --resume to continue it)").arg(dir);
+        return false;
+    }
+    if (const QString file = sessionFileIn(dir); !file.isEmpty()) {
+        *error = QStringLiteral("%1: already holds a session (%2); a new sweep would write over it").arg(dir, file);
         return false;
     }
     metadata_ = metadata;

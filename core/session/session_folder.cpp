@@ -1,6 +1,7 @@
 #include "session/session_folder.h"
 
 #include <QDir>
+#include <QFileInfo>
 
 namespace finlab {
 
@@ -13,6 +14,15 @@ QString newSessionFolder(const QString& base_dir, const QString& kind, const QDa
     for (int n = 2; base.exists(name); ++n)
         name = QStringLiteral("%1-%2").arg(stem).arg(n);
     return base.filePath(name);
+}
+
+QString sessionFileIn(const QString& dir)
+{
+    for (const char* name : {"metadata.json", "samples.csv", "journal.jsonl", "results.csv", "track.csv", "metrics.json",
+                             "comparison.json"})
+        if (QFileInfo::exists(QDir(dir).filePath(QString::fromLatin1(name))))
+            return QString::fromLatin1(name);
+    return {};
 }
 
 }  // namespace finlab

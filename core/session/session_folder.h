@@ -11,4 +11,9 @@ namespace finlab {
 QString newSessionFolder(const QString& base_dir, const QString& kind,
                          const QDateTime& when = QDateTime::currentDateTime());
 
+// The first file of a session that `dir` holds (metadata.json, samples.csv, journal.jsonl,
+// results.csv, track.csv, metrics.json, comparison.json), or empty. Every run that starts a
+// session refuses a folder that holds one: its files would be written over the other's.
+QString sessionFileIn(const QString& dir);
+
 }  // namespace finlab
