@@ -9,6 +9,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLockFile>
 #include <QMenuBar>
 #include <QSettings>
 #include <QProcess>
@@ -700,6 +701,99 @@ private slots:
             QVERIFY(std::abs(finished[i].forward_N - cli_whole[i].forward_N) < 0.05);
         }
         QVERIFY(QFile::exists(cli_dir + "/summary.json"));
+        session.disconnectRig();
+    }
+
+    // The wizards never write where another run writes: a folder that holds another session is
+    // refused with the file found (the sweep's metadata.json would replace a step test's, and a
+    // step test's a sweep's), one that a run (`finlab` or another window) holds by DIR.lock is
+    // refused with the process, and a wizard holds the lock itself from its first page to the
+    // run's end, so the command is refused meanwhile and can take the folder afterwards.
+    void aWizardNeverWritesWhereAnotherRunWrites()
+    {
+        RigSession session(simFactory());
+        QVERIFY(connect(session));
+        const auto write = [](const QString& path, const QByteArray& text) {
+            QFile f(path);
+            return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+        };
+        const auto read = [](const QString& path) {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(missing)");
+        };
+        const QString step_dir = tmp_.filePath("a_step_test");
+        QVERIFY(QDir().mkpath(step_dir));
+        QVERIFY(write(step_dir + "/metadata.json", "{\"command\": \"step\"}\n"));
+        QVERIFY(write(step_dir + "/samples.csv", "# a step test\nt_s\n0\n"));
+        {
+            SweepWizard wizard(&session, step_dir);
+            wizard.show();
+            enterSmallPlan(wizard.planPage());
+            wizard.next();
+            QCOMPARE(wizard.currentId(), int(SweepWizard::Plan));
+            QCOMPARE(wizard.planPage()->errorLabel()->text(),
+                     QString("Folder: %1 already holds a session (metadata.json); choose another folder.")
+                         .arg(QDir::toNativeSeparators(step_dir)));
+            QVERIFY(!wizard.folderLock().isHeld());
+        }
+        QCOMPARE(read(step_dir + "/metadata.json"), QByteArray("{\"command\": \"step\"}\n"));
+        QCOMPARE(read(step_dir + "/samples.csv"), QByteArray("# a step test\nt_s\n0\n"));
+        QVERIFY(!QFile::exists(step_dir + "/results.csv"));
+
+        // A sweep's folder, for a step test.
+        const QString sweep_dir = tmp_.filePath("a_sweep");
+        QVERIFY(QDir().mkpath(sweep_dir));
+        QVERIFY(write(sweep_dir + "/metadata.json", "{\"plan\": {}}\n"));
+        QVERIFY(write(sweep_dir + "/journal.jsonl", ""));
+        {
+            ProfileWizard wizard(ProfileWizard::Kind::Step, &session, sweep_dir);
+            wizard.show();
+            wizard.next();
+            QCOMPARE(wizard.currentId(), int(ProfileWizard::Params));
+            QCOMPARE(wizard.paramsPage()->errorLabel()->text(),
+                     QString("Folder: %1 already holds a sweep; continue it with Experiments > Resume a session…, or "
+                             "choose another folder.")
+                         .arg(QDir::toNativeSeparators(sweep_dir)));
+        }
+        QCOMPARE(read(sweep_dir + "/metadata.json"), QByteArray("{\"plan\": {}}\n"));
+        QVERIFY(!QFile::exists(sweep_dir + "/samples.csv"));
+
+        // A folder another run holds: refused with its process, nothing made; taken once free.
+        const QString busy = tmp_.filePath("busy_sweep");
+        QLockFile other(busy + ".lock");
+        QVERIFY(other.tryLock(0));
+        SweepWizard wizard(&session, busy);
+        wizard.show();
+        enterSmallPlan(wizard.planPage());
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Plan));
+        const QString text = wizard.planPage()->errorLabel()->text();
+        QVERIFY2(text.startsWith(QString("Folder: %1 is being written by another ").arg(QDir::toNativeSeparators(busy))) &&
+                     text.contains(QString("(process %1 on ").arg(QCoreApplication::applicationPid())),
+                 qPrintable(text));
+        QVERIFY(!QFileInfo::exists(busy));
+        other.unlock();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Preview));
+        QVERIFY(wizard.folderLock().isHeld());
+        QProcess cli;
+        cli.start(FINLAB_BIN, {"sweep", "--plan", "paper", "--out", busy});
+        QVERIFY(cli.waitForFinished(60000));
+        QCOMPARE(cli.exitCode(), 2);
+        const QString refused = QString::fromUtf8(cli.readAllStandardError());
+        QVERIFY2(refused.contains(QString("--out: %1 is being written by another ").arg(busy)), qPrintable(refused));
+        QVERIFY(!QFile::exists(busy + "/metadata.json"));
+
+        // Held through the run, let go at its end: then the command may resume it.
+        QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
+        QVERIFY(wizard.folderLock().isHeld());
+        wizard.runPage()->abortRun();
+        QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
+        QVERIFY(!wizard.folderLock().isHeld());
+        QLockFile after(busy + ".lock");
+        QVERIFY(after.tryLock(0));
         session.disconnectRig();
     }
 

@@ -25,6 +25,39 @@
     </message>
 </context>
 <context>
+    <name>RunFolder</name>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="16"/>
+        <source>Folder: cannot create %1.</source>
+        <translation>Folder: cannot create %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="20"/>
+        <source>Folder: %1 is there and is not a session&apos;s lock; remove it, or choose another folder.</source>
+        <translation>Folder: %1 is there and is not a session&apos;s lock; remove it, or choose another folder.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="23"/>
+        <source>program</source>
+        <translation>program</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="24"/>
+        <source>Folder: %1 is being written by another %2 (process %3 on %4); wait for it to end, or choose another folder.</source>
+        <translation>Folder: %1 is being written by another %2 (process %3 on %4); wait for it to end, or choose another folder.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="33"/>
+        <source>Folder: %1 already holds a sweep; continue it with Experiments &gt; Resume a session…, or choose another folder.</source>
+        <translation>Folder: %1 already holds a sweep; continue it with Experiments &gt; Resume a session…, or choose another folder.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="37"/>
+        <source>Folder: %1 already holds a session (%2); choose another folder.</source>
+        <translation>Folder: %1 already holds a session (%2); choose another folder.</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::ChartView</name>
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="53"/>
@@ -714,7 +747,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="349"/>
+        <location filename="../ui/plot/plot_view.cpp" line="356"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -901,7 +934,7 @@
 <context>
     <name>finlab::ui::PolarView</name>
     <message>
-        <location filename="../ui/plot/polar_view.cpp" line="138"/>
+        <location filename="../ui/plot/polar_view.cpp" line="140"/>
         <source>%1: the plot has no data</source>
         <translation>%1: the plot has no data</translation>
     </message>
@@ -1089,11 +1122,6 @@
         <source>Folder: give the output folder.</source>
         <translation>Folder: give the output folder.</translation>
     </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="206"/>
-        <source>Folder: %1 already holds a recording; choose another folder.</source>
-        <translation>Folder: %1 already holds a recording; choose another folder.</translation>
-    </message>
 </context>
 <context>
     <name>finlab::ui::ProfileResultPage</name>
@@ -1252,42 +1280,42 @@
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="89"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="90"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="102"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Taring, then %1 s of %2 into %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="105"/>
         <source>step test</source>
         <translation>step test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="105"/>
         <source>modulated sweep</source>
         <translation>modulated sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>The run failed: %1. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Aborted during the tare; nothing was recorded. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="166"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="174"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>Recorded %1 samples to %2.</translation>
     </message>
@@ -1734,148 +1762,147 @@
         <translation>%1 is not saved: %2. Use Save run… to write it elsewhere.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="115"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="145"/>
         <source>%1 (stopped)</source>
         <translation>%1 (stopped)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="134"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="146"/>
         <source>Not saved</source>
         <translation>Not saved</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="134"/>
-        <location filename="../ui/tuning/run_comparison.cpp" line="205"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="147"/>
         <source>Saved in %1</source>
         <translation>Saved in %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="136"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="150"/>
         <source>On the command line: finlab track --controller %1</source>
         <translation>On the command line: finlab track --controller %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="168"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="177"/>
         <source>reference (%1)</source>
         <translation>reference (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="181"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="181"/>
         <source>forward cycle mean (N)</source>
         <translation>forward cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="196"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="205"/>
         <source>There is no run %1</source>
         <translation>There is no run %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="217"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="225"/>
         <source>Save %1 into a folder</source>
         <translation>Save %1 into a folder</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="222"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="230"/>
         <source>Replace the run?</source>
         <translation>Replace the run?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="223"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="231"/>
         <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
         <translation>%1 already holds a tracking run. Replace its track.csv and metrics.json?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="228"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="236"/>
         <source>Saved %1 to %2</source>
         <translation>Saved %1 to %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Controller</source>
         <translation>Controller</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>Max |e| after 1st cycle (N)</source>
         <translation>Max |e| after 1st cycle (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="260"/>
         <source>RMSE after 1st cycle (N)</source>
         <translation>RMSE after 1st cycle (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="260"/>
         <source>Saturated (s)</source>
         <translation>Saturated (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="253"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="261"/>
         <source>Remove run</source>
         <translation>Remove run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="254"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="262"/>
         <source>Remove the selected run from the comparison; its session folder stays</source>
         <translation>Remove the selected run from the comparison; its session folder stays</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="255"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="263"/>
         <source>Save run…</source>
         <translation>Save run…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="256"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="264"/>
         <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
         <translation>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="266"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>The reference and the measured cycle-mean forward force of every ticked run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="267"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Runs on the rig: reference and measured force</translation>
     </message>
@@ -2866,11 +2893,6 @@
         <source>Folder: give the session folder.</source>
         <translation>Folder: give the session folder.</translation>
     </message>
-    <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="276"/>
-        <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
-        <translation>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</translation>
-    </message>
 </context>
 <context>
     <name>finlab::ui::SweepPreviewPage</name>
@@ -3018,108 +3040,108 @@
         <translation>Column &quot;%1&quot; of results.csv</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>Test</source>
         <translation>Test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>b (deg)</source>
         <translation>b (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Forward (N)</source>
         <translation>Forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Side (N)</source>
         <translation>Side (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Forward SD (N)</source>
         <translation>Forward SD (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Side SD (N)</source>
         <translation>Side SD (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Magnitude (N)</source>
         <translation>Magnitude (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Angle (deg)</source>
         <translation>Angle (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Cycles</source>
         <translation>Cycles</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Samples</source>
         <translation>Samples</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
         <source>Mean forward force, b = %1 deg</source>
         <translation>Mean forward force, b = %1 deg</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>a (deg)</source>
         <translation>a (deg)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>Mean side force, b = %1 deg</source>
         <translation>Mean side force, b = %1 deg</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="199"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="204"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="215"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="220"/>
         <source>Export results CSV</source>
         <translation>Export results CSV</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="201"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="217"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="210"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="213"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="226"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="229"/>
         <source>Export heatmaps</source>
         <translation>Export heatmaps</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="210"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="226"/>
         <source>Images (*.png *.svg)</source>
         <translation>Images (*.png *.svg)</translation>
     </message>
@@ -3143,8 +3165,8 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="181"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -3179,59 +3201,59 @@
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="83"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="111"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="84"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="113"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="125"/>
         <source>Taring and starting in %1…</source>
         <translation>Taring and starting in %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="137"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="141"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="143"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="149"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="185"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="151"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
         <source>Paused: the tail is centred.</source>
         <translation>Paused: the tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="167"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="171"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="207"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="213"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="217"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="220"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completed: %1 tests in %2.</translation>
     </message>
@@ -3239,37 +3261,37 @@
 <context>
     <name>finlab::ui::SweepWizard</name>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="22"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="23"/>
         <source>Sweep</source>
         <translation>Sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="42"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="43"/>
         <source>Connect the rig the session was recorded on first.</source>
         <translation>Connect the rig the session was recorded on first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="68"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="77"/>
         <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
         <translation>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="91"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="97"/>
         <source>%1: not a sweep session (no metadata.json)</source>
         <translation>%1: not a sweep session (no metadata.json)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="51"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="52"/>
         <source>The sweep in %1 is complete (%2 tests): nothing is left to resume.</source>
         <translation>The sweep in %1 is complete (%2 tests): nothing is left to resume.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="101"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="107"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="108"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="114"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: the session has no completed test yet</translation>
     </message>

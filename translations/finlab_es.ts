@@ -25,6 +25,39 @@
     </message>
 </context>
 <context>
+    <name>RunFolder</name>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="16"/>
+        <source>Folder: cannot create %1.</source>
+        <translation>Carpeta: no se puede crear %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="20"/>
+        <source>Folder: %1 is there and is not a session&apos;s lock; remove it, or choose another folder.</source>
+        <translation>Carpeta: %1 existe y no es el bloqueo de una sesión; bórrelo o elija otra carpeta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="23"/>
+        <source>program</source>
+        <translation>programa</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="24"/>
+        <source>Folder: %1 is being written by another %2 (process %3 on %4); wait for it to end, or choose another folder.</source>
+        <translation>Carpeta: otro %2 está escribiendo en %1 (proceso %3 en %4); espere a que termine o elija otra carpeta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="33"/>
+        <source>Folder: %1 already holds a sweep; continue it with Experiments &gt; Resume a session…, or choose another folder.</source>
+        <translation>Carpeta: %1 ya contiene un barrido; continúelo con Experimentos &gt; Reanudar una sesión… o elija otra carpeta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/wizards/run_folder.cpp" line="37"/>
+        <source>Folder: %1 already holds a session (%2); choose another folder.</source>
+        <translation>Carpeta: %1 ya contiene una sesión (%2); elija otra carpeta.</translation>
+    </message>
+</context>
+<context>
     <name>finlab::ui::ChartView</name>
     <message>
         <location filename="../ui/plot/chart_view.cpp" line="53"/>
@@ -714,7 +747,7 @@
 <context>
     <name>finlab::ui::PlotView</name>
     <message>
-        <location filename="../ui/plot/plot_view.cpp" line="349"/>
+        <location filename="../ui/plot/plot_view.cpp" line="356"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -901,7 +934,7 @@
 <context>
     <name>finlab::ui::PolarView</name>
     <message>
-        <location filename="../ui/plot/polar_view.cpp" line="138"/>
+        <location filename="../ui/plot/polar_view.cpp" line="140"/>
         <source>%1: the plot has no data</source>
         <translation>%1: el gráfico no tiene datos</translation>
     </message>
@@ -1089,11 +1122,6 @@
         <source>Folder: give the output folder.</source>
         <translation>Carpeta: indique la carpeta de salida.</translation>
     </message>
-    <message>
-        <location filename="../ui/wizards/profile_params_page.cpp" line="206"/>
-        <source>Folder: %1 already holds a recording; choose another folder.</source>
-        <translation>Carpeta: %1 ya contiene una grabación; elija otra carpeta.</translation>
-    </message>
 </context>
 <context>
     <name>finlab::ui::ProfileResultPage</name>
@@ -1252,42 +1280,42 @@
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="89"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="90"/>
         <source>Cannot start: %1</source>
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="102"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Tarando; después %1 s de %2 en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="105"/>
         <source>step test</source>
         <translation>ensayo de escalón</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="105"/>
         <source>modulated sweep</source>
         <translation>barrido modulado</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="160"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>La ejecución falló: %1. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Abortado durante la tara; no se ha registrado nada. La cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="166"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Abortado; la cola está centrada y las %1 muestras tomadas están en %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="174"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>%1 muestras grabadas en %2.</translation>
     </message>
@@ -1734,148 +1762,147 @@
         <translation>%1 no está guardada: %2. Use Guardar ejecución… para escribirla en otro lugar.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="115"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="145"/>
         <source>%1 (stopped)</source>
         <translation>%1 (detenida)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="134"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="146"/>
         <source>Not saved</source>
         <translation>Sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="134"/>
-        <location filename="../ui/tuning/run_comparison.cpp" line="205"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="147"/>
         <source>Saved in %1</source>
         <translation>Guardada en %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="136"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="150"/>
         <source>On the command line: finlab track --controller %1</source>
         <translation>En la línea de órdenes: finlab track --controller %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="168"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="177"/>
         <source>reference (%1)</source>
         <translation>referencia (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="181"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="172"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="181"/>
         <source>forward cycle mean (N)</source>
         <translation>avance medio por ciclo (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="196"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="205"/>
         <source>There is no run %1</source>
         <translation>No hay ninguna ejecución %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="217"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="225"/>
         <source>Save %1 into a folder</source>
         <translation>Guardar %1 en una carpeta</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="222"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="230"/>
         <source>Replace the run?</source>
         <translation>¿Reemplazar la ejecución?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="223"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="231"/>
         <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
         <translation>%1 ya contiene una ejecución de seguimiento. ¿Reemplazar su track.csv y su metrics.json?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="228"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="236"/>
         <source>Saved %1 to %2</source>
         <translation>%1 guardada en %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Run</source>
         <translation>Ensayo</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Controller</source>
         <translation>Controlador</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Reference</source>
         <translation>Referencia</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>Max |e| after 1st cycle (N)</source>
         <translation>|e| máx. tras el 1.er ciclo (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="260"/>
         <source>RMSE after 1st cycle (N)</source>
         <translation>RMSE tras el 1.er ciclo (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="260"/>
         <source>Saturated (s)</source>
         <translation>Saturado (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="250"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="253"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="261"/>
         <source>Remove run</source>
         <translation>Quitar ejecución</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="254"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="262"/>
         <source>Remove the selected run from the comparison; its session folder stays</source>
         <translation>Quitar de la comparación la ejecución seleccionada; su carpeta de sesión se conserva</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="255"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="263"/>
         <source>Save run…</source>
         <translation>Guardar ejecución…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="256"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="264"/>
         <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
         <translation>Escribe la ejecución seleccionada en una carpeta como lo hace finlab track --out (track.csv, metrics.json); el explorador de sesiones y finlab report la abren</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="266"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>La referencia y la fuerza de avance media por ciclo medida de cada ejecución marcada</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="267"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Ejecuciones en el banco: referencia y fuerza medida</translation>
     </message>
@@ -2866,11 +2893,6 @@
         <source>Folder: give the session folder.</source>
         <translation>Carpeta: indique la carpeta de la sesión.</translation>
     </message>
-    <message>
-        <location filename="../ui/wizards/sweep_plan_page.cpp" line="276"/>
-        <source>Folder: %1 already holds a session (continue it with Experiments &gt; Resume a session…).</source>
-        <translation>Carpeta: %1 ya contiene una sesión (continúela con Experimentos &gt; Reanudar una sesión…).</translation>
-    </message>
 </context>
 <context>
     <name>finlab::ui::SweepPreviewPage</name>
@@ -3018,108 +3040,108 @@
         <translation>Columna «%1» de results.csv</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>Test</source>
         <translation>Ensayo</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
         <source>b (deg)</source>
         <translation>b (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Forward (N)</source>
         <translation>Avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Side (N)</source>
         <translation>Lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Forward SD (N)</source>
         <translation>Desv. típ. avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
         <source>Side SD (N)</source>
         <translation>Desv. típ. lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Magnitude (N)</source>
         <translation>Magnitud (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Angle (deg)</source>
         <translation>Ángulo (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Cycles</source>
         <translation>Ciclos</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
         <source>Samples</source>
         <translation>Muestras</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
         <source>Mean forward force, b = %1 deg</source>
         <translation>Fuerza de avance media, b = %1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>f (Hz)</source>
         <translation>f (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="136"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>a (deg)</source>
         <translation>a (grados)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="169"/>
         <source>forward (N)</source>
         <translation>avance (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>Mean side force, b = %1 deg</source>
         <translation>Fuerza lateral media, b = %1 grados</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="154"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="170"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="199"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="204"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="215"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="220"/>
         <source>Export results CSV</source>
         <translation>Exportar resultados CSV</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="201"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="217"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="210"/>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="213"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="226"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="229"/>
         <source>Export heatmaps</source>
         <translation>Exportar mapas de calor</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_results_page.cpp" line="210"/>
+        <location filename="../ui/wizards/sweep_results_page.cpp" line="226"/>
         <source>Images (*.png *.svg)</source>
         <translation>Imágenes (*.png *.svg)</translation>
     </message>
@@ -3143,8 +3165,8 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="121"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="181"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
@@ -3179,59 +3201,59 @@
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="83"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="111"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="84"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="113"/>
         <source>Cannot start: %1</source>
         <translation>No se puede iniciar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="125"/>
         <source>Taring and starting in %1…</source>
         <translation>Tarando e iniciando en %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="135"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="137"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 de %2 ensayos; tiempo de tanque %3, quedan unos %4.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="141"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="143"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Último: a %1, b %2, f %3 → avance %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="149"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="185"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="151"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
         <source>Paused: the tail is centred.</source>
         <translation>En pausa: la cola está centrada.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="167"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Comandado ahora: nada; el banco detuvo la cola y sigue centrada hasta que vuelva el dispositivo.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="171"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Comandado ahora: a = %1 grados, b = %2 grados, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
         <source>Resume</source>
         <translation>Reanudar</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="207"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>El barrido falló: %1. La cola está centrada; se conservan %2 ensayos en %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="213"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrumpido tras %1 ensayos; la cola está centrada. Continúe con Experimentos &gt; Reanudar una sesión… o: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="217"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="220"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completado: %1 ensayos en %2.</translation>
     </message>
@@ -3239,37 +3261,37 @@
 <context>
     <name>finlab::ui::SweepWizard</name>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="22"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="23"/>
         <source>Sweep</source>
         <translation>Barrido</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="42"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="43"/>
         <source>Connect the rig the session was recorded on first.</source>
         <translation>Conecte primero el banco en el que se grabó la sesión.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="68"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="77"/>
         <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
         <translation>%1/metadata.json: la sesión se inició con %2 = %3, el banco conectado tiene %4; conecte el mismo banco para reanudarla.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="91"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="97"/>
         <source>%1: not a sweep session (no metadata.json)</source>
         <translation>%1: no es una sesión de barrido (no hay metadata.json)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="51"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="52"/>
         <source>The sweep in %1 is complete (%2 tests): nothing is left to resume.</source>
         <translation>El barrido en %1 está completo (%2 ensayos): no queda nada por reanudar.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="101"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="107"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="108"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="114"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: la sesión aún no tiene ningún ensayo completado</translation>
     </message>

@@ -8,7 +8,7 @@ add_library(finlab_ui STATIC
   plot/data_chart_view.cpp
   sessions/sessions_browser.cpp sessions/fin_comparison_view.cpp sessions/sessions_window.cpp sessions/report_pdf.cpp
   plot/scatter_view.cpp wizards/heatmap_view.cpp wizards/experiments_menu.cpp wizards/sweep_wizard.cpp
-  wizards/sweep_plan_page.cpp wizards/sweep_preview_page.cpp wizards/sweep_run_page.cpp wizards/outage_text.cpp wizards/sweep_results_page.cpp
+  wizards/sweep_plan_page.cpp wizards/sweep_preview_page.cpp wizards/sweep_run_page.cpp wizards/outage_text.cpp wizards/run_folder.cpp wizards/sweep_results_page.cpp
   wizards/profile_wizard.cpp wizards/profile_params_page.cpp wizards/profile_run_page.cpp wizards/profile_result_page.cpp
   ${PROJECT_SOURCE_DIR}/resources/finlab.qrc)
 target_include_directories(finlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

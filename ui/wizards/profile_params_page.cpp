@@ -1,7 +1,6 @@
 #include "wizards/profile_params_page.h"
 
 #include <QComboBox>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -15,6 +14,7 @@
 
 #include "session/rig_session.h"
 #include "wizards/profile_wizard.h"
+#include "wizards/run_folder.h"
 
 namespace finlab::ui {
 
@@ -202,8 +202,9 @@ bool ProfileParamsPage::validatePage()
     const QString dir = folder_->text().trimmed();
     if (dir.isEmpty())
         return refuse(tr("Folder: give the output folder."));
-    if (QFile::exists(QDir(dir).filePath(QStringLiteral("samples.csv"))))
-        return refuse(tr("Folder: %1 already holds a recording; choose another folder.").arg(dir));
+    // Held to the run's end, so that no other run (a window's or a command's) writes the folder.
+    if (const QString why = claimRunFolder(dir, RunFolderUse::NewSession, &wizard_->folderLock()); !why.isEmpty())
+        return refuse(why);
     state.dir = dir;
     state.tare_s = tare_->value();
     error_->clear();

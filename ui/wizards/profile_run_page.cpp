@@ -86,6 +86,7 @@ void ProfileRunPage::initializePage()
     if (!rig->startExperiment(std::move(run), &error)) {
         disconnect(finished_connection_);
         disconnect(outage_connection_);
+        wizard_->folderLock().release();
         status_->setText(tr("Cannot start: %1").arg(error));
         abort_->setEnabled(false);
         return;
@@ -150,6 +151,7 @@ void ProfileRunPage::finished(bool ok, const QString& message)
     disconnect(finished_connection_);
     disconnect(outage_connection_);
     running_ = false;
+    wizard_->folderLock().release();  // the job is done with the folder
     timer_->stop();
     live_->refresh();
     abort_->setEnabled(false);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/profile_runner.h"
+#include "session/output_lock.h"
 
 namespace finlab {
 class RigSession;
@@ -41,6 +42,8 @@ public:
     Kind kind() const { return kind_; }
     RigSession* rigSession() const { return session_; }
     ProfileWizardState& state() { return state_; }
+    // DIR.lock of the output folder, from the parameters page to the run's end.
+    OutputLock& folderLock() { return folder_lock_; }
     ProfileParamsPage* paramsPage() const { return params_; }
     ProfileRunPage* runPage() const { return run_; }
     ProfileResultPage* resultPage() const { return result_; }
@@ -56,6 +59,7 @@ private:
     Kind kind_;
     RigSession* session_;
     ProfileWizardState state_;
+    OutputLock folder_lock_;
     ProfileParamsPage* params_;
     ProfileRunPage* run_;
     ProfileResultPage* result_;

@@ -2,7 +2,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -15,6 +14,7 @@
 #include <QSpinBox>
 
 #include "session/rig_session.h"
+#include "wizards/run_folder.h"
 #include "wizards/sweep_wizard.h"
 
 namespace finlab::ui {
@@ -272,8 +272,9 @@ bool SweepPlanPage::validatePage()
     const QString dir = folder_->text().trimmed();
     if (dir.isEmpty())
         return refuse(tr("Folder: give the session folder."));
-    if (QFile::exists(QDir(dir).filePath(QStringLiteral("journal.jsonl"))))
-        return refuse(tr("Folder: %1 already holds a session (continue it with Experiments > Resume a session…).").arg(dir));
+    // Held to the run's end, so that no other run (a window's or a command's) writes the folder.
+    if (const QString why = claimRunFolder(dir, RunFolderUse::NewSession, &wizard_->folderLock()); !why.isEmpty())
+        return refuse(why);
     state.plan = plan;
     state.dir = dir;
     state.tare_s = tare_->value();

@@ -80,6 +80,7 @@ void SweepRunPage::start()
         ok = session->create(state.dir, sweepSessionMetadata(rig->rigMetadata(), options, state.plan, state.tare_s), &error);
     }
     if (!ok) {
+        wizard_->folderLock().release();
         status_->setText(tr("Cannot start: %1").arg(error));
         pause_->setEnabled(false);
         abort_->setEnabled(false);
@@ -108,6 +109,7 @@ void SweepRunPage::start()
         disconnect(outage_connection_);
         QString ignored;
         session->close(&ignored);
+        wizard_->folderLock().release();
         status_->setText(tr("Cannot start: %1").arg(error));
         return;
     }
@@ -197,6 +199,7 @@ void SweepRunPage::finished(bool ok, const QString& message)
     disconnect(finished_connection_);
     disconnect(outage_connection_);
     running_ = false;
+    wizard_->folderLock().release();  // the job is done with the folder: a resume may take it
     timer_->stop();
     tick();
     pause_->setEnabled(false);

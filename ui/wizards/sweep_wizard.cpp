@@ -11,6 +11,7 @@
 #include "wizards/sweep_plan_page.h"
 #include "wizards/sweep_preview_page.h"
 #include "wizards/sweep_results_page.h"
+#include "wizards/run_folder.h"
 #include "wizards/sweep_run_page.h"
 #include "screen_fit.h"
 
@@ -51,13 +52,21 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
         *error = tr("The sweep in %1 is complete (%2 tests): nothing is left to resume.").arg(dir).arg(done.size());
         return false;
     }
+    // Held from here to the run's end: resume() writes metadata.json, and the run the journal.
+    if (QString why = claimRunFolder(dir, RunFolderUse::Resume, &folder_lock_); !why.isEmpty()) {
+        *error = why;
+        return false;
+    }
+    const auto refuse = [this, error](const QString& why) {
+        folder_lock_.release();
+        *error = why;
+        return false;
+    };
     // Read without keeping it open: the run page opens it again when the run starts.
     SweepSession probe;
     QString message;
-    if (!probe.resume(dir, &message)) {
-        *error = message;
-        return false;
-    }
+    if (!probe.resume(dir, &message))
+        return refuse(message);
     QString ignored;
     probe.close(&ignored);
     const QJsonObject stored = probe.metadata().value("rig_options").toObject();
@@ -65,16 +74,13 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
     for (const char* key : {"rig", "fin", "seed", "speed_limit_deg_Hz"})
         if (stored.value(key) != now.value(key)) {
             const auto text = [](const QJsonValue& v) { return v.isDouble() ? QString::number(v.toDouble()) : v.toString(); };
-            *error = tr("%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; "
-                        "connect the same rig to resume it.")
-                         .arg(dir, QString::fromLatin1(key), text(stored.value(key)), text(now.value(key)));
-            return false;
+            return refuse(tr("%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; "
+                             "connect the same rig to resume it.")
+                              .arg(dir, QString::fromLatin1(key), text(stored.value(key)), text(now.value(key))));
         }
     SweepPlan plan;
-    if (!SweepPlan::fromJson(probe.metadata().value("plan").toObject(), session_->limits(), &plan, &message)) {
-        *error = dir + "/metadata.json: plan: " + message;
-        return false;
-    }
+    if (!SweepPlan::fromJson(probe.metadata().value("plan").toObject(), session_->limits(), &plan, &message))
+        return refuse(dir + "/metadata.json: plan: " + message);
     state_.plan = plan;
     state_.dir = dir;
     state_.resume = true;

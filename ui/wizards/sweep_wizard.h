@@ -9,6 +9,7 @@
 
 #include "experiments/sweep_plan.h"
 #include "experiments/sweep_result.h"
+#include "session/output_lock.h"
 
 namespace finlab {
 class RigSession;
@@ -51,6 +52,8 @@ public:
 
     RigSession* rigSession() const { return session_; }
     SweepWizardState& state() { return state_; }
+    // DIR.lock of the session folder, from the plan page (or openForResume) to the run's end.
+    OutputLock& folderLock() { return folder_lock_; }
     SweepPlanPage* planPage() const { return plan_page_; }
     SweepPreviewPage* previewPage() const { return preview_page_; }
     SweepRunPage* runPage() const { return run_page_; }
@@ -61,6 +64,7 @@ public:
 private:
     RigSession* session_;
     SweepWizardState state_;
+    OutputLock folder_lock_;
     SweepPlanPage* plan_page_;
     SweepPreviewPage* preview_page_;
     SweepRunPage* run_page_;
