@@ -388,8 +388,8 @@ private slots:
 
     // A new sweep or step test never writes into a folder that holds another session: the
     // sweep's metadata.json and results.csv would replace a step test's, and a step test's
-    // metadata.json a sweep's. Both refuse with the file found, write nothing and leave the tail
-    // centred.
+    // metadata.json a sweep's. Both refuse with the file found and write nothing; the step test
+    // refuses before its tare.
     void aNewSessionNeverWritesOverAnother()
     {
         QTemporaryDir dir;
@@ -420,6 +420,7 @@ private slots:
         const QByteArray sweep_before = sweep_metadata.readAll();
         sweep_metadata.close();
         Bench bench(1);
+        const TareOffsets tare_before = bench.pipeline.tare();
         ProfileJobSpec spec;
         spec.command = "step";
         spec.dir = sweep_dir.path();
@@ -433,8 +434,7 @@ private slots:
         QVERIFY(sweep_metadata.open(QIODevice::ReadOnly));
         QCOMPARE(sweep_metadata.readAll(), sweep_before);
         QVERIFY(!QFile::exists(sweep_dir.filePath("samples.csv")));
-        QVERIFY(bench.loop.runUntil([](const ProcessedSample&) { return true; }, &error));
-        QCOMPARE(bench.loop.last().raw.waveform, TailWaveform{});
+        QVERIFY(bench.pipeline.tare().offset == tare_before.offset);  // no tare was taken
     }
 
     void modulationProfilesAreThePapers()

@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QJsonDocument>
+#include <QLockFile>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTimer>
@@ -392,6 +393,32 @@ private slots:
         QCOMPARE(c->table()->item(2, RunComparison::Name)->toolTip(), QString("Not saved"));
         QVERIFY2(c->saveRun(2, dir_.filePath("saved/again"), &error), qPrintable(error));
         QCOMPARE(c->unsavedRuns(), 0);
+        // Save run… into a sweep's folder, or into one that another run (`finlab track --out`)
+        // is writing: refused on the status line, nothing written; once free, saved.
+        const QString sweep_folder = dir_.filePath("a_sweep");
+        QVERIFY(QDir().mkpath(sweep_folder));
+        QFile sweep_metadata(sweep_folder + "/metadata.json");
+        QVERIFY(sweep_metadata.open(QIODevice::WriteOnly) && sweep_metadata.write("{}") == 2);
+        sweep_metadata.close();
+        c->table()->setCurrentCell(0, RunComparison::Name);
+        c->saveSelectedInto(sweep_folder);
+        QCOMPARE(c->statusText(), QString("%1 holds another session (metadata.json); choose another folder.")
+                                      .arg(QDir::toNativeSeparators(sweep_folder)));
+        QVERIFY(!QFile::exists(sweep_folder + "/track.csv") && !QFile::exists(sweep_folder + "/metrics.json"));
+        const QString busy = dir_.filePath("busy_track");
+        QVERIFY(QDir().mkpath(busy));
+        QLockFile other(busy + ".lock");
+        QVERIFY(other.tryLock(0));
+        c->saveSelectedInto(busy);
+        QVERIFY2(c->statusText().startsWith(QString("Folder: %1 is being written by another ").arg(QDir::toNativeSeparators(busy))),
+                 qPrintable(c->statusText()));
+        QVERIFY(!QFile::exists(busy + "/track.csv"));
+        other.unlock();
+        c->saveSelectedInto(busy);
+        QCOMPARE(c->statusText(), QString("Saved %1 to %2").arg(c->runs()[0].name, QDir::toNativeSeparators(busy)));
+        QVERIFY(QFile::exists(busy + "/track.csv") && QFile::exists(busy + "/metrics.json"));
+        QVERIFY(other.tryLock(0));  // let go once saved
+        other.unlock();
 
         // Centred after: the samples after the run command theta = 0.
         const std::size_t rows_at_end = session.history().rows();

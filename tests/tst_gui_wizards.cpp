@@ -707,8 +707,9 @@ private slots:
     // The wizards never write where another run writes: a folder that holds another session is
     // refused with the file found (the sweep's metadata.json would replace a step test's, and a
     // step test's a sweep's), one that a run (`finlab` or another window) holds by DIR.lock is
-    // refused with the process, and a wizard holds the lock itself from its first page to the
-    // run's end, so the command is refused meanwhile and can take the folder afterwards.
+    // refused with the process, and a wizard holds the lock itself from its first page's Next,
+    // then its run's job to the run's end (even when the window is closed mid-run), so the
+    // command is refused meanwhile and the folder is free afterwards.
     void aWizardNeverWritesWhereAnotherRunWrites()
     {
         RigSession session(simFactory());
@@ -754,6 +755,7 @@ private slots:
                      QString("Folder: %1 already holds a sweep; continue it with Experiments > Resume a session…, or "
                              "choose another folder.")
                          .arg(QDir::toNativeSeparators(sweep_dir)));
+            QVERIFY(!wizard.folderLock().isHeld());
         }
         QCOMPARE(read(sweep_dir + "/metadata.json"), QByteArray("{\"plan\": {}}\n"));
         QVERIFY(!QFile::exists(sweep_dir + "/samples.csv"));
@@ -784,16 +786,35 @@ private slots:
         QVERIFY2(refused.contains(QString("--out: %1 is being written by another ").arg(busy)), qPrintable(refused));
         QVERIFY(!QFile::exists(busy + "/metadata.json"));
 
-        // Held through the run, let go at its end: then the command may resume it.
+        // Held by the run's job from its start to its end.
+        session.setSimSpeed(1.0);  // real time: the job takes a sample's 10 ms to see a stop
         QSignalSpy ended(wizard.runPage(), &SweepRunPage::runEnded);
         wizard.next();
         QCOMPARE(wizard.currentId(), int(SweepWizard::Run));
-        QVERIFY(wizard.folderLock().isHeld());
+        QVERIFY(!wizard.folderLock().isHeld());  // the job's now
+        QLockFile probe(busy + ".lock");
+        QVERIFY(!probe.tryLock(0));
         wizard.runPage()->abortRun();
         QVERIFY(ended.wait(kRunTimeoutMs) || ended.count() > 0);
-        QVERIFY(!wizard.folderLock().isHeld());
-        QLockFile after(busy + ".lock");
-        QVERIFY(after.tryLock(0));
+        QVERIFY(probe.tryLock(0));  // gone with the job, before the page heard the end
+        probe.unlock();
+
+        // A window closed mid-run (Experiments menu wizards are deleted on close) keeps the
+        // folder's lock until its job has stopped writing.
+        const QString closed = tmp_.filePath("closed_mid_run");
+        auto* closing = new SweepWizard(&session, closed);
+        closing->show();
+        enterSmallPlan(closing->planPage());
+        closing->next();
+        closing->next();
+        QCOMPARE(closing->currentId(), int(SweepWizard::Run));
+        QVERIFY(QTest::qWaitFor([&] { return QFile::exists(closed + "/journal.jsonl"); }, 10000));
+        delete closing;  // asks the job to stop; the job has not seen it yet
+        QLockFile closed_probe(closed + ".lock");
+        QVERIFY(!closed_probe.tryLock(0));
+        QVERIFY(QTest::qWaitFor([&] { return !session.isExperimentRunning(); }, kRunTimeoutMs));
+        QVERIFY(closed_probe.tryLock(0));
+        session.setSimSpeed(0.0);
         session.disconnectRig();
     }
 

@@ -1300,22 +1300,22 @@
         <translation>modulated sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="161"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>The run failed: %1. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="163"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Aborted during the tare; nothing was recorded. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="166"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="165"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="174"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="173"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>Recorded %1 samples to %2.</translation>
     </message>
@@ -1752,157 +1752,162 @@
 <context>
     <name>finlab::ui::RunComparison</name>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="87"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="89"/>
         <source>%1 saved in %2</source>
         <translation>%1 saved in %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="89"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="91"/>
         <source>%1 is not saved: %2. Use Save run… to write it elsewhere.</source>
         <translation>%1 is not saved: %2. Use Save run… to write it elsewhere.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="145"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="147"/>
         <source>%1 (stopped)</source>
         <translation>%1 (stopped)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="146"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="148"/>
         <source>Not saved</source>
         <translation>Not saved</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="147"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="149"/>
         <source>Saved in %1</source>
         <translation>Saved in %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="150"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
         <source>On the command line: finlab track --controller %1</source>
         <translation>On the command line: finlab track --controller %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="177"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="179"/>
         <source>reference (%1)</source>
         <translation>reference (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="181"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="183"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="181"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="183"/>
         <source>forward cycle mean (N)</source>
         <translation>forward cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="205"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
         <source>There is no run %1</source>
         <translation>There is no run %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="225"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="227"/>
         <source>Save %1 into a folder</source>
         <translation>Save %1 into a folder</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="230"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="247"/>
+        <source>%1 holds another session (%2); choose another folder.</source>
+        <translation>%1 holds another session (%2); choose another folder.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
         <source>Replace the run?</source>
         <translation>Replace the run?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="231"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
         <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
         <translation>%1 already holds a tracking run. Replace its track.csv and metrics.json?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="236"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="257"/>
         <source>Saved %1 to %2</source>
         <translation>Saved %1 to %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
         <source>Controller</source>
         <translation>Controller</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="280"/>
         <source>Max |e| after 1st cycle (N)</source>
         <translation>Max |e| after 1st cycle (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="260"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="281"/>
         <source>RMSE after 1st cycle (N)</source>
         <translation>RMSE after 1st cycle (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="260"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="281"/>
         <source>Saturated (s)</source>
         <translation>Saturated (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="280"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="259"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="280"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="261"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="282"/>
         <source>Remove run</source>
         <translation>Remove run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="262"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="283"/>
         <source>Remove the selected run from the comparison; its session folder stays</source>
         <translation>Remove the selected run from the comparison; its session folder stays</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="263"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="284"/>
         <source>Save run…</source>
         <translation>Save run…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="264"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="285"/>
         <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
         <translation>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="266"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="287"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>The reference and the measured cycle-mean forward force of every ticked run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="267"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="288"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Runs on the rig: reference and measured force</translation>
     </message>
@@ -3165,8 +3170,8 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="123"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="183"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="124"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -3202,43 +3207,43 @@
     </message>
     <message>
         <location filename="../ui/wizards/sweep_run_page.cpp" line="84"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="113"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="114"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="125"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="126"/>
         <source>Taring and starting in %1…</source>
         <translation>Taring and starting in %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="137"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="138"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="143"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="144"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="151"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="152"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="188"/>
         <source>Paused: the tail is centred.</source>
         <translation>Paused: the tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="169"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="170"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="171"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="172"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="186"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
@@ -3271,27 +3276,27 @@
         <translation>Connect the rig the session was recorded on first.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="77"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="76"/>
         <source>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</source>
         <translation>%1/metadata.json: the session was started with %2 = %3, the connected rig has %4; connect the same rig to resume it.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="97"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="96"/>
         <source>%1: not a sweep session (no metadata.json)</source>
         <translation>%1: not a sweep session (no metadata.json)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="52"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="62"/>
         <source>The sweep in %1 is complete (%2 tests): nothing is left to resume.</source>
         <translation>The sweep in %1 is complete (%2 tests): nothing is left to resume.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="107"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="106"/>
         <source>%1: plan: %2</source>
         <translation>%1: plan: %2</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_wizard.cpp" line="114"/>
+        <location filename="../ui/wizards/sweep_wizard.cpp" line="113"/>
         <source>%1: the session has no completed test yet</source>
         <translation>%1: the session has no completed test yet</translation>
     </message>

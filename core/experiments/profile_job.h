@@ -35,7 +35,8 @@ public:
     // with *error on a device, command or I/O failure; the samples so far stay in the file. A
     // device lost during the tare is waited out (up to two minutes of 1 s reads) and the tare
     // taken again; one lost during the run ends it. A stop during the tare (waiting or not) is
-    // an abort with no files written.
+    // an abort with no files written. A folder that already holds a session (sessionFileIn) is
+    // refused before the tare, with nothing written.
     bool run(AcquisitionLoop& loop, const std::atomic<bool>* stop, QString* error);
 
     // After run().

@@ -19,7 +19,8 @@ namespace finlab {
 class SweepSession {
 public:
     // Starts a new session in `dir` (created if missing). Refuses a folder that already holds a
-    // journal: that is a session to --resume, not to overwrite.
+    // session (sessionFileIn), before writing anything: one with a journal is a sweep to
+    // --resume, any other would have its files written over.
     bool create(const QString& dir, const QJsonObject& metadata, QString* error);
     // Opens the session in `dir` and reads its completed tests.
     bool resume(const QString& dir, QString* error);

@@ -85,6 +85,7 @@ void AcquisitionThread::runPendingJob(BatchTap& tap)
     const bool ok = job(loop_, job_stop_, &error);
     rig_.centre();
     tap.flush();
+    job = nullptr;  // what it holds (a session's files, its folder's lock) goes before its owner hears the end
     job_active_ = false;
     if (done)
         done(ok, ok ? QString() : error);

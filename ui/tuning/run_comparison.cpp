@@ -18,7 +18,9 @@
 
 #include "plot/plot_view.h"
 #include "plot/series_overlay.h"
+#include "session/output_lock.h"
 #include "session/session_folder.h"
+#include "wizards/run_folder.h"
 
 namespace finlab::ui {
 
@@ -223,10 +225,29 @@ void RunComparison::saveSelected()
         return;
     const QString start = runs_[row].saved_dir.isEmpty() ? QString() : QFileInfo(runs_[row].saved_dir).path();
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Save %1 into a folder").arg(runs_[row].name), start);
-    if (dir.isEmpty())
+    if (!dir.isEmpty())
+        saveSelectedInto(dir);
+}
+
+void RunComparison::saveSelectedInto(const QString& dir)
+{
+    const int row = table_->currentRow();
+    if (row < 0 || row >= int(runs_.size()))
         return;
+    // Held while saving: a folder that `finlab track --out` or a wizard is writing is refused.
+    OutputLock lock;
+    if (const QString taken = claimRunFolder(dir, RunFolderUse::ExistingSession, &lock); !taken.isEmpty()) {
+        status_->setText(taken);
+        return;
+    }
     const QDir d(dir);
-    if ((d.exists("track.csv") || d.exists("metrics.json")) &&
+    const bool tracking = d.exists("track.csv") || d.exists("metrics.json");
+    if (const QString file = sessionFileIn(dir); !file.isEmpty() && !tracking) {
+        // A sweep's, a step test's or a recording's: the run's files are not mixed into it.
+        status_->setText(tr("%1 holds another session (%2); choose another folder.").arg(QDir::toNativeSeparators(dir), file));
+        return;
+    }
+    if (tracking &&
         QMessageBox::question(this, tr("Replace the run?"),
                               tr("%1 already holds a tracking run. Replace its track.csv and metrics.json?").arg(dir)) !=
             QMessageBox::Yes)

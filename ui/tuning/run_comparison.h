@@ -39,6 +39,10 @@ public:
     int unsavedRuns() const;
     // Run `index` into `dir` (created if needed; its track.csv and metrics.json are replaced).
     bool saveRun(std::size_t index, const QString& dir, QString* error);
+    // Save run… once its folder is chosen: the selected run into `dir`, holding DIR.lock while
+    // it writes. A folder another run is writing, or that holds another kind of session, is
+    // refused on the status line; a tracking run's is replaced if the operator says so.
+    void saveSelectedInto(const QString& dir);
     QString statusText() const;
     QTableWidget* table() const { return table_; }
     PlotView* overlayPlot() const { return plot_; }

@@ -203,8 +203,8 @@ bool ProfileParamsPage::validatePage()
     if (dir.isEmpty())
         return refuse(tr("Folder: give the output folder."));
     // Held to the run's end, so that no other run (a window's or a command's) writes the folder.
-    if (const QString why = claimRunFolder(dir, RunFolderUse::NewSession, &wizard_->folderLock()); !why.isEmpty())
-        return refuse(why);
+    if (const QString taken = claimRunFolder(dir, RunFolderUse::NewSession, &wizard_->folderLock()); !taken.isEmpty())
+        return refuse(taken);
     state.dir = dir;
     state.tare_s = tare_->value();
     error_->clear();

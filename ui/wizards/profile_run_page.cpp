@@ -77,17 +77,17 @@ void ProfileRunPage::initializePage()
     auto follow = std::make_shared<FollowMeter>();
     job->addConsumer(wizard_->kind() == ProfileWizard::Kind::Step ? static_cast<SampleConsumer*>(levels.get())
                                                                   : static_cast<SampleConsumer*>(follow.get()));
-    ExperimentJob run = [job, levels, follow](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* why) {
-        return job->run(loop, &stop, why);
-    };
+    // The folder's lock goes with the job, when the thread is done with it (not when the window closes).
+    auto folder_lock = std::make_shared<OutputLock>(std::move(wizard_->folderLock()));
+    ExperimentJob run = [job, levels, follow, folder_lock](AcquisitionLoop& loop, const std::atomic<bool>& stop,
+                                                           QString* why) { return job->run(loop, &stop, why); };
     finished_connection_ = connect(rig, &RigSession::experimentFinished, this, &ProfileRunPage::finished);
     outage_connection_ = connect(rig, &RigSession::outageChanged, this, &ProfileRunPage::showOutage);
     QString error;
     if (!rig->startExperiment(std::move(run), &error)) {
         disconnect(finished_connection_);
         disconnect(outage_connection_);
-        wizard_->folderLock().release();
-        status_->setText(tr("Cannot start: %1").arg(error));
+        status_->setText(tr("Cannot start: %1").arg(error));  // the job, and the folder's lock with it, are gone
         abort_->setEnabled(false);
         return;
     }
@@ -151,7 +151,6 @@ void ProfileRunPage::finished(bool ok, const QString& message)
     disconnect(finished_connection_);
     disconnect(outage_connection_);
     running_ = false;
-    wizard_->folderLock().release();  // the job is done with the folder
     timer_->stop();
     live_->refresh();
     abort_->setEnabled(false);

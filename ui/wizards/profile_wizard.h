@@ -42,7 +42,8 @@ public:
     Kind kind() const { return kind_; }
     RigSession* rigSession() const { return session_; }
     ProfileWizardState& state() { return state_; }
-    // DIR.lock of the output folder, from the parameters page to the run's end.
+    // DIR.lock of the output folder, from the parameters page's Next until the run starts; the
+    // run's job holds it from there to its end.
     OutputLock& folderLock() { return folder_lock_; }
     ProfileParamsPage* paramsPage() const { return params_; }
     ProfileRunPage* runPage() const { return run_; }

@@ -25,7 +25,7 @@ QString claimRunFolder(const QString& dir, RunFolderUse use, OutputLock* lock)
                                                         "%4); wait for it to end, or choose another folder.")
             .arg(shown, program, QString::number(holder.pid), holder.host);
     }
-    if (use == RunFolderUse::Resume)
+    if (use == RunFolderUse::ExistingSession)
         return {};
     // After the lock: a run that held it and ended meanwhile may have filled the folder.
     QString why;

@@ -1,19 +1,21 @@
 #pragma once
-// The folder an experiment wizard's run writes: DIR.lock beside it taken for the run (the lock
-// `finlab` takes, so a command and a window never write one folder at once) and, for a new
-// session, a folder that holds none (its files would be written over). One wording for the
-// sweep and the profile wizards.
+// The folder a run of the window writes (a wizard's session, a tracking run saved from the
+// tuning panel): DIR.lock beside it taken for the run (the lock `finlab` takes, so a command and
+// a window never write one folder at once) and, for a new session, a folder that holds none (its
+// files would be written over). One wording for all of them.
 #include <QString>
 
 #include "session/output_lock.h"
 
 namespace finlab::ui {
 
-enum class RunFolderUse { NewSession, Resume };
+// ExistingSession: one the run continues or replaces, whose contents the caller has checked.
+enum class RunFolderUse { NewSession, ExistingSession };
 
 // Makes the folders above `dir` and takes DIR.lock into *lock, then (for a new session) checks
-// that `dir` holds none. Empty when claimed; otherwise why not, for the page's error line, and
-// *lock holds nothing.
+// that `dir` holds none. Empty when claimed, or when no lock applies (OutputLock::claim: `dir`
+// is a file, or no lock can be made beside it, and the run's own writes say why); otherwise why
+// not, for the page's error line, and *lock holds nothing.
 QString claimRunFolder(const QString& dir, RunFolderUse use, OutputLock* lock);
 
 }  // namespace finlab::ui

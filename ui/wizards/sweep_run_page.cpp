@@ -96,8 +96,10 @@ void SweepRunPage::start()
     callbacks.started = [toGui](const SweepProgress& p) { toGui([p](SweepRunPage* page) { page->showProgress(p); }); };
     callbacks.progress = callbacks.started;
     job->setCallbacks(callbacks);
-    // The job owns nothing of the page: it keeps the session alive until the thread is done with it.
-    ExperimentJob run = [job, session](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* why) {
+    // The job owns nothing of the page: it keeps the session alive, and the folder's lock held,
+    // until the thread is done with them (a window closed mid-run lets go of neither before).
+    auto folder_lock = std::make_shared<OutputLock>(std::move(wizard_->folderLock()));
+    ExperimentJob run = [job, session, folder_lock](AcquisitionLoop& loop, const std::atomic<bool>& stop, QString* why) {
         return job->run(loop, &stop, why);
     };
     disconnect(finished_connection_);
@@ -108,8 +110,7 @@ void SweepRunPage::start()
         disconnect(finished_connection_);
         disconnect(outage_connection_);
         QString ignored;
-        session->close(&ignored);
-        wizard_->folderLock().release();
+        session->close(&ignored);  // the job, and the folder's lock with it, are gone
         status_->setText(tr("Cannot start: %1").arg(error));
         return;
     }
@@ -199,7 +200,6 @@ void SweepRunPage::finished(bool ok, const QString& message)
     disconnect(finished_connection_);
     disconnect(outage_connection_);
     running_ = false;
-    wizard_->folderLock().release();  // the job is done with the folder: a resume may take it
     timer_->stop();
     tick();
     pause_->setEnabled(false);

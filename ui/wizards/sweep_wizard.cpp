@@ -8,10 +8,10 @@
 #include "experiments/sweep_session.h"
 #include "io/json_file.h"
 #include "session/rig_session.h"
+#include "wizards/run_folder.h"
 #include "wizards/sweep_plan_page.h"
 #include "wizards/sweep_preview_page.h"
 #include "wizards/sweep_results_page.h"
-#include "wizards/run_folder.h"
 #include "wizards/sweep_run_page.h"
 #include "screen_fit.h"
 
@@ -43,17 +43,8 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
         *error = tr("Connect the rig the session was recorded on first.");
         return false;
     }
-    // Before opening it: resume() records the resume in metadata.json, and a complete session
-    // is not to be touched.
-    if (SweepSession::isComplete(dir)) {
-        std::vector<TestResult> done;
-        QString ignored;
-        SweepSession::readJournal(QDir(dir).filePath(QStringLiteral("journal.jsonl")), &done, &ignored);
-        *error = tr("The sweep in %1 is complete (%2 tests): nothing is left to resume.").arg(dir).arg(done.size());
-        return false;
-    }
     // Held from here to the run's end: resume() writes metadata.json, and the run the journal.
-    if (QString why = claimRunFolder(dir, RunFolderUse::Resume, &folder_lock_); !why.isEmpty()) {
+    if (QString why = claimRunFolder(dir, RunFolderUse::ExistingSession, &folder_lock_); !why.isEmpty()) {
         *error = why;
         return false;
     }
@@ -62,6 +53,14 @@ bool SweepWizard::openForResume(const QString& dir, QString* error)
         *error = why;
         return false;
     };
+    // Before opening it, and under the lock (a run that held it may have completed it): resume()
+    // records the resume in metadata.json, and a complete session is not to be touched.
+    if (SweepSession::isComplete(dir)) {
+        std::vector<TestResult> done;
+        QString ignored;
+        SweepSession::readJournal(QDir(dir).filePath(QStringLiteral("journal.jsonl")), &done, &ignored);
+        return refuse(tr("The sweep in %1 is complete (%2 tests): nothing is left to resume.").arg(dir).arg(done.size()));
+    }
     // Read without keeping it open: the run page opens it again when the run starts.
     SweepSession probe;
     QString message;

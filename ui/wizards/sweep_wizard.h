@@ -52,7 +52,8 @@ public:
 
     RigSession* rigSession() const { return session_; }
     SweepWizardState& state() { return state_; }
-    // DIR.lock of the session folder, from the plan page (or openForResume) to the run's end.
+    // DIR.lock of the session folder, from the plan page's Next (or openForResume) until the run
+    // starts; the run's job holds it from there to its end.
     OutputLock& folderLock() { return folder_lock_; }
     SweepPlanPage* planPage() const { return plan_page_; }
     SweepPreviewPage* previewPage() const { return preview_page_; }
