@@ -388,8 +388,8 @@ private slots:
         c->setSessionsFolder([blocked] { return blocked; });
         c->addRun(first_run_);
         QCOMPARE(c->unsavedRuns(), 1);
-        QVERIFY2(c->statusText().contains("PI AMIGO is not saved: " + blocked + "/track-"), qPrintable(c->statusText()));
-        QVERIFY2(c->statusText().contains("cannot create the folder"), qPrintable(c->statusText()));
+        QVERIFY2(c->statusText().startsWith("PI AMIGO is not saved: " + blocked + ": cannot create the folder"),
+                 qPrintable(c->statusText()));
         QCOMPARE(c->table()->item(2, RunComparison::Name)->toolTip(), QString("Not saved"));
         QVERIFY2(c->saveRun(2, dir_.filePath("saved/again"), &error), qPrintable(error));
         QCOMPARE(c->unsavedRuns(), 0);

@@ -292,6 +292,24 @@ private slots:
         QVERIFY(QDir(dir.path()).mkdir("track-20261214-101500-2"));
         QCOMPARE(newSessionFolder(dir.path(), "track", when), dir.filePath("track-20261214-101500-3"));
         QCOMPARE(newSessionFolder(dir.path(), "sweep", when), dir.filePath("sweep-20261214-101500"));
+
+        // Made by the call that names it: a folder another window or process made after the
+        // name was chosen is not taken as this run's (newSessionFolder then mkpath would share it).
+        QString error;
+        const QString named = newSessionFolder(dir.path(), "sweep", when);
+        QVERIFY(QDir(dir.path()).mkdir("sweep-20261214-101500"));  // the other run, in between
+        QCOMPARE(makeSessionFolder(dir.path(), "sweep", &error, when), dir.filePath("sweep-20261214-101500-2"));
+        QVERIFY(named != dir.filePath("sweep-20261214-101500-2"));
+        QCOMPARE(makeSessionFolder(dir.path(), "sweep", &error, when), dir.filePath("sweep-20261214-101500-3"));
+        QVERIFY(QFileInfo(dir.filePath("sweep-20261214-101500-3")).isDir());
+        QCOMPARE(makeSessionFolder(dir.filePath("new/sessions"), QString(), &error, when),
+                 dir.filePath("new/sessions/20261214-101500"));  // the sessions folder made too
+        QFile blocker(dir.filePath("blocker"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        QVERIFY(makeSessionFolder(dir.filePath("blocker"), QString(), &error, when).isEmpty());
+        QCOMPARE(error, dir.filePath("blocker") + ": cannot create the folder");
+        QVERIFY(makeSessionFolder(dir.filePath("blocker/inner"), "track", &error, when).isEmpty());
     }
 };
 

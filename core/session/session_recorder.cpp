@@ -15,11 +15,9 @@ bool SessionRecorder::start(const QString& base_dir, const SampleCsvHeader& head
         *error = QStringLiteral("a recording is already running in %1").arg(folder_);
         return false;
     }
-    const QString folder = newSessionFolder(base_dir, QString());
-    if (!QDir().mkpath(folder)) {
-        *error = QStringLiteral("%1: cannot create the session folder").arg(folder);
+    const QString folder = makeSessionFolder(base_dir, QString(), error);
+    if (folder.isEmpty())
         return false;
-    }
     folder_ = folder;
     const double rate = header.rig.value("sample_rate_Hz").toDouble(100.0);
     flush_every_ = static_cast<quint64>(std::max(1.0, rate));

@@ -83,9 +83,9 @@ void RunComparison::addRun(TrackingRunRecord run)
 {
     runs_.push_back(std::move(run));
     if (sessions_folder_ && runs_.back().saved_dir.isEmpty()) {
-        const QString dir = newSessionFolder(sessions_folder_(), QStringLiteral("track"));
         QString error;
-        if (saveRun(runs_.size() - 1, dir, &error))
+        const QString dir = makeSessionFolder(sessions_folder_(), QStringLiteral("track"), &error);
+        if (!dir.isEmpty() && saveRun(runs_.size() - 1, dir, &error))
             status_->setText(tr("%1 saved in %2").arg(runs_.back().name, QDir::toNativeSeparators(dir)));
         else
             status_->setText(tr("%1 is not saved: %2. Use Save run… to write it elsewhere.").arg(runs_.back().name, error));
