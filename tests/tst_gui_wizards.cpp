@@ -801,6 +801,9 @@ private slots:
 
         // A window closed mid-run (Experiments menu wizards are deleted on close) keeps the
         // folder's lock until its job has stopped writing.
+        // At a fiftieth of real time a sample takes 0.5 s: the job is in its tare when the window
+        // goes, and sees the stop only at its next sample.
+        session.setSimSpeed(0.02);
         const QString closed = tmp_.filePath("closed_mid_run");
         auto* closing = new SweepWizard(&session, closed);
         closing->show();
@@ -808,8 +811,8 @@ private slots:
         closing->next();
         closing->next();
         QCOMPARE(closing->currentId(), int(SweepWizard::Run));
-        QVERIFY(QTest::qWaitFor([&] { return QFile::exists(closed + "/journal.jsonl"); }, 10000));
-        delete closing;  // asks the job to stop; the job has not seen it yet
+        QVERIFY(session.isExperimentRunning());
+        delete closing;  // asks the job to stop
         QLockFile closed_probe(closed + ".lock");
         QVERIFY(!closed_probe.tryLock(0));
         QVERIFY(QTest::qWaitFor([&] { return !session.isExperimentRunning(); }, kRunTimeoutMs));

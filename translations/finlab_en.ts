@@ -1240,82 +1240,82 @@
 <context>
     <name>finlab::ui::ProfileRunPage</name>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="23"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="24"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="27"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
         <source>%p %</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="28"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="29"/>
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="31"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="32"/>
         <source>Cycle-averaged force</source>
         <translation>Cycle-averaged force</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="33"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="34"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="34"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
         <source>lateral (N)</source>
         <translation>lateral (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="36"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="35"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="36"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="90"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="91"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="103"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="104"/>
         <source>Taring, then %1 s of %2 into %3.</source>
         <translation>Taring, then %1 s of %2 into %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="105"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="106"/>
         <source>step test</source>
         <translation>step test</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="105"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="106"/>
         <source>modulated sweep</source>
         <translation>modulated sweep</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="161"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="162"/>
         <source>The run failed: %1. The tail is centred.</source>
         <translation>The run failed: %1. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="163"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="164"/>
         <source>Aborted during the tare; nothing was recorded. The tail is centred.</source>
         <translation>Aborted during the tare; nothing was recorded. The tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="165"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="166"/>
         <source>Aborted; the tail is centred and the %1 samples so far are in %2.</source>
         <translation>Aborted; the tail is centred and the %1 samples so far are in %2.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/profile_run_page.cpp" line="173"/>
+        <location filename="../ui/wizards/profile_run_page.cpp" line="174"/>
         <source>Recorded %1 samples to %2.</source>
         <translation>Recorded %1 samples to %2.</translation>
     </message>
@@ -1752,162 +1752,162 @@
 <context>
     <name>finlab::ui::RunComparison</name>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="89"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="95"/>
         <source>%1 saved in %2</source>
         <translation>%1 saved in %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="91"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="97"/>
         <source>%1 is not saved: %2. Use Save run… to write it elsewhere.</source>
         <translation>%1 is not saved: %2. Use Save run… to write it elsewhere.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="147"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="153"/>
         <source>%1 (stopped)</source>
         <translation>%1 (stopped)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="148"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="154"/>
         <source>Not saved</source>
         <translation>Not saved</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="149"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="155"/>
         <source>Saved in %1</source>
         <translation>Saved in %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="152"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="158"/>
         <source>On the command line: finlab track --controller %1</source>
         <translation>On the command line: finlab track --controller %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="179"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="185"/>
         <source>reference (%1)</source>
         <translation>reference (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="183"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="189"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="183"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="189"/>
         <source>forward cycle mean (N)</source>
         <translation>forward cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="207"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="213"/>
         <source>There is no run %1</source>
         <translation>There is no run %1</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="227"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="233"/>
         <source>Save %1 into a folder</source>
         <translation>Save %1 into a folder</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="247"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="253"/>
         <source>%1 holds another session (%2); choose another folder.</source>
         <translation>%1 holds another session (%2); choose another folder.</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="251"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="257"/>
         <source>Replace the run?</source>
         <translation>Replace the run?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="252"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="258"/>
         <source>%1 already holds a tracking run. Replace its track.csv and metrics.json?</source>
         <translation>%1 already holds a tracking run. Replace its track.csv and metrics.json?</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="257"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="264"/>
         <source>Saved %1 to %2</source>
         <translation>Saved %1 to %2</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="286"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="286"/>
         <source>Controller</source>
         <translation>Controller</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="286"/>
         <source>Reference</source>
         <translation>Reference</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="280"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="287"/>
         <source>Max |e| after 1st cycle (N)</source>
         <translation>Max |e| after 1st cycle (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="281"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="288"/>
         <source>RMSE after 1st cycle (N)</source>
         <translation>RMSE after 1st cycle (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="281"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="288"/>
         <source>Saturated (s)</source>
         <translation>Saturated (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="286"/>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="286"/>
         <source>Ki</source>
         <translation>Ki</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="279"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="286"/>
         <source>Kd</source>
         <translation>Kd</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="280"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="287"/>
         <source>RMSE (N)</source>
         <translation>RMSE (N)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="280"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="287"/>
         <source>IAE (N s)</source>
         <translation>IAE (N s)</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="282"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="289"/>
         <source>Remove run</source>
         <translation>Remove run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="283"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="290"/>
         <source>Remove the selected run from the comparison; its session folder stays</source>
         <translation>Remove the selected run from the comparison; its session folder stays</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="284"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="291"/>
         <source>Save run…</source>
         <translation>Save run…</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="285"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="292"/>
         <source>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</source>
         <translation>Write the selected run into a folder as finlab track --out does (track.csv, metrics.json); the Sessions browser and finlab report open it</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="287"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="294"/>
         <source>The reference and the measured cycle-mean forward force of every ticked run</source>
         <translation>The reference and the measured cycle-mean forward force of every ticked run</translation>
     </message>
     <message>
-        <location filename="../ui/tuning/run_comparison.cpp" line="288"/>
+        <location filename="../ui/tuning/run_comparison.cpp" line="295"/>
         <source>Runs on the rig: reference and measured force</source>
         <translation>Runs on the rig: reference and measured force</translation>
     </message>
@@ -3154,111 +3154,111 @@
 <context>
     <name>finlab::ui::SweepRunPage</name>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="24"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="25"/>
         <source>Run</source>
         <translation>Run</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="25"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="26"/>
         <source>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</source>
         <translation>Each test settles, then its forward and side force are averaged over whole cycles and journalled.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="30"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
         <source>%v of %m tests</source>
         <translation>%v of %m tests</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="31"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="124"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="184"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="125"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="185"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="32"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="33"/>
         <source>Abort</source>
         <translation>Abort</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="35"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="36"/>
         <source>Forward force of the test in progress</source>
         <translation>Forward force of the test in progress</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="37"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
         <source>forward (N)</source>
         <translation>forward (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="38"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
         <source>cycle mean (N)</source>
         <translation>cycle mean (N)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="40"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="39"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="40"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="84"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="114"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="85"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="115"/>
         <source>Cannot start: %1</source>
         <translation>Cannot start: %1</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="126"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="127"/>
         <source>Taring and starting in %1…</source>
         <translation>Taring and starting in %1…</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="138"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="139"/>
         <source>%1 of %2 tests; tank time %3, about %4 left.</source>
         <translation>%1 of %2 tests; tank time %3, about %4 left.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="144"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="145"/>
         <source>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</source>
         <translation>Last: a %1, b %2, f %3 → forward %4 N, lateral %5 N.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="152"/>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="188"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="153"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="189"/>
         <source>Paused: the tail is centred.</source>
         <translation>Paused: the tail is centred.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="170"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="171"/>
         <source>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</source>
         <translation>Commanded now: nothing; the rig stopped the tail and it stays centred until the device is back.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="172"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="173"/>
         <source>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</source>
         <translation>Commanded now: a = %1 deg, b = %2 deg, f = %3 Hz</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="187"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="188"/>
         <source>Resume</source>
         <translation>Resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="210"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="211"/>
         <source>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</source>
         <translation>The sweep failed: %1. The tail is centred; %2 tests are kept in %3.</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="213"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="214"/>
         <source>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</source>
         <translation>Interrupted after %1 tests; the tail is centred. Continue with Experiments &gt; Resume a session… or: finlab sweep --out %2 --resume</translation>
     </message>
     <message>
-        <location filename="../ui/wizards/sweep_run_page.cpp" line="220"/>
+        <location filename="../ui/wizards/sweep_run_page.cpp" line="221"/>
         <source>Completed: %1 tests in %2.</source>
         <translation>Completed: %1 tests in %2.</translation>
     </message>

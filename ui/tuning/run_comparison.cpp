@@ -85,7 +85,13 @@ void RunComparison::addRun(TrackingRunRecord run)
     if (sessions_folder_ && runs_.back().saved_dir.isEmpty()) {
         QString error;
         const QString dir = makeSessionFolder(sessions_folder_(), QStringLiteral("track"), &error);
-        if (!dir.isEmpty() && saveRun(runs_.size() - 1, dir, &error))
+        OutputLock lock;  // held while saving, as Save run… does
+        if (!dir.isEmpty())
+            error = claimRunFolder(dir, RunFolderUse::NewSession, &lock);
+        const bool saved = !dir.isEmpty() && error.isEmpty() && saveRun(runs_.size() - 1, dir, &error);
+        if (!saved && !dir.isEmpty())
+            QDir().rmdir(dir);  // the folder this call made, if nothing is in it
+        if (saved)
             status_->setText(tr("%1 saved in %2").arg(runs_.back().name, QDir::toNativeSeparators(dir)));
         else
             status_->setText(tr("%1 is not saved: %2. Use Save run… to write it elsewhere.").arg(runs_.back().name, error));
@@ -249,7 +255,8 @@ void RunComparison::saveSelectedInto(const QString& dir)
     }
     if (tracking &&
         QMessageBox::question(this, tr("Replace the run?"),
-                              tr("%1 already holds a tracking run. Replace its track.csv and metrics.json?").arg(dir)) !=
+                              tr("%1 already holds a tracking run. Replace its track.csv and metrics.json?")
+                                  .arg(QDir::toNativeSeparators(dir))) !=
             QMessageBox::Yes)
         return;
     QString error;

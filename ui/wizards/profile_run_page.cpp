@@ -18,7 +18,8 @@
 
 namespace finlab::ui {
 
-ProfileRunPage::ProfileRunPage(ProfileWizard* wizard) : QWizardPage(wizard), wizard_(wizard)
+ProfileRunPage::ProfileRunPage(ProfileWizard* wizard)
+    : QWizardPage(wizard), wizard_(wizard), rig_(wizard->rigSession())
 {
     setTitle(tr("Run"));
     status_ = new QLabel;
@@ -143,7 +144,7 @@ void ProfileRunPage::showOutage(bool lost, const QString& why)
 void ProfileRunPage::abortRun()
 {
     if (running_)
-        wizard_->rigSession()->abortExperiment();
+        rig_->abortExperiment();
 }
 
 void ProfileRunPage::finished(bool ok, const QString& message)

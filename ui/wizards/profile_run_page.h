@@ -12,6 +12,7 @@ class QTimer;
 
 namespace finlab {
 class ProfileJob;
+class RigSession;
 class StepLevelMeter;
 class FollowMeter;
 }
@@ -46,6 +47,8 @@ private:
     void showOutage(bool lost, const QString& why);
 
     ProfileWizard* wizard_;
+    // Its own: the page's destructor (which aborts a run) runs after the wizard's.
+    RigSession* rig_;
     QLabel* status_;
     QProgressBar* progress_;
     QPushButton* abort_;

@@ -9,13 +9,15 @@
 
 namespace finlab::ui {
 
-// ExistingSession: one the run continues or replaces, whose contents the caller has checked.
+// ExistingSession: one the run continues or replaces; the caller checks its contents, under the
+// lock.
 enum class RunFolderUse { NewSession, ExistingSession };
 
 // Makes the folders above `dir` and takes DIR.lock into *lock, then (for a new session) checks
-// that `dir` holds none. Empty when claimed, or when no lock applies (OutputLock::claim: `dir`
-// is a file, or no lock can be made beside it, and the run's own writes say why); otherwise why
-// not, for the page's error line, and *lock holds nothing.
+// that `dir` holds none. Empty when claimed, and also when no lock applies (OutputLock::claim):
+// `dir` is a file, which the run's own writes then refuse, or no lock can be made beside it (a
+// folder above that this user cannot write), in which case the run goes on without one, as
+// `finlab` does. Otherwise why not, for the page's error line, and *lock holds nothing.
 QString claimRunFolder(const QString& dir, RunFolderUse use, OutputLock* lock);
 
 }  // namespace finlab::ui

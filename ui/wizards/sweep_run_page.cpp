@@ -19,7 +19,8 @@
 
 namespace finlab::ui {
 
-SweepRunPage::SweepRunPage(SweepWizard* wizard) : QWizardPage(wizard), wizard_(wizard)
+SweepRunPage::SweepRunPage(SweepWizard* wizard)
+    : QWizardPage(wizard), wizard_(wizard), rig_(wizard->rigSession())
 {
     setTitle(tr("Run"));
     setSubTitle(tr("Each test settles, then its forward and side force are averaged over whole cycles and journalled."));
@@ -192,7 +193,7 @@ void SweepRunPage::togglePause()
 void SweepRunPage::abortRun()
 {
     if (running_)
-        wizard_->rigSession()->abortExperiment();
+        rig_->abortExperiment();
 }
 
 void SweepRunPage::finished(bool ok, const QString& message)

@@ -14,6 +14,7 @@ class QPushButton;
 class QTimer;
 
 namespace finlab {
+class RigSession;
 class SweepJob;
 class SweepSession;
 }
@@ -55,6 +56,8 @@ private:
     void tick();
 
     SweepWizard* wizard_;
+    // Its own: the page's destructor (which aborts a run) runs after the wizard's.
+    RigSession* rig_;
     QLabel* status_;
     QLabel* current_;
     QProgressBar* progress_;

@@ -7,13 +7,13 @@
 #include "experiments/session_metadata.h"
 #include "experiments/sweep_session.h"
 #include "io/json_file.h"
+#include "screen_fit.h"
 #include "session/rig_session.h"
 #include "wizards/run_folder.h"
 #include "wizards/sweep_plan_page.h"
 #include "wizards/sweep_preview_page.h"
 #include "wizards/sweep_results_page.h"
 #include "wizards/sweep_run_page.h"
-#include "screen_fit.h"
 
 namespace finlab::ui {
 
