@@ -306,6 +306,31 @@ private slots:
         QVERIFY2(worst <= 1e-13, qPrintable(QString("after 1e6 s: off by %1").arg(worst)));
     }
 
+    void averagerIsExactWhereTheEdgeMeetsASampleAndBelowPhaseZero()
+    {
+        // A ramp x = 2 t: the mean over the last cycle [t - T, t] is 2 t - T, valid from the
+        // first sample a whole cycle after the first. The phases start below zero, at zero or
+        // above it, and cross it; at 2 Hz sampled every 1/128 s the phase steps by 1/64 exactly,
+        // so the window's edge falls exactly on a sample at every sample.
+        struct Case {
+            double f, dt;
+            int first_whole;  // the first sample with a whole cycle behind it
+        };
+        for (const Case& c : {Case{2.0, 1.0 / 128, 64}, Case{1.4, 0.01, 72}}) {
+            for (double phase0 : {0.0, -2.25, -0.75, -1.0, 0.3}) {
+                CycleAverager avg;
+                for (int k = 0; k < 1000; ++k) {
+                    const double t = k * c.dt;
+                    avg.add(t, phase0 + c.f * t, 2.0 * t);
+                    const QString where = QString("f=%1 phase0=%2 k=%3").arg(c.f).arg(phase0).arg(k);
+                    QVERIFY2(avg.valid() == (k >= c.first_whole), qPrintable(where));
+                    if (avg.valid())
+                        QVERIFY2(std::abs(avg.mean() - (2.0 * t - 1.0 / c.f)) < 1e-12, qPrintable(where));
+                }
+            }
+        }
+    }
+
     void averagerIgnoresTimesThatCarryNoWidth()
     {
         // A NaN, repeated or earlier time is dropped: the means go on as if it never came, and a

@@ -15,7 +15,9 @@
 // than about 10.9 min at 100 Hz) never holds a whole cycle, and its means stay NaN. Close to
 // that length the window is moved back at almost every sample.
 #include <algorithm>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "signal/mapped_array.h"
@@ -248,21 +250,47 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
     // as the second one is still inside the window, so the edge always lies in [front, second).
     const double step = phase - prev->phase;
     const double edge = phase - cycles_;
-    if (!(step > 0.0) || !(edge < phase)) [[unlikely]] {
+    if (!(step > 0.0)) [[unlikely]] {
         closeSegment(prev, dt, step > 0.0 ? 1.0 / step : 0.0);
         addStill(t, prev, newest);
         return;
     }
-    // newest->phase > edge, so the search stops at prev at the latest.
-    Point* h = head_;
-    while (h[1].phase <= edge)
-        ++h;
-    head_ = h;
-    if (h->phase > edge) [[unlikely]] {  // less than a whole window yet
-        closeSegment(prev, dt, 1.0 / step);
-        invalidate();
-        return;
+    // Usually the edge has moved on by one point: it lies in [front + 1, front + 2), below the
+    // phase. That is tested on the phases' bits as integers: for doubles that are neither
+    // negative nor NaN, the order of the bits is the order of the numbers, and a negative or NaN
+    // phase or edge fails the test and goes to the search, so the test passes only where the
+    // search would stop at front + 1 (the same window to the bit). Floating-point comparisons
+    // there measured 4-8 % of the sample's time more (docs/BENCHMARKS.md, tenth round).
+    // In order: 0 <= edge (not NaN); signed, phase > edge; unsigned, front + 1 in [0, edge];
+    // signed, front + 2 above edge (or NaN, where the search stops too). front + 2 is read only
+    // when front + 1 is not the newest point, whose phase is this sample's.
+    using Bits = std::uint64_t;
+    using SignedBits = std::int64_t;
+    constexpr Bits kInfinityBits = 0x7ff0000000000000;
+    const Bits edge_bits = std::bit_cast<Bits>(edge);
+    Point* h = head_ + 1;
+    const bool moved_one_point = edge_bits <= kInfinityBits &&
+                                 std::bit_cast<SignedBits>(phase) > static_cast<SignedBits>(edge_bits) &&
+                                 std::bit_cast<Bits>(h->phase) <= edge_bits &&
+                                 std::bit_cast<SignedBits>(h[1].phase) > static_cast<SignedBits>(edge_bits);
+    if (!moved_one_point) [[unlikely]] {
+        if (!(edge < phase)) {
+            closeSegment(prev, dt, 1.0 / step);
+            addStill(t, prev, newest);
+            return;
+        }
+        // newest->phase > edge, so the search stops at prev at the latest.
+        h = head_;
+        while (h[1].phase <= edge)
+            ++h;
+        if (h->phase > edge) [[unlikely]] {  // less than a whole window yet
+            head_ = h;
+            closeSegment(prev, dt, 1.0 / step);
+            invalidate();
+            return;
+        }
     }
+    head_ = h;
     // The edge in its segment: phase offset, time offset. In the newest segment (a window
     // shorter than a sample interval) the segment's fields are not set yet, and its time per
     // cycle is divided here (a third division, for such windows only).
