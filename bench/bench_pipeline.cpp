@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench_metric.h"
+#include "rig/per_sample_loop.h"
 #include "rig/pipeline.h"
 
 namespace finlab::bench {
@@ -68,7 +69,8 @@ private:
 // buffer that the rig refills, rather than copying every sample on the way), each sample through
 // the pipeline.
 template <class Pipeline>
-void replay(Pipeline& pipeline, const std::vector<Sample>& block0, int repeats, double shift_s, double shift_cycles)
+[[gnu::always_inline]] inline void replay(Pipeline& pipeline, const std::vector<Sample>& block0, int repeats,
+                                          double shift_s, double shift_cycles)
 {
     std::vector<Sample> block = block0;
     double acc = 0;
@@ -86,6 +88,23 @@ void replay(Pipeline& pipeline, const std::vector<Sample>& block0, int repeats, 
     keep(acc);
 }
 
+// Each replay is a function apart from the pipeline's owner and reaches the pipeline through a
+// reference, as the acquisition loop does (AcquisitionLoop holds its thread's pipeline by
+// reference). Ours is compiled as the acquisition loop is (FINLAB_PER_SAMPLE_LOOP: an AVX2 copy
+// where the processor has it). The paper's way is compiled once, for the baseline x86-64: its
+// AVX2 copy measured 4-6 % slower (docs/BENCHMARKS.md, tenth round), so this is the choice that
+// favours it.
+FINLAB_PER_SAMPLE_LOOP void replayOurs(AcquisitionPipeline& pipeline, const std::vector<Sample>& block, int repeats,
+                                       double shift_s, double shift_cycles)
+{
+    replay(pipeline, block, repeats, shift_s, shift_cycles);
+}
+[[gnu::noinline]] void replayNaive(NaiveWindowPipeline& pipeline, const std::vector<Sample>& block, int repeats,
+                                   double shift_s, double shift_cycles)
+{
+    replay(pipeline, block, repeats, shift_s, shift_cycles);
+}
+
 }  // namespace
 
 std::vector<Metric> pipelineMetrics(const BenchOptions& o)
@@ -101,11 +120,11 @@ std::vector<Metric> pipelineMetrics(const BenchOptions& o)
     tare.offset = {0.1, 0.1, -2, 0.01, 0.01, 0};
     auto ours = [&] {
         AcquisitionPipeline p({}, tare);
-        replay(p, block, repeats, shift_s, shift_cycles);
+        replayOurs(p, block, repeats, shift_s, shift_cycles);
     };
     auto naive = [&] {
         NaiveWindowPipeline p(100.0, {}, tare);
-        replay(p, block, repeats, shift_s, shift_cycles);
+        replayNaive(p, block, repeats, shift_s, shift_cycles);
     };
     const auto [t_naive, t_ours] = medianPair(naive, ours, o.quick ? 1 : 5);
     Metric m;

@@ -1,14 +1,80 @@
 // Limits, the FT300 encoding, tare, force mapping and the pipeline.
 #include <QtTest>
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include "rig/force_mapping.h"
+#include "rig/per_sample_loop.h"
 #include "rig/pipeline.h"
 #include "rig/rig_limits.h"
 #include "rig/rig_spec.h"
 #include "rig/wrench_encoding.h"
 
 using namespace finlab;
+
+namespace {
+
+// What a stream brings the averager: flapping at changing frequencies, stalls, repeated, earlier
+// and NaN times, jumps of more than a cycle, a stop, phases below zero, a phase landing exactly on
+// the window's edge (0.5 Hz at 100 Hz: 200 samples a cycle, exact in binary from t = 0).
+std::vector<Sample> awkwardStream()
+{
+    std::mt19937_64 rng(11);
+    auto uniform = [&rng] { return (rng() >> 11) * 0x1.0p-53; };
+    std::vector<Sample> samples;
+    double t = 0.0, phase = -2.5, f = 0.5;
+    for (int k = 0; k < 60000; ++k) {
+        const double r = uniform();
+        double dt = 0.01;
+        if (r < 0.002)
+            dt = 0.0;
+        else if (r < 0.003)
+            dt = -0.004;
+        else if (r < 0.0035)
+            dt = 1.7;
+        if (k > 20000 && uniform() < 0.001)
+            f = uniform() < 0.2 ? 0.0 : 0.3 + 3.0 * uniform();
+        t += dt;
+        if (dt > 0.0)
+            phase += f * dt;
+        Sample s;
+        s.t_s = uniform() < 0.0005 ? std::nan("") : t;
+        s.phase_cycles = phase;
+        for (int c = 0; c < 6; ++c)
+            s.wrench[c] = std::sin(0.37 * k + c) * (c < 3 ? 3.0 : 0.3) + 0.2 * uniform();
+        samples.push_back(s);
+    }
+    return samples;
+}
+
+// Every output of the pipeline for the stream, inlined into each caller below as the
+// acquisition loop inlines it.
+[[gnu::always_inline]] inline std::vector<double> processAll(const std::vector<Sample>& samples)
+{
+    TareOffsets tare;
+    tare.offset = {0.31, -0.27, -2.2, 0.013, -0.021, 0.004};
+    tare.valid = true;
+    AcquisitionPipeline pipeline({}, tare);
+    std::vector<double> out;
+    out.reserve(4 * samples.size());
+    ProcessedSample p;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        if (k == 40000)
+            pipeline.resetAverages();
+        pipeline.process(samples[k], &p);
+        out.insert(out.end(), {p.forward_N, p.lateral_N, p.forward_cycle_N, p.lateral_cycle_N});
+    }
+    return out;
+}
+
+std::vector<double> processAllForAnyX86() { return processAll(awkwardStream()); }
+#ifdef FINLAB_PER_SAMPLE_WIDE_TARGET
+[[gnu::target(FINLAB_PER_SAMPLE_WIDE_TARGET)]] std::vector<double> processAllWide() { return processAll(awkwardStream()); }
+#endif
+
+}  // namespace
 
 class TestRigCore : public QObject {
     Q_OBJECT
@@ -143,6 +209,32 @@ private slots:
                 }
             }
         }
+    }
+
+    void bothCompiledCopiesOfTheAcquisitionLoopGiveTheSameNumbers()
+    {
+        // The acquisition loop runs the copy compiled for FINLAB_PER_SAMPLE_WIDE_TARGET where the
+        // processor has it (rig/per_sample_loop.h); a recording must not depend on the machine.
+#ifndef FINLAB_PER_SAMPLE_WIDE_TARGET
+        QSKIP("the acquisition loop is compiled once for this compiler and processor");
+#else
+        if (!__builtin_cpu_supports(FINLAB_PER_SAMPLE_WIDE_TARGET))
+            QSKIP("this processor runs only the baseline copy");
+        const std::vector<double> baseline = processAllForAnyX86(), wide = processAllWide();
+        QCOMPARE(wide.size(), baseline.size());
+        std::size_t means = 0;
+        for (std::size_t i = 2; i < baseline.size(); i += 4)
+            means += !std::isnan(baseline[i]);
+        QVERIFY2(means > 40000, qPrintable(QString::number(means)));  // the averager did average
+        // Bit for bit (NaN included): memcmp, not ==.
+        for (std::size_t i = 0; i < baseline.size(); ++i)
+            if (std::memcmp(&wide[i], &baseline[i], sizeof(double)) != 0)
+                QFAIL(qPrintable(QString("sample %1, output %2: %3 against %4")
+                                     .arg(i / 4)
+                                     .arg(i % 4)
+                                     .arg(wide[i], 0, 'g', 17)
+                                     .arg(baseline[i], 0, 'g', 17)));
+#endif
     }
 
     void rigSpecParsesSimAndHardware()

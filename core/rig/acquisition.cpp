@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rig/per_sample_loop.h"
+
 namespace finlab {
 
 void AcquisitionLoop::removeConsumer(SampleConsumer* c)
@@ -11,8 +13,8 @@ void AcquisitionLoop::removeConsumer(SampleConsumer* c)
 
 bool isRecoverableOutage(const StreamHealth& h) { return !h.connected || !h.servo_alive; }
 
-bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>& done, QString* error,
-                               int read_timeout_ms)
+FINLAB_PER_SAMPLE_LOOP bool AcquisitionLoop::runUntil(const std::function<bool(const ProcessedSample&)>& done,
+                                                      QString* error, int read_timeout_ms)
 {
     int failed_reads = 0;
     for (;;) {
@@ -74,7 +76,7 @@ void AcquisitionLoop::samplesFlow()
         observer_(false, QString());
 }
 
-bool AcquisitionLoop::tare(double seconds, QString* error, const std::atomic<bool>* stop)
+FINLAB_PER_SAMPLE_LOOP bool AcquisitionLoop::tare(double seconds, QString* error, const std::atomic<bool>* stop)
 {
     rig_.centre();
     TareEstimator estimator;

@@ -18,7 +18,8 @@ public:
         return p;
     }
     // The same into a sample the caller keeps (the acquisition loop's "last"): no temporary.
-    void process(const Sample& s, ProcessedSample* out);
+    // Always inlined, as the averager's add() is (see there).
+    [[gnu::always_inline]] void process(const Sample& s, ProcessedSample* out);
     void setTare(const TareOffsets& tare);
     const TareOffsets& tare() const { return tare_; }
     const ForceMapping& mapping() const { return mapping_; }

@@ -84,8 +84,11 @@ public:
         return *this;
     }
 
-    // t: sample time; phase: the commanded oscillator's phase at t (non-decreasing).
-    void add(double t, double phase, Lanes x)
+    // t: sample time; phase: the commanded oscillator's phase at t (non-decreasing). Always
+    // inlined, with insert(), into the caller's per-sample loop, at -O2 too (the compiler would
+    // otherwise call insert() there): that loop keeps the averager's values in registers, and the
+    // acquisition loop's AVX2 copy (rig/per_sample_loop.h) holds the averager's code only so.
+    [[gnu::always_inline]] void add(double t, double phase, Lanes x)
     {
         insert(t, phase, x);
         // Room for the next sample is made after this one, when no value of the hot path is
@@ -133,7 +136,7 @@ private:
     // floating-point values in memory on every sample (no xmm register survives a call in the
     // x86-64 System V convention). That cost about 8 % of the pipeline's time per sample.
     void makeRoom();
-    void insert(double t, double phase, Lanes x);  // there is room for one more point
+    [[gnu::always_inline]] void insert(double t, double phase, Lanes x);  // there is room for one more point
     void invalidate()
     {
         valid_ = false;
