@@ -17,8 +17,8 @@ using namespace finlab;
 namespace {
 
 // What a stream brings the averager: flapping at changing frequencies, stalls, repeated, earlier
-// and NaN times, jumps of more than a cycle, a stop, phases below zero, a phase landing exactly on
-// the window's edge (0.5 Hz at 100 Hz: 200 samples a cycle, exact in binary from t = 0).
+// and NaN times, jumps of more than a cycle, a stop, phases below zero (edges exactly on a sample:
+// tst_signal).
 std::vector<Sample> awkwardStream()
 {
     std::mt19937_64 rng(11);
@@ -211,7 +211,7 @@ private slots:
         }
     }
 
-    void bothCompiledCopiesOfTheAcquisitionLoopGiveTheSameNumbers()
+    void bothCompiledCopiesOfThePipelineGiveTheSameNumbers()
     {
         // The acquisition loop runs the copy compiled for FINLAB_PER_SAMPLE_WIDE_TARGET where the
         // processor has it (rig/per_sample_loop.h); a recording must not depend on the machine.

@@ -331,6 +331,32 @@ private slots:
         }
     }
 
+    void averagerUsesTheTimeWindowWhenCyclesOrPhasesCannotMakeOne()
+    {
+        // cycles <= 0, or a phase that is infinite or NaN (of either sign): the window is the
+        // fallback time window, the same to the bit as for a tail that stands still.
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        CycleAverager still(1.0, 0.5), zero_cycles(0.0, 0.5), negative_cycles(-1.0, 0.5), infinite(1.0, 0.5),
+            not_a_number(1.0, 0.5), negative_nan(1.0, 0.5);
+        for (int k = 0; k < 400; ++k) {
+            const double t = k * 0.01, ph = 1.4 * t, x = std::sin(2 * std::numbers::pi * ph) + 0.01 * k;
+            still.add(t, 0.0, x);
+            zero_cycles.add(t, ph, x);
+            negative_cycles.add(t, ph, x);
+            infinite.add(t, kInf, x);
+            not_a_number.add(t, nan, x);
+            negative_nan.add(t, -nan, x);
+            const QString where = QString::number(k);
+            for (const CycleAverager* a : {&zero_cycles, &negative_cycles, &infinite, &not_a_number, &negative_nan}) {
+                QVERIFY2(a->valid() == still.valid(), qPrintable(where));
+                if (still.valid())
+                    QVERIFY2(a->mean() == still.mean(), qPrintable(where));
+            }
+        }
+        QVERIFY(still.valid());
+    }
+
     void averagerIgnoresTimesThatCarryNoWidth()
     {
         // A NaN, repeated or earlier time is dropped: the means go on as if it never came, and a

@@ -11,14 +11,14 @@ class AcquisitionPipeline {
 public:
     explicit AcquisitionPipeline(ForceMapping mapping = {}, TareOffsets tare = {});
 
-    ProcessedSample process(const Sample& s)
+    [[gnu::always_inline]] ProcessedSample process(const Sample& s)
     {
         ProcessedSample p;
         process(s, &p);
         return p;
     }
     // The same into a sample the caller keeps (the acquisition loop's "last"): no temporary.
-    // Always inlined, as the averager's add() is (see there).
+    // Both always inlined, as the averager's add() is (see there).
     [[gnu::always_inline]] void process(const Sample& s, ProcessedSample* out);
     void setTare(const TareOffsets& tare);
     const TareOffsets& tare() const { return tare_; }

@@ -85,9 +85,10 @@ public:
     }
 
     // t: sample time; phase: the commanded oscillator's phase at t (non-decreasing). Always
-    // inlined, with insert(), into the caller's per-sample loop, at -O2 too (the compiler would
-    // otherwise call insert() there): that loop keeps the averager's values in registers, and the
-    // acquisition loop's AVX2 copy (rig/per_sample_loop.h) holds the averager's code only so.
+    // inlined, with everything it calls, into the caller's per-sample loop, at -O2 too (the
+    // compiler could otherwise call insert() there): that loop keeps the averager's values in
+    // registers, and the acquisition loop's AVX2 copy (rig/per_sample_loop.h) holds the
+    // averager's code only so.
     [[gnu::always_inline]] void add(double t, double phase, Lanes x)
     {
         insert(t, phase, x);
@@ -135,7 +136,7 @@ private:
     // inlines add(), and any call in it, however rare, makes the compiler keep the loop's
     // floating-point values in memory on every sample (no xmm register survives a call in the
     // x86-64 System V convention). That cost about 8 % of the pipeline's time per sample.
-    void makeRoom();
+    [[gnu::always_inline]] void makeRoom();
     [[gnu::always_inline]] void insert(double t, double phase, Lanes x);  // there is room for one more point
     void invalidate()
     {
@@ -149,7 +150,7 @@ private:
         end_ = head_ + 1;
         invalidate();
     }
-    void addStill(double t, const Point* prev, const Point* newest);
+    [[gnu::always_inline]] void addStill(double t, const Point* prev, const Point* newest);
 
     double cycles_;
     double fallback_s_;
@@ -264,9 +265,11 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
     // phase or edge fails the test and goes to the search, so the test passes only where the
     // search would stop at front + 1 (the same window to the bit). Floating-point comparisons
     // there measured 4-8 % of the sample's time more (docs/BENCHMARKS.md, tenth round).
-    // In order: 0 <= edge (not NaN); signed, phase > edge; unsigned, front + 1 in [0, edge];
-    // signed, front + 2 above edge (or NaN, where the search stops too). front + 2 is read only
-    // when front + 1 is not the newest point, whose phase is this sample's.
+    // In order: edge in [+0, +inf] (not -0, not NaN); signed, phase > edge; unsigned, front + 1
+    // in [+0, edge]; signed, front + 2 above edge (or a NaN with its sign bit clear, where the
+    // search stops too). front + 2 is read only when front + 1 is not the newest point: the
+    // newest's phase is this sample's, and with the first test it cannot pass both the second
+    // and the third.
     using Bits = std::uint64_t;
     using SignedBits = std::int64_t;
     constexpr Bits kInfinityBits = 0x7ff0000000000000;
