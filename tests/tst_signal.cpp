@@ -311,7 +311,8 @@ private slots:
         // A ramp x = 2 t: the mean over the last cycle [t - T, t] is 2 t - T, valid from the
         // first sample a whole cycle after the first. The phases start below zero, at zero or
         // above it, and cross it; at 2 Hz sampled every 1/128 s the phase steps by 1/64 exactly,
-        // so the window's edge falls exactly on a sample at every sample.
+        // so with the offsets that are multiples of 1/64 the window's edge falls exactly on a
+        // sample at every sample.
         struct Case {
             double f, dt;
             int first_whole;  // the first sample with a whole cycle behind it
