@@ -255,7 +255,7 @@ inline void CycleMeans<N>::insert(double t, double phase, Lanes x)
     const double step = phase - prev->phase;
     const double edge = phase - cycles_;
     if (!(step > 0.0)) [[unlikely]] {
-        closeSegment(prev, dt, step > 0.0 ? 1.0 / step : 0.0);
+        closeSegment(prev, dt, 0.0);  // no phase step: a still segment
         addStill(t, prev, newest);
         return;
     }
